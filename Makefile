@@ -1,0 +1,31 @@
+# quadbake: `make demo` bakes horse.glb, `make test` runs every test. Both set up what they need
+# from scratch: the project's virtual environment and the npm glTF-Validator.
+
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+VALIDATOR := tests/tools/node_modules/gltf-validator/package.json
+
+.PHONY: demo test setup clean
+
+demo: $(BIN)/quadbake
+	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
+
+test: $(BIN)/quadbake $(VALIDATOR)
+	$(BIN)/python -m pytest
+
+setup: $(BIN)/quadbake $(VALIDATOR)
+
+# The stamp is the console script itself: remade whenever the project's metadata changes.
+$(BIN)/quadbake: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	touch $@
+
+$(VALIDATOR): tests/tools/package.json tests/tools/package-lock.json
+	cd tests/tools && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+clean:
+	rm -rf $(VENV) tests/tools/node_modules horse.glb .pytest_cache
+	find . -name __pycache__ -prune -exec rm -rf {} +

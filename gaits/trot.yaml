@@ -1,0 +1,27 @@
+# Trot: two-beat diagonal gait, (LH + RF) then (RH + LF), with two moments of suspension a stride.
+# Numbers from ../shared/reference/horse_gaits.yaml, gaits.trot.
+name: trot
+cycle: 1                        # phases and durations below are stride fractions
+stride_frequency_hz: 1.5        # reference stride_hz 1.28-1.57 (Groppi 2008)
+speed_m_s: 3.3                  # reference 3.2 collected ... 4.9 extended (Clayton 1994): 2.2 m stride
+body:
+  bounce_m: 0.036               # trunk_vertical_mm 73 peak to peak (Buchner et al. 2000)
+  bounce_phase: 0.2             # lowest at mid-stance of each diagonal pair
+  pitch_deg: 1.0
+head:
+  nod_deg: 3
+  head_oscillation: 2           # two lows a stride in head, withers and pelvis (Buchner 1996)
+  nod_phase: 0.2
+tail:
+  swing_deg: 2
+  tail_swing: 1
+spine:
+  m_osc_deg: 1.0
+leg_action:
+  carpus_flex_deg: 85
+  hoof_flex_deg: 70
+legs:                           # lateral phase 0.5; duty factor 0.43 (0.39-0.47, J Exp Biol 209:455)
+  hind_left:   {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.12}
+  front_right: {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.15}
+  hind_right:  {impact_phase: 0.5, impact_duration: 0.43, lift_m: 0.12}
+  front_left:  {impact_phase: 0.5, impact_duration: 0.43, lift_m: 0.15}

@@ -1,0 +1,220 @@
+"""Forward kinematics and the vectorised analytic leg IK, over frames F and legs L.
+
+The leg IK works in the leg's plane. Below its IK root (humerus or femur) every joint of a leg
+lies in the root's y-z plane and bends about its local X axis, so a point of that plane is the
+complex number y + i*z and a rotation about X by an angle adds the angle to its argument. The
+root also turns about its parent's Z axis (abduction) to swing the plane onto the target.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import quat
+from .skeleton import Skeleton
+
+# Bend limits of the two-segment solve: never quite straight, so the knee cannot flip through;
+# never folded flat.
+MIN_BEND = np.radians(4.0)
+MAX_BEND = np.radians(170.0)
+
+
+def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
+                       local_rotations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Positions (F, J, 3) and rotations (F, J, 4) in the root joint's parent space.
+
+    parents: (J,), parents first. local_translations (F, J, 3) m, local_rotations (F, J, 4).
+    """
+    positions = np.empty(local_translations.shape)
+    rotations = np.empty(local_rotations.shape)
+    for joint, parent in enumerate(parents):
+        if parent < 0:
+            positions[:, joint] = local_translations[:, joint]
+            rotations[:, joint] = local_rotations[:, joint]
+        else:
+            positions[:, joint] = positions[:, parent] + quat.rotate(
+                rotations[:, parent], local_translations[:, joint])
+            rotations[:, joint] = quat.multiply(rotations[:, parent], local_rotations[:, joint])
+    return positions, rotations
+
+
+def in_plane(vectors: np.ndarray) -> np.ndarray:
+    """(..., 3) vectors of a leg plane as complex y + i*z."""
+    return vectors[..., 1] + 1j * vectors[..., 2]
+
+
+def wrap(angle: np.ndarray) -> np.ndarray:
+    """Angles into (-pi, pi]."""
+    return np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
+
+
+def solve_two_segment(upper: np.ndarray, lower: np.ndarray, target: np.ndarray,
+                      bend_sign: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Planar two-segment IK: the root angle and the bend angle that put the chain's end on target.
+
+    upper, lower: complex (...), the two segments in their rest directions (lower in the frame of
+    the bend joint); target: complex (...), relative to the root. bend_sign: +1 or -1 (...), the
+    side the chain bends to at rest. Returns (root_angle, bend_angle, reached): rotating `upper`
+    by root_angle and `lower` by root_angle + bend_angle reaches the target; where it is out of
+    reach the chain points at it, stretched or folded to its bend limit, and reached is False.
+    """
+    length_upper = np.abs(upper)
+    length_lower = np.abs(lower)
+    distance = np.abs(target)
+    rest_bend = wrap(np.angle(lower) - np.angle(upper))
+    # |upper + e^{i*bend} lower|^2 = a^2 + b^2 + 2ab cos(rest_bend + bend)
+    cos_bend = (distance ** 2 - length_upper ** 2 - length_lower ** 2) / np.maximum(
+        2.0 * length_upper * length_lower, 1e-12)
+    lowest, highest = np.cos(MAX_BEND), np.cos(MIN_BEND)
+    reached = (cos_bend >= lowest - 1e-12) & (cos_bend <= highest + 1e-12)
+    interior = bend_sign * np.arccos(np.clip(cos_bend, lowest, highest))
+    bend = wrap(interior - rest_bend)
+    chain = upper + np.exp(1j * bend) * lower
+    root = wrap(np.angle(target) - np.angle(chain))
+    return root, bend, reached
+
+
+def rest_bend_signs(skeleton: Skeleton) -> np.ndarray:
+    """(L,) the side each leg's two-segment solve bends to, read off the rest pose."""
+    upper, lower = _segments(skeleton, np.zeros((1, len(skeleton.legs))))
+    return np.sign(wrap(np.angle(lower[0]) - np.angle(upper[0])))
+
+
+def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The two solved segments of every leg, complex (F, L).
+
+    Fore: upper = humerus (shoulder to elbow); lower = elbow to fetlock with the carpus bent by
+    carpus_flex (F, L) rad. Hind: the reciprocal apparatus turns the hock by minus the stifle
+    angle, so hock and cannon keep their rest angle to the femur: upper = femur + hock + cannon
+    (fixed in the femur's frame), lower = tibia, bent at the stifle.
+    """
+    offsets = skeleton.rest_translations
+    uppers, lowers = [], []
+    for leg_index, leg in enumerate(skeleton.legs):
+        if leg.is_fore:
+            uppers.append(np.broadcast_to(in_plane(offsets[leg.joint("radius")]),
+                                          carpus_flex.shape[:1]))
+            below_carpus = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
+            lowers.append(in_plane(offsets[leg.joint("carpus")])
+                          + np.exp(1j * carpus_flex[:, leg_index]) * below_carpus)
+        else:
+            uppers.append(np.broadcast_to(in_plane(offsets[leg.joint("tibia")]
+                                                   + offsets[leg.joint("cannon")]
+                                                   + offsets[leg.joint("pastern")]),
+                                          carpus_flex.shape[:1]))
+            lowers.append(np.broadcast_to(in_plane(offsets[leg.joint("hock")]),
+                                          carpus_flex.shape[:1]))
+    return np.stack(uppers, axis=1), np.stack(lowers, axis=1)
+
+
+def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: np.ndarray,
+               toe_targets: np.ndarray, hoof_pitch: np.ndarray, carpus_flex: np.ndarray,
+               coffin_flex: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
+    """Local rotations of every leg joint that put each toe on its target.
+
+    body_positions (F, J, 3), body_rotations (F, J, 4): world transforms with the legs still at
+    rest (only the leg frames, chest and pelvis, matter). toe_targets (F, L, 3) world m.
+    hoof_pitch (F, L) rad: the pastern's pitch about the world lateral axis X (the body faces +Z;
+    0 flat, positive heel up / toe back). carpus_flex (F, L) rad: the fore knee bend asked for,
+    lessened where the leg would otherwise fall short. coffin_flex (F, L) rad.
+    Returns {joint: (F, 4) local rotation} for every leg joint (leg joints have no rest
+    rotation, skeleton.load sees to that), and unreached (F, L) bool.
+    """
+    offsets = skeleton.rest_translations
+    legs = skeleton.legs
+    frames = toe_targets.shape[0]
+    rest_positions, rest_rotations = (array[0] for array in forward_kinematics(
+        skeleton.parents, offsets[None], skeleton.rest_rotations[None]))
+
+    pastern_world = quat.about_x(hoof_pitch)
+    hoof_offsets = np.stack([offsets[leg.joint("hoof")] for leg in legs])
+    fetlock_targets = toe_targets - quat.rotate(pastern_world, hoof_offsets)
+    bend_signs = rest_bend_signs(skeleton)
+
+    # The frame each leg's IK root hangs from, and where the root is.
+    parent_rotations = np.empty((frames, len(legs), 4))
+    root_positions = np.empty((frames, len(legs), 3))
+    carpus_flex = carpus_flex.copy()
+    local: dict[int, np.ndarray] = {}
+    for leg_index, leg in enumerate(legs):
+        if not leg.is_fore:
+            femur = leg.joint("femur")
+            parent_rotations[:, leg_index] = body_rotations[:, skeleton.parents[femur]]
+            root_positions[:, leg_index] = body_positions[:, femur]
+            continue
+        # The shoulder blade swings about its top so that the shoulder-to-fetlock distance
+        # stays what the leg has at rest (with the knee as bent as asked): the leg below the
+        # blade keeps its shape in stance and the blade takes the stride. That is a two-segment
+        # solve of its own, blade plus a virtual segment of that length.
+        scapula = leg.joint("scapula")
+        frame = body_rotations[:, skeleton.parents[scapula]]
+        top = body_positions[:, scapula]
+        reach = in_plane(quat.rotate(quat.conjugate(frame), fetlock_targets[:, leg_index] - top))
+        blade = in_plane(offsets[leg.joint("humerus")])
+        carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
+                                                       np.abs(reach) - np.abs(blade))
+        upper, lower = (segment[:, leg_index] for segment in _segments(skeleton, carpus_flex))
+        working = np.abs(upper + lower)
+        longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
+        length = np.clip(working, np.abs(np.abs(reach) - np.abs(blade)),
+                         np.abs(reach) + np.abs(blade))
+        length = np.minimum(length, longest)
+        rest_reach = in_plane(quat.rotate(
+            quat.conjugate(rest_rotations[skeleton.parents[scapula]]),
+            rest_positions[leg.joint("pastern")] - rest_positions[leg.joint("humerus")]))
+        virtual = rest_reach / np.abs(rest_reach) * length
+        blade_sign = np.sign(wrap(np.angle(rest_reach) - np.angle(blade)))
+        swing, _, _ = solve_two_segment(np.broadcast_to(blade, reach.shape), virtual, reach,
+                                        np.full(reach.shape, blade_sign))
+        local[scapula] = quat.about_x(swing)
+        blade_world = quat.multiply(frame, local[scapula])
+        parent_rotations[:, leg_index] = blade_world
+        root_positions[:, leg_index] = top + quat.rotate(blade_world,
+                                                         offsets[leg.joint("humerus")])
+
+    reach = quat.rotate(quat.conjugate(parent_rotations), fetlock_targets - root_positions)
+    abduction = np.arctan2(reach[..., 0], -reach[..., 1])
+    target = -np.hypot(reach[..., 0], reach[..., 1]) + 1j * reach[..., 2]
+    upper, lower = _segments(skeleton, carpus_flex)
+    swing, bend, reached = solve_two_segment(upper, lower, target, bend_signs)
+
+    root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
+    bend_rotations = quat.about_x(bend)
+    identity = np.broadcast_to(quat.IDENTITY, (frames, 4))
+    for leg_index, leg in enumerate(legs):
+        if leg.is_fore:
+            chain = [(leg.joint("humerus"), root_rotations[:, leg_index]),
+                     (leg.joint("radius"), bend_rotations[:, leg_index]),
+                     (leg.joint("carpus"), quat.about_x(carpus_flex[:, leg_index])),
+                     (leg.joint("cannon"), identity)]
+        else:
+            chain = [(leg.joint("femur"), root_rotations[:, leg_index]),
+                     (leg.joint("tibia"), bend_rotations[:, leg_index]),
+                     (leg.joint("hock"), quat.about_x(-bend[:, leg_index])),
+                     (leg.joint("cannon"), identity)]
+        world = parent_rotations[:, leg_index]
+        for joint, rotation in chain:
+            local[joint] = rotation
+            world = quat.multiply(world, rotation)
+        # The pastern takes the pitch asked of it in world space, whatever the leg above did.
+        local[leg.joint("pastern")] = quat.multiply(quat.conjugate(world),
+                                                    pastern_world[:, leg_index])
+        local[leg.joint("hoof")] = quat.about_x(coffin_flex[:, leg_index])
+    return local, ~reached
+
+
+def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
+                       needed: np.ndarray) -> np.ndarray:
+    """The fore knee bend (F,) rad, lessened where a leg bent that much could not span `needed`
+    (F,) m from shoulder to fetlock even straight at the elbow (a swinging hoof held low)."""
+    offsets = skeleton.rest_translations
+    humerus = np.linalg.norm(offsets[leg.joint("radius")])
+    radius = in_plane(offsets[leg.joint("carpus")])
+    below = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
+    # |radius + e^{i k} below| = needed - humerus, with a small margin for the elbow's bend limit.
+    lower = np.maximum(needed / np.cos(MIN_BEND) - humerus, 0.0) * 1.01
+    cos_knee = (lower ** 2 - np.abs(radius) ** 2 - np.abs(below) ** 2) / (
+        2.0 * np.abs(radius) * np.abs(below))
+    straight = np.abs(wrap(np.angle(below) - np.angle(radius)))
+    most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - straight
+    return np.clip(np.minimum(carpus_flex, most), 0.0, None)

@@ -1,0 +1,93 @@
+"""Batched quaternion maths over arrays of shape (..., 4), stored (x, y, z, w).
+
+Rotations are active and compose right to left: multiply(a, b) applies b first, then a, so a
+child's world rotation is multiply(parent_world, child_local).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton product a * b over (..., 4), broadcasting."""
+    ax, ay, az, aw = np.moveaxis(a, -1, 0)
+    bx, by, bz, bw = np.moveaxis(b, -1, 0)
+    return np.stack([
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ], axis=-1)
+
+
+def conjugate(q: np.ndarray) -> np.ndarray:
+    """The inverse of a unit quaternion."""
+    return q * np.array([-1.0, -1.0, -1.0, 1.0])
+
+
+def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Rotate vectors v (..., 3) by unit quaternions q (..., 4), broadcasting."""
+    xyz = q[..., :3]
+    w = q[..., 3:]
+    t = 2.0 * np.cross(xyz, v)
+    return v + w * t + np.cross(xyz, t)
+
+
+def about_axis(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotation by `angle` radians (...) about the unit `axis` (3,) -> (..., 4)."""
+    half = 0.5 * np.asarray(angle, dtype=float)[..., None]
+    return np.concatenate([np.sin(half) * np.asarray(axis, dtype=float), np.cos(half)], axis=-1)
+
+
+def about_x(angle: np.ndarray) -> np.ndarray:
+    return about_axis(np.array([1.0, 0.0, 0.0]), angle)
+
+
+def about_y(angle: np.ndarray) -> np.ndarray:
+    return about_axis(np.array([0.0, 1.0, 0.0]), angle)
+
+
+def about_z(angle: np.ndarray) -> np.ndarray:
+    return about_axis(np.array([0.0, 0.0, 1.0]), angle)
+
+
+def from_euler_xyz(angles: np.ndarray) -> np.ndarray:
+    """Rotation about X, then Y, then Z (fixed axes), angles (..., 3) in radians -> (..., 4)."""
+    angles = np.asarray(angles, dtype=float)
+    return multiply(about_z(angles[..., 2]), multiply(about_y(angles[..., 1]),
+                                                      about_x(angles[..., 0])))
+
+
+def to_matrix(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) acting on column vectors."""
+    x, y, z, w = np.moveaxis(q, -1, 0)
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], axis=-1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], axis=-1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], axis=-1),
+    ], axis=-2)
+
+
+def normalize(q: np.ndarray) -> np.ndarray:
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def hemisphere_continuous(q: np.ndarray) -> np.ndarray:
+    """Flip signs along axis 0 (time) so each key lies in the hemisphere of the one before.
+
+    q and -q are the same rotation, but interpolating between keys of opposite sign takes the
+    long way round; importers interpolate keys as given.
+    """
+    dots = np.sum(q[1:] * q[:-1], axis=-1)
+    flips = np.concatenate([np.zeros((1,) + dots.shape[1:], dtype=bool), dots < 0.0], axis=0)
+    signs = np.where(np.logical_xor.accumulate(flips, axis=0), -1.0, 1.0)
+    return q * signs[..., None]
+
+
+def angle_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The rotation angle (radians, 0..pi) taking unit quaternions a to b."""
+    dot = np.abs(np.sum(a * b, axis=-1))
+    return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))

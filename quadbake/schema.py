@@ -1,0 +1,246 @@
+"""Strict YAML reading shared by the gait spec and the skeleton template.
+
+YAML is composed into nodes (so every value keeps its line), then checked against a declared
+schema: unknown keys fail with a "did you mean", wrong types and out-of-range values fail with the
+dotted key, the value and what was expected. The same schema prints the commented reference of
+every key (`quadbake --print-spec-reference`).
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .errors import QuadbakeError
+
+
+@dataclass(frozen=True)
+class Located:
+    """A YAML value with the line (1-based) it starts on.
+
+    `value` is a dict of str -> Located, a list of Located, or a plain scalar.
+    """
+
+    value: Any
+    line: int
+
+
+def read_yaml(path: Path) -> Located:
+    """Parse a YAML file into Located nodes; every failure is a QuadbakeError naming the file."""
+    name = str(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise QuadbakeError("no such file", file=name) from None
+    except IsADirectoryError:
+        raise QuadbakeError("is a directory, expected a YAML file", file=name) from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise QuadbakeError(f"cannot be read ({error})", file=name) from None
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark or error.context_mark
+        line = mark.line + 1 if mark else None
+        problem = error.problem or error.context or "invalid YAML"
+        raise QuadbakeError(f"YAML syntax error: {problem}", file=name, line=line) from None
+    except yaml.YAMLError as error:
+        raise QuadbakeError(f"YAML syntax error: {error}", file=name) from None
+    if root is None:
+        raise QuadbakeError("is empty, expected a mapping of keys", file=name, line=1)
+    return _locate(root, name)
+
+
+_SCALARS = yaml.SafeLoader("")
+
+
+def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None) -> Located:
+    """Nodes -> Located values; a mapping entry carries the line of its key."""
+    line = line or node.start_mark.line + 1
+    if isinstance(node, yaml.MappingNode):
+        entries: dict[str, Located] = {}
+        for key_node, value_node in node.value:
+            key = _SCALARS.construct_object(key_node)
+            key_line = key_node.start_mark.line + 1
+            if not isinstance(key, str):
+                raise QuadbakeError(f"key {key!r} is not a name", file=file, line=key_line,
+                                    key=path or None)
+            if key in entries:
+                raise QuadbakeError(f"is given twice (first on line {entries[key].line})",
+                                    file=file, line=key_line, key=dotted(path, key))
+            entries[key] = _locate(value_node, file, dotted(path, key), key_line)
+        return Located(entries, line)
+    if isinstance(node, yaml.SequenceNode):
+        return Located([_locate(item, file, f"{path}[{index}]")
+                        for index, item in enumerate(node.value)], line)
+    return Located(_SCALARS.construct_object(node), line)
+
+
+REQUIRED = "(required)"
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scalar key: its type, default (REQUIRED, or None for optional), unit, range, meaning."""
+
+    key: str
+    kind: str  # "number", "integer", "string", "vector3"
+    default: Any
+    unit: str
+    meaning: str
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False  # True: value must be > low, not >=
+    high_open: bool = False
+
+
+@dataclass(frozen=True)
+class Section:
+    """A mapping key holding fields and further sections."""
+
+    key: str
+    meaning: str
+    members: tuple["Field | Section", ...]
+    optional: bool = True
+
+
+class Reader:
+    """Checks Located nodes of one file against fields; knows the file name for messages."""
+
+    def __init__(self, file: str):
+        self.file = file
+
+    def fail(self, message: str, node: Located | None, key: str) -> QuadbakeError:
+        return QuadbakeError(message, file=self.file, line=node.line if node else None, key=key)
+
+    def mapping(self, node: Located, key: str, allowed: list[str]) -> dict[str, Located]:
+        """The node as a mapping whose keys are all in `allowed` (suggesting near misses)."""
+        if not isinstance(node.value, dict):
+            raise self.fail(f"expected a mapping of keys, found {describe(node.value)}", node,
+                            key or "(top level)")
+        for name, child in node.value.items():
+            if name not in allowed:
+                close = difflib.get_close_matches(name, allowed, n=1, cutoff=0.6)
+                hint = f"; did you mean {close[0]!r}?" if close else \
+                    f"; expected one of: {', '.join(allowed)}"
+                raise self.fail(f"unknown key{hint}", child, dotted(key, name))
+        return node.value
+
+    def section(self, node: Located | None, section: Section, key: str) -> dict[str, Any]:
+        """Read a section into a dict of plain values, defaults filled in."""
+        path = dotted(key, section.key) if section.key else key
+        if node is None:
+            entries: dict[str, Located] = {}
+        else:
+            entries = self.mapping(node, path, [member.key for member in section.members])
+        values: dict[str, Any] = {}
+        for member in section.members:
+            child = entries.get(member.key)
+            if isinstance(member, Section):
+                if child is None and not member.optional:
+                    raise self.fail("missing section", node, dotted(path, member.key))
+                values[member.key] = self.section(child, member, path)
+            else:
+                values[member.key] = self.field(child, member, path, parent=node)
+        return values
+
+    def field(self, node: Located | None, field: Field, key: str,
+              parent: Located | None = None) -> Any:
+        path = dotted(key, field.key)
+        if node is None:
+            if field.default is REQUIRED:
+                raise self.fail(f"missing; expected {expectation(field)}", parent, path)
+            return field.default
+        value = node.value
+        if field.kind == "string":
+            if not isinstance(value, str) or not value:
+                raise self.fail(f"{describe(value)} is not a name; expected {expectation(field)}",
+                                node, path)
+            return value
+        if field.kind == "vector3":
+            items = value if isinstance(value, list) else None
+            if items is None or len(items) != 3:
+                raise self.fail(f"{describe(value)} is not a list of 3 numbers; "
+                                f"expected {expectation(field)}", node, path)
+            return tuple(self.number(item, field, f"{path}[{index}]")
+                         for index, item in enumerate(items))
+        return self.number(node, field, path)
+
+    def number(self, node: Located, field: Field, path: str) -> float | int:
+        value = node.value
+        is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if not is_number or (field.kind == "integer" and not isinstance(value, int)):
+            raise self.fail(f"{describe(value)} is not {article(field.kind)}; "
+                            f"expected {expectation(field)}", node, path)
+        if not math.isfinite(value) or not in_range(value, field):
+            raise self.fail(f"{value!r} is out of range; expected {expectation(field)}", node, path)
+        return value if field.kind == "integer" else float(value)
+
+
+def in_range(value: float, field: Field) -> bool:
+    if field.low is not None and (value <= field.low if field.low_open else value < field.low):
+        return False
+    if field.high is not None and (value >= field.high if field.high_open else value > field.high):
+        return False
+    return True
+
+
+def expectation(field: Field) -> str:
+    """'a number in [0, 0.5] (m)' and the like."""
+    text = article(field.kind)
+    if field.low is not None or field.high is not None:
+        low = "-inf" if field.low is None else f"{field.low:g}"
+        high = "inf" if field.high is None else f"{field.high:g}"
+        text += f" in {'(' if field.low_open else '['}{low}, {high}{')' if field.high_open else ']'}"
+    if field.unit:
+        text += f" ({field.unit})"
+    return text
+
+
+def article(kind: str) -> str:
+    return {"number": "a number", "integer": "a whole number", "string": "a name",
+            "vector3": "a list of 3 numbers"}[kind]
+
+
+def describe(value: Any) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if value is None:
+        return "an empty value"
+    return repr(value)
+
+
+def dotted(parent: str, key: str) -> str:
+    return f"{parent}.{key}" if parent else key
+
+
+def reference(section: Section, indent: int = 0) -> list[str]:
+    """Commented YAML listing every key of a schema with default, unit and meaning."""
+    pad = "  " * indent
+    lines: list[str] = []
+    for member in section.members:
+        if isinstance(member, Section):
+            lines.append(f"{pad}{member.key}:{'' if member.optional else '  # required'}"
+                         f"{'  # ' + member.meaning if member.meaning else ''}")
+            lines.extend(reference(member, indent + 1))
+            continue
+        default = _yaml_value(member.default)
+        range_text = expectation(member)
+        lines.append(f"{pad}{member.key}: {default}  # {member.meaning}; {range_text}")
+    return lines
+
+
+def _yaml_value(value: Any) -> str:
+    if value is None:
+        return "(optional)"
+    if isinstance(value, tuple):
+        return "[" + ", ".join(f"{item:g}" for item in value) + "]"
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)

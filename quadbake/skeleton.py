@@ -1,0 +1,259 @@
+"""Skeleton templates: YAML -> a frozen Skeleton (joints flat, parents first) and its leg chains.
+
+A template lists joints (name, parent, rest offset in metres in the parent's space, optional rest
+rotation) and tags the body parts and leg chains the model drives. See
+`quadbake/skeletons/horse.yaml` for the bundled horse.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import quat
+from .clip import frozen
+from .errors import QuadbakeError
+from .schema import REQUIRED, Field, Located, Reader, read_yaml
+
+# The fixed leg order used in every (..., L, ...) array.
+LEG_NAMES = ("front_left", "front_right", "hind_left", "hind_right")
+HOOF_JOINTS = ("front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
+
+# A fore leg chain: scapula (the girdle, swung by the model), humerus (the IK root, at the point
+# of shoulder), radius (elbow), carpus (knee), cannon, pastern (fetlock), hoof (the toe).
+FORE_CHAIN = ("scapula", "humerus", "radius", "carpus", "cannon", "pastern", "hoof")
+# A hind leg chain: femur (the IK root, at the hip), tibia (stifle), hock, cannon, pastern, hoof.
+HIND_CHAIN = ("femur", "tibia", "hock", "cannon", "pastern", "hoof")
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_ON_GROUND_M = 1e-9
+
+
+@dataclass(frozen=True)
+class LegChain:
+    """One leg's joint indices, proximal to distal, and whether it is a fore leg."""
+
+    name: str
+    is_fore: bool
+    joints: tuple[int, ...]
+
+    def joint(self, role: str) -> int:
+        roles = FORE_CHAIN if self.is_fore else HIND_CHAIN
+        return self.joints[roles.index(role)]
+
+
+@dataclass(frozen=True)
+class Skeleton:
+    """A joint hierarchy in its rest pose. Arrays are read-only.
+
+    parents: (J,) int, -1 for the root; every parent comes before its children.
+    rest_translations: (J, 3) metres, local (the joint's offset in its parent's space).
+    rest_rotations: (J, 4) local, (x, y, z, w).
+    tips: (J, 3) metres, local: where each joint's bone ends (its main child, or the template's
+        `tip` for leaves); used for proxy meshes and BVH end sites.
+    """
+
+    name: str
+    source: str
+    joint_names: tuple[str, ...]
+    parents: np.ndarray
+    rest_translations: np.ndarray
+    rest_rotations: np.ndarray
+    tips: np.ndarray
+    pelvis: int
+    spine: tuple[int, ...]
+    neck: tuple[int, ...]
+    head: int
+    tail: tuple[int, ...]
+    legs: tuple[LegChain, ...]
+
+    @property
+    def joint_count(self) -> int:
+        return len(self.joint_names)
+
+    def index(self, name: str) -> int:
+        return self.joint_names.index(name)
+
+    @property
+    def hoof_joints(self) -> np.ndarray:
+        """(L,) joint indices of the hooves in LEG_NAMES order."""
+        return np.array([leg.joint("hoof") for leg in self.legs])
+
+    def children(self, joint: int) -> list[int]:
+        return [child for child, parent in enumerate(self.parents) if parent == joint]
+
+
+def rest_model_transforms(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
+    """Model-space rest positions (J, 3) and rotations (J, 4)."""
+    positions = np.zeros((skeleton.joint_count, 3))
+    rotations = np.zeros((skeleton.joint_count, 4))
+    for joint, parent in enumerate(skeleton.parents):
+        if parent < 0:
+            positions[joint] = skeleton.rest_translations[joint]
+            rotations[joint] = skeleton.rest_rotations[joint]
+        else:
+            positions[joint] = positions[parent] + quat.rotate(rotations[parent],
+                                                               skeleton.rest_translations[joint])
+            rotations[joint] = quat.multiply(rotations[parent], skeleton.rest_rotations[joint])
+    return positions, rotations
+
+
+def hip_height(skeleton: Skeleton) -> float:
+    """Rest height of the hind IK roots (m): the leg length used for Froude numbers."""
+    positions, _ = rest_model_transforms(skeleton)
+    hips = [leg.joint("femur") for leg in skeleton.legs if not leg.is_fore]
+    return float(np.mean(positions[hips, 1]))
+
+
+_VECTOR = Field("offset", "vector3", REQUIRED, "m", "")
+_ROTATION = Field("rest_rotation_deg", "vector3", (0.0, 0.0, 0.0), "deg", "")
+_TIP = Field("tip", "vector3", REQUIRED, "m", "")
+_NAME_FIELD = Field("name", "string", REQUIRED, "", "")
+_TOP_KEYS = ["name", "joints", "body", "legs"]
+_JOINT_KEYS = ["name", "parent", "offset", "rest_rotation_deg", "tip"]
+_BODY_KEYS = ["pelvis", "spine", "neck", "head", "tail"]
+
+
+def load(path: Path) -> Skeleton:
+    """Read and validate a skeleton template; errors name file, line and key."""
+    reader = Reader(str(path))
+    top = reader.mapping(read_yaml(path), "", _TOP_KEYS)
+    for key in _TOP_KEYS:
+        if key not in top:
+            raise reader.fail("missing; every template needs name, joints, body and legs",
+                              None, key)
+    name = reader.field(top["name"], _NAME_FIELD, "")
+    joints_node = top["joints"]
+    if not isinstance(joints_node.value, list) or not joints_node.value:
+        raise reader.fail("expected a list of joints", joints_node, "joints")
+
+    names: list[str] = []
+    parents: list[int] = []
+    offsets: list[tuple[float, ...]] = []
+    rotations: list[tuple[float, ...]] = []
+    tips: dict[int, tuple[float, ...]] = {}
+    for index, joint_node in enumerate(joints_node.value):
+        key = f"joints[{index}]"
+        entries = reader.mapping(joint_node, key, _JOINT_KEYS)
+        joint_name = reader.field(entries.get("name"), _NAME_FIELD, key, parent=joint_node)
+        if not _NAME.match(joint_name):
+            raise reader.fail(f"{joint_name!r} is not a valid joint name; expected ASCII letters, "
+                              "digits and '_' only", entries["name"], f"{key}.name")
+        if joint_name in names:
+            raise reader.fail(f"{joint_name!r} is given twice; joint names must be unique",
+                              entries["name"], f"{key}.name")
+        parent_node = entries.get("parent")
+        parent_name = None if parent_node is None else parent_node.value
+        if index == 0:
+            if joint_name != "root" or parent_name is not None:
+                raise reader.fail("the first joint must be 'root' with no parent", joint_node, key)
+        elif parent_name not in names:
+            raise reader.fail(f"parent {parent_name!r} is not a joint listed before this one; "
+                              "expected parents first", parent_node or joint_node, f"{key}.parent")
+        names.append(joint_name)
+        parents.append(-1 if index == 0 else names.index(parent_name))
+        offsets.append(reader.field(entries.get("offset"), _VECTOR, key, parent=joint_node))
+        rotations.append(reader.field(entries.get("rest_rotation_deg"), _ROTATION, key))
+        if "tip" in entries:
+            tips[index] = reader.field(entries["tip"], _TIP, key)
+
+    if any(offsets[0]):
+        raise reader.fail("root must sit at the origin; expected [0, 0, 0]",
+                          joints_node.value[0], "joints[0].offset")
+
+    def joint_index(node: Located, key: str) -> int:
+        if node.value not in names:
+            raise reader.fail(f"{node.value!r} is not a joint of this template", node, key)
+        return names.index(node.value)
+
+    def chain(node: Located | None, key: str, parent: int | None) -> tuple[int, ...]:
+        if node is None or not isinstance(node.value, list) or not node.value:
+            raise reader.fail("expected a non-empty list of joint names", node or top["body"], key)
+        indices = tuple(joint_index(item, f"{key}[{i}]") for i, item in enumerate(node.value))
+        expected_parent = parent
+        for position, joint in enumerate(indices):
+            if expected_parent is not None and parents[joint] != expected_parent:
+                raise reader.fail(f"{names[joint]!r} is not a child of "
+                                  f"{names[expected_parent]!r}; a chain runs parent to child",
+                                  node.value[position], f"{key}[{position}]")
+            expected_parent = joint
+        return indices
+
+    body = reader.mapping(top["body"], "body", _BODY_KEYS)
+    for key in _BODY_KEYS:
+        if key not in body:
+            raise reader.fail("missing", top["body"], f"body.{key}")
+    pelvis = joint_index(body["pelvis"], "body.pelvis")
+    if parents[pelvis] != 0:
+        raise reader.fail("the pelvis must be a child of root", body["pelvis"], "body.pelvis")
+    spine = chain(body["spine"], "body.spine", pelvis)
+    neck = chain(body["neck"], "body.neck", spine[-1])
+    head = joint_index(body["head"], "body.head")
+    if parents[head] != neck[-1]:
+        raise reader.fail("the head must be a child of the last neck joint", body["head"],
+                          "body.head")
+    tail = chain(body["tail"], "body.tail", pelvis)
+
+    legs_entries = reader.mapping(top["legs"], "legs", list(LEG_NAMES))
+    legs = []
+    for leg_name in LEG_NAMES:
+        key = f"legs.{leg_name}"
+        if leg_name not in legs_entries:
+            raise reader.fail(f"missing; expected all four legs: {', '.join(LEG_NAMES)}",
+                              top["legs"], key)
+        is_fore = leg_name.startswith("front")
+        roles = FORE_CHAIN if is_fore else HIND_CHAIN
+        node = legs_entries[leg_name]
+        indices = chain(node, key, spine[-1] if is_fore else pelvis)
+        if len(indices) != len(roles):
+            raise reader.fail(f"has {len(indices)} joints; expected {len(roles)}: "
+                              f"{', '.join(roles)}", node, key)
+        hoof = HOOF_JOINTS[LEG_NAMES.index(leg_name)]
+        if names[indices[-1]] != hoof:
+            raise reader.fail(f"ends at {names[indices[-1]]!r}; expected the hoof joint {hoof!r}",
+                              node, key)
+        # The leg IK works in the plane of the leg: no leg joint carries a rest rotation, and
+        # every joint below the IK root (humerus or femur) lies straight below it in x.
+        ik_root = 1 if is_fore else 0
+        for position in range(len(indices)):
+            joint = indices[position]
+            if any(rotations[joint]):
+                raise reader.fail(f"leg joint {names[joint]!r} has a rest rotation; the leg IK "
+                                  "expects none", node.value[position], f"{key}[{position}]")
+            if position > ik_root and abs(offsets[joint][0]) > 1e-12:
+                raise reader.fail(f"leg joint {names[joint]!r} is offset sideways "
+                                  f"(x = {offsets[joint][0]:g}); expected x = 0 below the "
+                                  f"{roles[ik_root]}", node.value[position], f"{key}[{position}]")
+        legs.append(LegChain(leg_name, is_fore, indices))
+
+    rest_rotations = quat.from_euler_xyz(np.radians(np.array(rotations)))
+    tip_array = np.zeros((len(names), 3))
+    for joint in range(len(names)):
+        children = [child for child, parent in enumerate(parents) if parent == joint]
+        if joint in tips:
+            tip_array[joint] = tips[joint]
+        elif children:
+            tip_array[joint] = offsets[children[0]]
+        else:
+            tip_array[joint] = 0.5 * np.array(offsets[joint])
+
+    skeleton = Skeleton(
+        name=name, source=str(path), joint_names=tuple(names),
+        parents=frozen(np.array(parents, dtype=np.int64)),
+        rest_translations=frozen(np.array(offsets, dtype=float)),
+        rest_rotations=frozen(rest_rotations), tips=frozen(tip_array),
+        pelvis=pelvis, spine=spine, neck=neck, head=head, tail=tail, legs=tuple(legs))
+
+    positions, _ = rest_model_transforms(skeleton)
+    for leg in skeleton.legs:
+        height = positions[leg.joint("hoof"), 1]
+        if abs(height) > _ON_GROUND_M:
+            raise QuadbakeError(f"hoof joint {names[leg.joint('hoof')]!r} is at height "
+                                f"{height:.6g} m at rest; expected 0 (on the ground)",
+                                file=str(path), key=f"legs.{leg.name}")
+    return skeleton
+
+

@@ -1,0 +1,51 @@
+"""Shared fixtures: the bundled skeleton, every preset, bakes, and the real glTF-Validator."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+from functools import cache
+from pathlib import Path
+
+import pytest
+import yaml
+
+from quadbake import bake, resources, skeleton, spec
+
+ROOT = Path(__file__).resolve().parent.parent
+TOOLS = Path(__file__).resolve().parent / "tools"
+REFERENCE = yaml.safe_load((Path(__file__).parent / "reference" / "horse_gaits.yaml").read_text())
+PRESETS = resources.names(resources.gaits_folder())
+
+
+@cache
+def horse() -> skeleton.Skeleton:
+    return skeleton.load(resources.find_skeleton("horse"))
+
+
+@cache
+def baked(gait: str, fps: int = 30, cycles: int = 1, in_place: bool = False) -> bake.Bake:
+    return bake.bake(spec.load(resources.find_gait(gait)), horse(),
+                     bake.Settings(fps=fps, cycles=cycles, in_place=in_place))
+
+
+def validate_gltf(*paths: Path) -> list[dict]:
+    """Reports of the Khronos glTF-Validator (installed by the Makefile) for each file."""
+    node = shutil.which("node")
+    assert node, "node is needed for the glTF-Validator (the Makefile installs it with npm)"
+    assert (TOOLS / "node_modules" / "gltf-validator").is_dir(), \
+        "run `make test`: it installs the npm package gltf-validator into tests/tools"
+    done = subprocess.run([node, str(TOOLS / "validate_gltf.mjs"), *map(str, paths)],
+                          capture_output=True, text=True, check=True)
+    return [json.loads(line) for line in done.stdout.splitlines()]
+
+
+@pytest.fixture
+def write_yaml(tmp_path):
+    """Write text to a YAML file in a temporary folder and return its path."""
+    def write(text: str, name: str = "gait.yaml") -> Path:
+        path = tmp_path / name
+        path.write_text(text)
+        return path
+    return write

@@ -1,0 +1,147 @@
+"""Gait spec loading: the presets read as written, and every kind of bad input is a clear error
+naming file, line, dotted key, the value and what was expected."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import yaml
+
+from quadbake import resources, spec
+from quadbake.errors import QuadbakeError
+from quadbake.schema import Field, Section
+
+LEGS = """legs:
+  front_left: {impact_phase: 0.5, impact_duration: 0.4}
+  front_right: {impact_phase: 0.0, impact_duration: 0.4}
+  hind_left: {impact_phase: 0.0, impact_duration: 0.4}
+  hind_right: {impact_phase: 0.5, impact_duration: 0.4}
+"""
+GOOD = "stride_frequency_hz: 1.5\nspeed_m_s: 3.0\n" + LEGS
+
+
+def error_of(path) -> QuadbakeError:
+    with pytest.raises(QuadbakeError) as caught:
+        spec.load(path)
+    return caught.value
+
+
+def test_the_papers_amble_reads_verbatim_in_eighths():
+    amble = spec.load(resources.find_gait("amble"))
+    phases = {name: leg.impact_phase for name, leg in
+              zip(("front_left", "front_right", "hind_left", "hind_right"), amble.legs)}
+    assert phases == {"front_right": 1 / 8, "front_left": 5 / 8, "hind_right": 7 / 8,
+                      "hind_left": 3 / 8}
+    assert all(leg.duty_factor == 3 / 8 for leg in amble.legs)
+    assert amble.stride_frequency == pytest.approx(4 / (2 * math.pi))
+    text = resources.find_gait("amble").read_text()
+    assert "paper_motion_frequency: 4 " in text
+
+
+def test_a_minimal_spec_takes_the_defaults(write_yaml):
+    gait = spec.load(write_yaml(GOOD))
+    assert gait.name == "gait"
+    assert gait.stride_length == pytest.approx(2.0)
+    assert gait.legs[0].lift == 0.10
+    assert gait.spine_c_error == 1.0
+
+
+@pytest.mark.parametrize("text, line, key, words", [
+    (GOOD.replace("speed_m_s", "sped_m_s"), 2, "sped_m_s", "did you mean 'speed_m_s'"),
+    (GOOD + "head:\n  nod_dg: 3\n", 9, "head.nod_dg", "did you mean 'nod_deg'"),
+    (GOOD.replace("front_left: {impact_phase: 0.5,", "front_left: {impact_phse: 0.5,"), 4,
+     "legs.front_left.impact_phse", "did you mean 'impact_phase'"),
+    (GOOD.replace("speed_m_s: 3.0", "speed_m_s: fast"), 2, "speed_m_s", "'fast' is not a number"),
+    (GOOD.replace("speed_m_s: 3.0", "speed_m_s: -1"), 2, "speed_m_s", "out of range"),
+    (GOOD + "body:\n  bounces_per_stride: 1.5\n", 9, "body.bounces_per_stride",
+     "not a whole number"),
+    (GOOD.replace("hind_left: {impact_phase: 0.0,", "hind_left: {impact_phase: 1.0,"), 6,
+     "legs.hind_left.impact_phase", "[0, 1)"),
+    ("cycle: 8\n" + GOOD.replace("impact_duration: 0.4}\n  front_right",
+                                 "impact_duration: 8}\n  front_right"), 5,
+     "legs.front_left.impact_duration", "(0, 8)"),
+    (GOOD.replace("  hind_right: {impact_phase: 0.5, impact_duration: 0.4}\n", ""), 3,
+     "legs.hind_right", "missing"),
+    (GOOD.replace("front_right: {impact_phase: 0.0, ", "front_right: {"), 5,
+     "legs.front_right.impact_phase", "missing"),
+    (GOOD.replace("speed_m_s: 3.0\n", "speed_m_s: 3.0\nspeed_m_s: 4.0\n"), 3, "speed_m_s",
+     "given twice"),
+    (GOOD + "paper_motion_frequency: 4\n", 8, "paper_motion_frequency", "only one"),
+    (GOOD.replace("stride_frequency_hz: 1.5\n", ""), 1, "stride_frequency_hz", "missing"),
+    (GOOD + "tail: 3\n", 8, "tail", "expected a mapping"),
+    ("- 1\n- 2\n", 1, "(top level)", "expected a mapping"),
+])
+def test_bad_specs_name_file_line_key_and_expectation(write_yaml, text, line, key, words):
+    path = write_yaml(text)
+    error = error_of(path)
+    assert (error.file, error.line, error.key) == (str(path), line, key)
+    assert words in error.message
+    assert error.one_line().startswith(f"{path}:{line}: {key}: ")
+    assert "\n" not in error.one_line()
+
+
+def test_yaml_syntax_error_names_the_line(write_yaml):
+    error = error_of(write_yaml(GOOD + "body: {bounce_m: [\n"))
+    assert error.line == 9 and "YAML syntax error" in error.message
+
+
+@pytest.mark.parametrize("make, words", [
+    (lambda tmp: tmp / "missing.yaml", "no such file"),
+    (lambda tmp: tmp, "is a directory"),
+    (lambda tmp: (tmp / "empty.yaml", (tmp / "empty.yaml").write_text(""))[0], "is empty"),
+])
+def test_unreadable_files(tmp_path, make, words):
+    path = make(tmp_path)
+    error = error_of(path)
+    assert error.file == str(path) and words in error.message
+
+
+def test_every_preset_loads():
+    for name in resources.names(resources.gaits_folder()):
+        assert spec.load(resources.find_gait(name)).name == name
+
+
+def _fields(section: Section, prefix: str = ""):
+    for member in section.members:
+        path = f"{prefix}{member.key}"
+        if isinstance(member, Section):
+            yield from _fields(member, f"{path}.")
+        else:
+            yield path, member
+
+
+def test_the_reference_lists_every_key_with_default_and_unit():
+    text = spec.reference_text()
+    document = yaml.safe_load(text)
+    for path, field in _fields(spec.SCHEMA):
+        value = document
+        for part in path.split("."):
+            value = value[part]
+        line = next(line for line in text.splitlines()
+                    if line.strip().startswith(f"{path.split('.')[-1]}:"))
+        if field.unit:
+            assert f"({field.unit})" in line, path
+        if field.default not in (None, "(required)"):
+            assert value == field.default, path
+    # The reference itself, with the required values filled in, is a valid spec.
+    assert isinstance(document["legs"]["front_left"], dict)
+
+
+def test_the_reference_is_a_usable_template(write_yaml):
+    text = spec.reference_text().replace("stride_frequency_hz: (optional)",
+                                         "stride_frequency_hz: 1.2")
+    text = text.replace("paper_motion_frequency: (optional)", "")
+    text = text.replace("name: (optional)", "name: template")
+    text = text.replace("speed_m_s: (required)", "speed_m_s: 2.0")
+    text = text.replace("impact_phase: (required)", "impact_phase: 0.25")
+    text = text.replace("impact_duration: (required)", "impact_duration: 0.5")
+    gait = spec.load(write_yaml(text))
+    assert gait.name == "template" and gait.legs[3].impact_phase == 0.25
+
+
+def test_field_ranges_are_reported_with_units():
+    from quadbake.schema import expectation
+    assert expectation(Field("x", "number", 0.0, "m", "", 0.0, 0.5)) == "a number in [0, 0.5] (m)"
+    assert expectation(Field("x", "number", 0.0, "", "", 0.0, 1.0, low_open=True,
+                             high_open=True)) == "a number in (0, 1)"
