@@ -5,16 +5,21 @@ PYTHON ?= python3.11
 VENV := .venv
 BIN := $(VENV)/bin
 VALIDATOR := tests/tools/node_modules/gltf-validator/package.json
+# Blender as a Python module, for the import tests: bpy 5.0.1 needs Python 3.11 and pins numpy<2,
+# so it gets a virtual environment of its own.
+BLENDER_VENV := .venv-blender
+BLENDER := $(BLENDER_VENV)/bin/python
+BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
 .PHONY: demo test setup clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
-test: $(BIN)/quadbake $(VALIDATOR)
+test: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 	$(BIN)/python -m pytest
 
-setup: $(BIN)/quadbake $(VALIDATOR)
+setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml
@@ -26,6 +31,11 @@ $(VALIDATOR): tests/tools/package.json tests/tools/package-lock.json
 	cd tests/tools && npm ci --no-audit --no-fund --loglevel=error
 	touch $@
 
+$(BPY):
+	$(PYTHON) -m venv $(BLENDER_VENV)
+	$(BLENDER) -m pip install --quiet --disable-pip-version-check bpy==5.0.1
+	touch $@
+
 clean:
-	rm -rf $(VENV) tests/tools/node_modules horse.glb .pytest_cache
+	rm -rf $(VENV) $(BLENDER_VENV) tests/tools/node_modules horse.glb .pytest_cache
 	find . -name __pycache__ -prune -exec rm -rf {} +

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from . import __version__, bake, export, files, resources, skeleton, spec
+from . import __version__, bake, batch, export, files, resources, spec
 from .errors import QuadbakeError
 from .files import write_bytes
 
@@ -16,7 +16,9 @@ EXAMPLES = """
 \b
 Examples:
   quadbake --gait amble -o horse.glb
-  quadbake --gait gaits/trot.yaml --fps 60 --cycles 4 -o trot.gltf
+  quadbake --gait gaits/trot.yaml --fps 60 --cycles 4 -o trot.usdc
+  quadbake --gait walk --gait trot -o horse.glb          (one animation per gait)
+  quadbake --gait gaits/ -o out/ --format glb,usdc,bvh   (every preset, every format)
   quadbake --gait walk --in-place --report walk.json -o walk.glb
   quadbake --print-spec-reference > my_gait.yaml
 """
@@ -53,27 +55,33 @@ def _fail(message: str) -> None:
 
 @click.command(cls=_OneLineErrors, epilog=EXAMPLES,
                context_settings={"help_option_names": ["-h", "--help"]})
-@click.option("--gait", "gait_name", metavar="NAME|FILE",
-              help="Gait spec: a YAML file or a bundled preset name.")
+@click.option("--gait", "gait_names", metavar="NAME|FILE|FOLDER", multiple=True,
+              help="Gait spec: a bundled preset name, a YAML file, or a folder of them. "
+                   "Repeat for several clips.")
 @click.option("--skeleton", "skeleton_name", metavar="NAME|FILE", default="horse",
-              show_default=True, help="Skeleton template: a YAML file or a bundled name.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
-              help="Output file; the suffix picks the format (.glb, .gltf).")
+              show_default=True, help="Skeleton template: a bundled name or a YAML file.")
+@click.option("-o", "--output", metavar="FILE|FOLDER/",
+              help="Output file (its suffix picks the format) or folder (ends with '/'), "
+                   "which gets <gait>.<format> for each gait and format.")
+@click.option("--format", "formats", metavar="LIST",
+              help=f"Format(s), comma-separated, overriding the suffix: {export.known()}.")
 @click.option("--fps", type=click.IntRange(1, 1000), default=30, show_default=True,
               help="Keys per second.")
 @click.option("--cycles", type=click.IntRange(1, 100000), default=1, show_default=True,
               help="Strides in the clip (it loops either way).")
 @click.option("--in-place", is_flag=True,
               help="Keep the root at the origin; the speed goes in the file's metadata.")
+@click.option("--bvh-units", type=click.Choice(["m", "cm"]), default="m", show_default=True,
+              help="Length unit of BVH files.")
 @click.option("--report", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.json",
-              help="Write what the bake measured: duty factors, touchdowns, slip, IK, Froude.")
+              help="Write what each bake measured: duty factors, touchdowns, slip, IK, Froude.")
 @click.option("--print-spec-reference", is_flag=True,
               help="Print every gait spec key with its default, unit and meaning, and exit.")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
 @click.version_option(__version__, prog_name="quadbake")
-def main(gait_name, skeleton_name, output, fps, cycles, in_place, report,
-            print_spec_reference, list_presets):
-    """Bake a procedural quadruped gait (Bhatti et al.) into a looping animation clip."""
+def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_units, report,
+         print_spec_reference, list_presets):
+    """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     if print_spec_reference:
         click.echo(spec.reference_text(), nl=False)
         return
@@ -81,24 +89,43 @@ def main(gait_name, skeleton_name, output, fps, cycles, in_place, report,
         click.echo("gaits: " + " ".join(resources.names(resources.gaits_folder())))
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
         return
-    if gait_name is None:
-        raise click.UsageError("missing --gait (a preset name or a YAML file)")
+    if not gait_names:
+        raise click.UsageError("missing --gait (a preset name, a YAML file or a folder)")
     if output is None:
-        raise click.UsageError("missing -o/--output (a .glb or .gltf file)")
-    export.format_of(output)
-    files.check_folder(output)
+        raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
     if report is not None and report.suffix.lower() != ".json":
         raise click.UsageError(f"--report {report}: expected a .json file")
 
-    gait = spec.load(resources.find_gait(gait_name))
-    rig = skeleton.load(resources.find_skeleton(skeleton_name))
-    result = bake.bake(gait, rig, bake.Settings(fps=fps, cycles=cycles, in_place=in_place))
-    export.write(output, rig, [result.clip])
+    jobs = batch.plan(list(gait_names), output, formats.split(",") if formats else None)
+    settings = bake.Settings(fps=fps, cycles=cycles, in_place=in_place)
+    options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
+    if len(jobs) == 1:
+        outcomes = [batch.run(jobs[0], skeleton_name, settings, options)]
+    else:
+        with click.progressbar(jobs, label="baking", file=sys.stderr,
+                               item_show_func=lambda job: job.gaits[0].stem if job else "") \
+                as bar:
+            outcomes = [batch.run(job, skeleton_name, settings, options) for job in bar]
+    failed = [outcome for outcome in outcomes if outcome.error]
+    for outcome in failed:
+        click.echo(f"quadbake: error: {outcome.error}", err=True)
     if report is not None:
-        write_bytes(report, (json.dumps(result.report, indent=2) + "\n").encode("utf-8"))
-    clip = result.clip
-    click.echo(f"quadbake: wrote {output} ({gait.name}: {clip.frame_count} keys at {fps} fps, "
-               f"{cycles} stride{'s' if cycles > 1 else ''} of "
-               f"{1.0 / result.report['stride_frequency_hz']:.3f} s)", err=True)
-
-
+        reports = [entry for outcome in outcomes for entry in outcome.reports]
+        document = {"quadbake": __version__, "clips": reports}
+        files.check_folder(report)
+        write_bytes(report, (json.dumps(document, indent=2) + "\n").encode("utf-8"))
+    written = [path for outcome in outcomes for path in outcome.written]
+    if len(outcomes) == 1 and not failed:
+        (path, _), = outcomes[0].job.outputs
+        clips = outcomes[0].reports
+        what = (f"{clips[0]['gait']}: {clips[0]['frames']} keys at {fps} fps, "
+                f"{(clips[0]['frames'] - 1) / fps:.3f} s" if len(clips) == 1 else
+                f"{len(clips)} clips: {', '.join(clip['gait'] for clip in clips)}")
+        click.echo(f"quadbake: wrote {path} ({what})", err=True)
+    elif len(outcomes) > 1:
+        click.echo(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
+                   f"{len(outcomes)} gaits into {output}"
+                   + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}"
+                      if failed else ""), err=True)
+    if failed:
+        sys.exit(2)

@@ -22,14 +22,17 @@ def check_folder(path: Path) -> None:
 def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
     """Call write(temporary_path) beside `path`, then rename it over `path`.
 
+    write may replace the (empty) temporary file rather than write into it.
+
     The temporary file sits in the same folder (a rename is atomic only within one file system);
     on any failure it is removed and whatever was at `path` stays as it was.
     """
     check_folder(path)
     folder = path.parent if str(path.parent) else Path(".")
     try:
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".partial",
-                                             dir=folder)
+        # The real suffix goes last: some libraries (usd-core) pick the format from it.
+        handle, temporary = tempfile.mkstemp(prefix=f".{path.stem}.",
+                                             suffix=f".partial{path.suffix}", dir=folder)
     except OSError as error:
         raise QuadbakeError(f"cannot write here ({error.strerror})", file=str(path)) from None
     os.close(handle)

@@ -91,3 +91,52 @@ def angle_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The rotation angle (radians, 0..pi) taking unit quaternions a to b."""
     dot = np.abs(np.sum(a * b, axis=-1))
     return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))
+
+
+# Below this |cos(y)| an Euler decomposition is in gimbal lock: X and Z turn about one axis.
+_GIMBAL = 1e-9
+
+
+def euler_zyx_continuous(q: np.ndarray) -> np.ndarray:
+    """Euler angles (F, ..., 3) radians, (x, y, z) with R = Rz(z) Ry(y) Rx(x), from unit
+    quaternions (F, ..., 4), continuous along axis 0 (time).
+
+    Each rotation has two decompositions, (x, y, z) and (x + pi, pi - y, z + pi); the one closer
+    to the previous frame is kept, then each angle is unwrapped by whole turns, so a sequence
+    that passes through y = +-90 degrees stays smooth. In gimbal lock (cos y = 0) only x +- z is
+    defined: x keeps its previous value and z takes the rest.
+    """
+    m = to_matrix(q)
+    y = np.arcsin(np.clip(-m[..., 2, 0], -1.0, 1.0))
+    x = np.arctan2(m[..., 2, 1], m[..., 2, 2])
+    z = np.arctan2(m[..., 1, 0], m[..., 0, 0])
+    locked = np.abs(np.cos(y)) < _GIMBAL
+    if np.any(locked):
+        # Carry x forward from the last unlocked frame (0 if none), then solve z from it.
+        frames = np.arange(len(x)).reshape((-1,) + (1,) * (x.ndim - 1))
+        last_free = np.maximum.accumulate(np.where(locked, -1, frames), axis=0)
+        carried = np.where(last_free >= 0, np.take_along_axis(x, np.maximum(last_free, 0), 0),
+                           0.0)
+        x = np.where(locked, carried, x)
+        rest = multiply(q, conjugate(multiply(about_y(y), about_x(x))))
+        rest_m = to_matrix(rest)
+        z = np.where(locked, np.arctan2(rest_m[..., 1, 0], rest_m[..., 0, 0]), z)
+    principal = np.stack([x, y, z], axis=-1)
+    alternative = np.stack([x + np.pi, np.pi - y, z + np.pi], axis=-1)
+
+    def distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        step = np.mod(a - b + np.pi, 2.0 * np.pi) - np.pi
+        return np.sum(step * step, axis=-1)
+
+    # Switching branch between frames k-1 and k does not depend on the branch held at k-1.
+    switch = distance(alternative[1:], principal[:-1]) < distance(principal[1:], principal[:-1])
+    flipped = np.logical_xor.accumulate(
+        np.concatenate([np.zeros_like(switch[:1]), switch], axis=0), axis=0)
+    chosen = np.where(flipped[..., None], alternative, principal)
+    return np.unwrap(chosen, axis=0)
+
+
+def from_euler_zyx(angles: np.ndarray) -> np.ndarray:
+    """Unit quaternions (..., 4) of R = Rz(z) Ry(y) Rx(x), angles (..., 3) = (x, y, z) radians."""
+    return multiply(about_z(angles[..., 2]), multiply(about_y(angles[..., 1]),
+                                                      about_x(angles[..., 0])))

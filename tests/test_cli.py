@@ -38,8 +38,9 @@ def test_report_holds_what_the_bake_measured(tmp_path):
     result = run("--gait", "walk", "--fps", "60", "--cycles", "2", "--report", str(report),
                  "-o", str(tmp_path / "walk.glb"))
     assert result.exit_code == 0, result.stderr
-    measured = json.loads(report.read_text())
-    assert measured["fps"] == 60 and measured["strides"] == 2
+    document = json.loads(report.read_text())
+    (measured,) = document["clips"]
+    assert measured["gait"] == "walk" and measured["fps"] == 60 and measured["strides"] == 2
     assert set(measured["legs"]) == {"front_left", "front_right", "hind_left", "hind_right"}
     for leg in measured["legs"].values():
         assert set(leg) >= {"duty_factor", "touchdown_phase", "max_stance_slip_m",
@@ -88,7 +89,8 @@ def bad_inputs(tmp_path: Path):
         "missing output": (["--gait", "trot"], "missing -o"),
         "missing folder": (["--gait", "trot", "-o", str(tmp_path / "no" / "out.glb")],
                            "does not exist"),
-        "output is a folder": (["--gait", "trot", "-o", str(tmp_path)], "is a directory"),
+        "folder output is a file": (["--gait", "trot", "-o", spec_file("x") + "/"],
+                                    "expected a folder"),
         "unknown skeleton": (["--gait", "trot", "--skeleton", "zebra", "-o", out],
                              "no bundled skeleton"),
         "report not json": (["--gait", "trot", "--report", str(tmp_path / "r.txt"), "-o", out],
@@ -98,7 +100,7 @@ def bad_inputs(tmp_path: Path):
 
 CASES = ["missing gait file", "unknown preset", "yaml syntax", "misspelt key", "out of range",
          "bad option", "bad value", "unknown format", "missing output", "missing folder",
-         "output is a folder", "unknown skeleton", "report not json"]
+         "folder output is a file", "unknown skeleton", "report not json"]
 
 
 @pytest.mark.parametrize("case", CASES)

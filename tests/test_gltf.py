@@ -4,15 +4,13 @@ independently of the writer (node TRS, skin, accessors)."""
 from __future__ import annotations
 
 import numpy as np
-import pygltflib
 import pytest
 
-from quadbake import export, metrics
+from quadbake import export, kinematics
 
 from conftest import PRESETS, baked, horse, validate_gltf
+from readers import gltf_document, gltf_joint_paths, node_globals, trs_matrix
 
-_COMPONENTS = {5126: "<f4", 5121: "u1", 5123: "<u2", 5125: "<u4"}
-_WIDTHS = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 @pytest.fixture(scope="module")
@@ -37,51 +35,11 @@ def test_the_khronos_validator_reports_nothing(preset_files):
         assert report["infos"] == 0 and report["hints"] == 0, report
 
 
-def read(path):
-    document = pygltflib.GLTF2().load(str(path))
-    blob = document.binary_blob()
-    if blob is None:
-        blob = document.decode_data_uri(document.buffers[0].uri)
-
-    def accessor(index):
-        info = document.accessors[index]
-        view = document.bufferViews[info.bufferView]
-        width = _WIDTHS[info.type]
-        data = np.frombuffer(blob, dtype=_COMPONENTS[info.componentType],
-                             count=info.count * width,
-                             offset=view.byteOffset + (info.byteOffset or 0))
-        return data.reshape(info.count, width) if width > 1 else data
-    return document, accessor
-
-
-def matrix(translation, rotation):
-    x, y, z, w = rotation
-    m = np.eye(4)
-    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    m[:3, 3] = translation
-    return m
-
-
-def global_transforms(document, transforms):
-    """{node: 4x4} for every node below the scene's roots, from per-node local matrices."""
-    out = {}
-
-    def walk(node, parent):
-        out[node] = parent @ transforms[node]
-        for child in document.nodes[node].children or []:
-            walk(child, out[node])
-    for root in document.scenes[document.scene].nodes:
-        walk(root, np.eye(4))
-    return out
-
-
 @pytest.mark.parametrize("name", PRESETS)
 def test_document_follows_the_import_rules(tmp_path, name):
     path = tmp_path / f"{name}.glb"
     export.write(path, horse(), [baked(name).clip])
-    document, accessor = read(path)
+    document, accessor = gltf_document(path)
     rig = horse()
     assert not document.extensionsUsed and not document.extensionsRequired
     names = [node.name for node in document.nodes]
@@ -100,10 +58,10 @@ def test_document_follows_the_import_rules(tmp_path, name):
     assert all(document.nodes[j].matrix is None for j in skin.joints)
 
     # Inverse bind matrices: exactly the inverses of each joint's global rest transform.
-    locals_ = {n: matrix(document.nodes[n].translation or [0, 0, 0],
-                         document.nodes[n].rotation or [0, 0, 0, 1])
+    locals_ = {n: trs_matrix(document.nodes[n].translation or [0, 0, 0],
+                             document.nodes[n].rotation or [0, 0, 0, 1])
                for n in range(len(document.nodes))}
-    globals_ = global_transforms(document, locals_)
+    globals_ = node_globals(document, locals_)
     inverse_binds = accessor(skin.inverseBindMatrices).reshape(-1, 4, 4).transpose(0, 2, 1)
     for joint, ibm in zip(skin.joints, inverse_binds):
         assert np.allclose(ibm @ globals_[joint], np.eye(4), atol=1e-6)
@@ -136,22 +94,31 @@ def test_document_follows_the_import_rules(tmp_path, name):
 
 @pytest.mark.parametrize("name", PRESETS)
 def test_the_file_replays_the_clip(tmp_path, name):
-    """Forward kinematics on the file's own keys lands the hooves where the clip does."""
+    """Forward kinematics on the file's own keys puts every joint where the clip does."""
     path = tmp_path / f"{name}.gltf"
     result = baked(name)
     export.write(path, horse(), [result.clip])
-    document, accessor = read(path)
-    skin = document.skins[0]
-    animation = document.animations[0]
-    keys = {(c.target.node, c.target.path): accessor(animation.samplers[c.sampler].output)
-            for c in animation.channels}
-    expected = metrics.hoof_world_positions(result.clip, horse())
-    hoof_nodes = [skin.joints[j] for j in horse().hoof_joints]
-    for frame in (0, len(result.clip.times) // 3, len(result.clip.times) - 1):
-        transforms = {n: np.eye(4) for n in range(len(document.nodes))}
-        for (node, path_), values in keys.items():
-            if path_ == "rotation":
-                transforms[node] = matrix(keys[(node, "translation")][frame], values[frame])
-        positions = global_transforms(document, transforms)
-        for leg, node in enumerate(hoof_nodes):
-            assert np.allclose(positions[node][:3, 3], expected[frame, leg], atol=1e-5)
+    names, positions = gltf_joint_paths(path)
+    assert names == list(horse().joint_names)
+    expected, _ = kinematics.forward_kinematics(horse().parents, result.clip.local_translations,
+                                                result.clip.local_rotations)
+    assert np.allclose(positions, expected, atol=1e-5)
+
+
+def test_several_clips_in_one_file_are_one_animation_each(tmp_path):
+    path = tmp_path / "horse.glb"
+    clips = [baked("walk").clip, baked("trot").clip, baked("amble").clip]
+    export.write(path, horse(), clips)
+    (report,) = validate_gltf(path)
+    assert (report["errors"], report["warnings"], report["infos"]) == (0, 0, 0), report
+    document, accessor = gltf_document(path)
+    assert [a.name for a in document.animations] == ["walk", "trot", "amble"]
+    for index, clip in enumerate(clips):
+        animation = document.animations[index]
+        assert len(animation.channels) == 2 * horse().joint_count
+        assert np.array_equal(accessor(animation.samplers[0].input),
+                              clip.times.astype(np.float32))
+        _, positions = gltf_joint_paths(path, index)
+        expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                                    clip.local_rotations)
+        assert np.allclose(positions, expected, atol=1e-5)

@@ -1,36 +1,68 @@
-"""Writers, picked by output suffix. Each knows its format, the Clip and the Skeleton, nothing
-else; a writer's module is imported only when that format is written."""
+"""Writers, picked by format name (by default the output's suffix). Each knows its format, the
+Clip and the Skeleton, nothing else; a writer's module is imported only when that format is
+written, so a glTF or BVH bake never pays for usd-core's start-up."""
 
 from __future__ import annotations
 
 import importlib
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..clip import Clip
 from ..errors import QuadbakeError
 from ..skeleton import Skeleton
 
-# suffix -> (module, whether the format holds several clips in one file)
-WRITERS = {
-    "glb": ("quadbake.export.gltf", True),
-    "gltf": ("quadbake.export.gltf", True),
+
+@dataclass(frozen=True)
+class Format:
+    module: str
+    several_clips: bool  # can one file hold several clips (one animation each)?
+
+
+FORMATS = {
+    "glb": Format("quadbake.export.gltf", True),
+    "gltf": Format("quadbake.export.gltf", True),
+    "usda": Format("quadbake.export.usd", False),
+    "usdc": Format("quadbake.export.usd", False),
+    "usdz": Format("quadbake.export.usd", False),
+    "bvh": Format("quadbake.export.bvh", False),
 }
 
 
+@dataclass(frozen=True)
+class Options:
+    """Format-specific choices."""
+
+    bvh_units_per_metre: float = 1.0  # 100 for BVH in centimetres
+
+
+def known() -> str:
+    return ", ".join(FORMATS)
+
+
+def check_format(name: str, where: str | None = None) -> str:
+    """A format name, lower-cased, or a QuadbakeError listing the known ones."""
+    name = name.lower().lstrip(".")
+    if name not in FORMATS:
+        raise QuadbakeError(f"unknown output format {name!r}; expected one of {known()}",
+                            file=where)
+    return name
+
+
 def format_of(path: Path) -> str:
-    """The format named by a path's suffix, or a QuadbakeError listing the known ones."""
-    suffix = path.suffix.lower().lstrip(".")
-    if suffix not in WRITERS:
-        known = ", ".join(f".{name}" for name in WRITERS)
-        raise QuadbakeError(f"unknown output format {path.suffix or '(no suffix)'!r}; "
-                            f"expected one of {known}", file=str(path))
-    return suffix
-
-
-def write(path: Path, skeleton: Skeleton, clips: list[Clip]) -> None:
-    """Write clips of one skeleton to `path` in the format its suffix names (atomically)."""
-    module_name, holds_several = WRITERS[format_of(path)]
-    if len(clips) > 1 and not holds_several:
-        raise QuadbakeError(f"holds one clip per file; give a folder for {len(clips)} clips",
+    """The format named by a path's suffix."""
+    if not path.suffix:
+        raise QuadbakeError(f"has no suffix to tell the format; expected one of {known()}",
                             file=str(path))
-    importlib.import_module(module_name).write(path, skeleton, clips)
+    return check_format(path.suffix, str(path))
+
+
+def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | None = None,
+          options: Options = Options()) -> None:
+    """Write clips of one skeleton to `path` (atomically) in `format_name`, by default the
+    format its suffix names."""
+    name = format_name or format_of(path)
+    if len(clips) > 1 and not FORMATS[name].several_clips:
+        raise QuadbakeError(f"{name} holds one clip per file; give a folder (-o out/) for "
+                            f"{len(clips)} clips", file=str(path))
+    importlib.import_module(FORMATS[name].module).write(path, skeleton, clips, name, options)

@@ -136,9 +136,10 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[gl.GLTF2, bytes]:
     return document, blob.data()
 
 
-def write(path: Path, skeleton: Skeleton, clips: list[Clip]) -> None:
+def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "glb",
+          options=None) -> None:
     document, data = build(skeleton, clips)
-    if path.suffix.lower() == ".gltf":
+    if format_name == "gltf":
         document.buffers[0].uri = ("data:application/octet-stream;base64,"
                                    + base64.b64encode(data).decode("ascii"))
         write_bytes(path, document.gltf_to_json().encode("utf-8"))

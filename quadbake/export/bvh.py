@@ -1,0 +1,110 @@
+"""BVH writer (.bvh): one clip per file, lines streamed to the file.
+
+HIERARCHY: one ROOT, JOINTs depth-first in template order, an End Site at each leaf (the
+template's tip). MOTION: `Frames` equals the number of lines; `Frame Time` has 10 significant
+digits. Channels: every joint whose translation is keyed (the root, and any joint the model
+moves: pelvis bounce, sternum) has 6, `Xposition Yposition Zposition` then the rotations, the
+others 3; all joints use one Euler order, `Zrotation Yrotation Xrotation` (R = Rz Ry Rx: the
+middle axis is yaw, which a quadruped's joints barely use, so gimbal lock stays far away; see
+quat.euler_zyx_continuous for how it is handled when it does not). Position channels hold the
+joint's whole local translation (as Blender and MotionBuilder read them), in metres unless the
+options scale them (`--bvh-units cm`). Axes are quadbake's: +Y up, facing +Z.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .. import quat
+from ..clip import Clip
+from ..files import write_atomically
+from ..skeleton import Skeleton
+
+ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
+POSITION_CHANNELS = "Xposition Yposition Zposition"
+# MOTION lines formatted at a time: bounds the text held in memory for long clips.
+_BLOCK = 4096
+
+
+def depth_first(skeleton: Skeleton) -> list[int]:
+    """Joint indices in BVH order: depth-first from the root, children in template order."""
+    order: list[int] = []
+    stack = [0]
+    while stack:
+        joint = stack.pop()
+        order.append(joint)
+        stack.extend(reversed(skeleton.children(joint)))
+    return order
+
+
+def translating_joints(skeleton: Skeleton, clip: Clip) -> np.ndarray:
+    """(J,) bool: the root, and every joint whose local translation leaves its rest offset."""
+    moved = np.any(np.abs(clip.local_translations - skeleton.rest_translations) > 1e-12,
+                   axis=(0, 2))
+    moved[0] = True
+    return moved
+
+
+def hierarchy(skeleton: Skeleton, translating: np.ndarray, scale: float) -> list[str]:
+    lines = ["HIERARCHY"]
+
+    def vector(values) -> str:
+        return " ".join(f"{value * scale:.6f}" for value in values)
+
+    def emit(joint: int, depth: int) -> None:
+        pad = "  " * depth
+        keyword = "ROOT" if joint == 0 else "JOINT"
+        lines.append(f"{pad}{keyword} {skeleton.joint_names[joint]}")
+        lines.append(f"{pad}{{")
+        lines.append(f"{pad}  OFFSET {vector(skeleton.rest_translations[joint])}")
+        if translating[joint]:
+            lines.append(f"{pad}  CHANNELS 6 {POSITION_CHANNELS} {ROTATION_CHANNELS}")
+        else:
+            lines.append(f"{pad}  CHANNELS 3 {ROTATION_CHANNELS}")
+        children = skeleton.children(joint)
+        for child in children:
+            emit(child, depth + 1)
+        if not children:
+            lines.append(f"{pad}  End Site")
+            lines.append(f"{pad}  {{")
+            lines.append(f"{pad}    OFFSET {vector(skeleton.tips[joint])}")
+            lines.append(f"{pad}  }}")
+        lines.append(f"{pad}}}")
+
+    emit(0, 0)
+    return lines
+
+
+def motion_values(skeleton: Skeleton, clip: Clip, translating: np.ndarray,
+                  scale: float) -> np.ndarray:
+    """(F, channels) MOTION values: translations in metres * scale, angles in degrees."""
+    order = depth_first(skeleton)
+    # Continuity runs along the whole clip, so the angles are found for all frames at once.
+    angles = np.degrees(quat.euler_zyx_continuous(clip.local_rotations[:, order]))
+    translations = clip.local_translations[:, order] * scale
+    columns = []
+    for position, joint in enumerate(order):
+        if translating[joint]:
+            columns.append(translations[:, position])
+        columns.append(angles[:, position, ::-1])  # channel order Z, Y, X
+    return np.concatenate(columns, axis=1)
+
+
+def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "bvh",
+          options=None) -> None:
+    (clip,) = clips
+    scale = options.bvh_units_per_metre if options is not None else 1.0
+    translating = translating_joints(skeleton, clip)
+
+    def write_file(temporary: Path) -> None:
+        with open(temporary, "w", encoding="ascii", newline="\n") as out:
+            out.write("\n".join(hierarchy(skeleton, translating, scale)) + "\n")
+            out.write(f"MOTION\nFrames: {clip.frame_count}\n")
+            out.write(f"Frame Time: {1.0 / clip.fps:.10g}\n")
+            values = motion_values(skeleton, clip, translating, scale)
+            for start in range(0, clip.frame_count, _BLOCK):
+                np.savetxt(out, values[start:start + _BLOCK], fmt="%.6f", delimiter=" ")
+
+    write_atomically(path, write_file)

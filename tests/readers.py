@@ -1,0 +1,214 @@
+"""Readers that get joint world positions out of each format the way a consumer would, written
+from the formats' own definitions, not from quadbake's writers."""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pygltflib
+
+# --- glTF -------------------------------------------------------------------------------------
+
+_COMPONENTS = {5126: "<f4", 5121: "u1", 5123: "<u2", 5125: "<u4"}
+_WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+
+
+def gltf_document(path: Path):
+    """(document, accessor(index) -> numpy array) for a .glb or a .gltf with embedded buffer."""
+    document = pygltflib.GLTF2().load(str(path))
+    blob = document.binary_blob()
+    if blob is None:
+        blob = document.decode_data_uri(document.buffers[0].uri)
+
+    def accessor(index):
+        info = document.accessors[index]
+        view = document.bufferViews[info.bufferView]
+        width = _WIDTHS[info.type]
+        data = np.frombuffer(blob, dtype=_COMPONENTS[info.componentType],
+                             count=info.count * width,
+                             offset=view.byteOffset + (info.byteOffset or 0))
+        return data.reshape(info.count, width) if width > 1 else data
+    return document, accessor
+
+
+def trs_matrix(translation, rotation) -> np.ndarray:
+    x, y, z, w = rotation
+    m = np.eye(4)
+    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    m[:3, 3] = translation
+    return m
+
+
+def node_globals(document, locals_: dict) -> dict:
+    out = {}
+
+    def walk(node, parent):
+        out[node] = parent @ locals_[node]
+        for child in document.nodes[node].children or []:
+            walk(child, out[node])
+    for root in document.scenes[document.scene].nodes:
+        walk(root, np.eye(4))
+    return out
+
+
+def gltf_joint_paths(path: Path, animation: int = 0) -> tuple[list[str], np.ndarray]:
+    """Joint names and world positions (F, J, 3) at each key of one animation."""
+    document, accessor = gltf_document(path)
+    skin = document.skins[0]
+    clip = document.animations[animation]
+    keys = {(c.target.node, c.target.path): accessor(clip.samplers[c.sampler].output)
+            for c in clip.channels}
+    frames = len(accessor(clip.samplers[0].input))
+    out = np.zeros((frames, len(skin.joints), 3))
+    for frame in range(frames):
+        locals_ = {}
+        for node in range(len(document.nodes)):
+            n = document.nodes[node]
+            translation = keys.get((node, "translation"), [n.translation or [0, 0, 0]])
+            rotation = keys.get((node, "rotation"), [n.rotation or [0, 0, 0, 1]])
+            locals_[node] = trs_matrix(translation[min(frame, len(translation) - 1)],
+                                       rotation[min(frame, len(rotation) - 1)])
+        globals_ = node_globals(document, locals_)
+        out[frame] = [globals_[joint][:3, 3] for joint in skin.joints]
+    return [document.nodes[j].name for j in skin.joints], out
+
+
+# --- USD --------------------------------------------------------------------------------------
+
+def usd_joint_paths(path: Path) -> tuple[list[str], np.ndarray]:
+    """Joint names and skeleton-space positions (F, J, 3) at every time code, via UsdSkel."""
+    from pxr import Usd, UsdSkel
+    stage = Usd.Stage.Open(str(path))
+    cache = UsdSkel.Cache()
+    root = UsdSkel.Root(stage.GetDefaultPrim())
+    cache.Populate(root, Usd.PrimDefaultPredicate)
+    skeleton = UsdSkel.Skeleton([p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)][0])
+    query = cache.GetSkelQuery(skeleton)
+    start, end = int(stage.GetStartTimeCode()), int(stage.GetEndTimeCode())
+    out = np.array([[list(matrix.ExtractTranslation())
+                     for matrix in query.ComputeJointSkelTransforms(time)]
+                    for time in range(start, end + 1)])
+    names = [str(token).split("/")[-1] for token in query.GetJointOrder()]
+    return names, out
+
+
+# --- BVH --------------------------------------------------------------------------------------
+
+@dataclass
+class BvhJoint:
+    name: str
+    parent: int
+    offset: np.ndarray
+    channels: list[str]
+    end_site: np.ndarray | None = None
+
+
+@dataclass
+class Bvh:
+    joints: list[BvhJoint]
+    frame_time: float
+    frame_time_text: str
+    motion: np.ndarray  # (frames, channels)
+    declared_frames: int
+    line_widths: list[int]
+
+
+def read_bvh(path: Path) -> Bvh:
+    """Parse a BVH file from the format's grammar:
+
+        HIERARCHY (ROOT|JOINT) name { OFFSET x y z CHANNELS n c1..cn (JOINT ...)* [End Site
+        { OFFSET x y z }] }  MOTION Frames: n Frame Time: t  then n lines of numbers.
+    """
+    text = path.read_text(encoding="ascii")
+    head, motion_text = re.split(r"^MOTION\s*$", text, maxsplit=1, flags=re.M)
+    tokens = head.split()
+    assert tokens[0] == "HIERARCHY"
+    joints: list[BvhJoint] = []
+    stack: list[int] = []
+    position = 1
+    roots = 0
+    while position < len(tokens):
+        token = tokens[position]
+        if token in ("ROOT", "JOINT"):
+            roots += token == "ROOT"
+            name = tokens[position + 1]
+            assert tokens[position + 2] == "{"
+            assert tokens[position + 3] == "OFFSET"
+            offset = np.array([float(v) for v in tokens[position + 4:position + 7]])
+            assert tokens[position + 7] == "CHANNELS"
+            count = int(tokens[position + 8])
+            channels = tokens[position + 9:position + 9 + count]
+            joints.append(BvhJoint(name, stack[-1] if stack else -1, offset, channels))
+            stack.append(len(joints) - 1)
+            position += 9 + count
+        elif token == "End":
+            assert tokens[position + 1] == "Site" and tokens[position + 2] == "{"
+            assert tokens[position + 3] == "OFFSET" and tokens[position + 7] == "}"
+            joints[stack[-1]].end_site = np.array(
+                [float(v) for v in tokens[position + 4:position + 7]])
+            position += 8
+        elif token == "}":
+            stack.pop()
+            position += 1
+        else:
+            raise AssertionError(f"unexpected token {token!r}")
+    assert roots == 1 and not stack
+    lines = [line for line in motion_text.strip().splitlines()]
+    frames_match = re.fullmatch(r"Frames:\s*(\d+)", lines[0].strip())
+    time_match = re.fullmatch(r"Frame Time:\s*(\S+)", lines[1].strip())
+    assert frames_match and time_match
+    rows = [line.split() for line in lines[2:]]
+    return Bvh(joints, float(time_match.group(1)), time_match.group(1),
+               np.array(rows, dtype=float), int(frames_match.group(1)),
+               [len(row) for row in rows])
+
+
+def _axis_matrix(axis: str, degrees: np.ndarray) -> np.ndarray:
+    angle = np.radians(degrees)
+    c, s = np.cos(angle), np.sin(angle)
+    m = np.zeros(angle.shape + (3, 3))
+    i = "XYZ".index(axis)
+    j, k = (i + 1) % 3, (i + 2) % 3
+    m[..., i, i] = 1
+    m[..., j, j] = c
+    m[..., k, k] = c
+    m[..., j, k] = -s
+    m[..., k, j] = s
+    return m
+
+
+def bvh_joint_paths(bvh: Bvh, scale: float = 1.0) -> tuple[list[str], np.ndarray]:
+    """Joint names and world positions (F, J, 3) in metres (file units / scale).
+
+    Channels apply in the order listed: rotation = product of the listed axis rotations, left to
+    right; position channels replace the offset.
+    """
+    frames = len(bvh.motion)
+    column = 0
+    world_rotation = []
+    world_position = []
+    for joint in bvh.joints:
+        translation = np.broadcast_to(joint.offset, (frames, 3)).copy()
+        rotation = np.broadcast_to(np.eye(3), (frames, 3, 3)).copy()
+        for channel in joint.channels:
+            values = bvh.motion[:, column]
+            column += 1
+            if channel.endswith("position"):
+                translation[:, "XYZ".index(channel[0])] = values
+            else:
+                rotation = rotation @ _axis_matrix(channel[0], values)
+        if joint.parent < 0:
+            world_rotation.append(rotation)
+            world_position.append(translation)
+        else:
+            parent_rotation = world_rotation[joint.parent]
+            world_position.append(world_position[joint.parent]
+                                  + np.einsum("fab,fb->fa", parent_rotation, translation))
+            world_rotation.append(parent_rotation @ rotation)
+    return [joint.name for joint in bvh.joints], np.stack(world_position, axis=1) / scale

@@ -1,0 +1,69 @@
+"""Blender 5 (the bpy wheel, in .venv-blender) imports quadbake's glTF, USD and BVH files with its
+own importers; what it builds must match quadbake's forward kinematics within 1 mm."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+from quadbake import export, kinematics
+
+from conftest import ROOT, TOOLS, baked, horse
+
+BLENDER_PYTHON = ROOT / ".venv-blender" / "bin" / "python"
+
+
+def blender_import(path, fps: int, frames: list[int]) -> dict:
+    assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
+    done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path),
+                           str(fps), json.dumps(frames)],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    line = next(line for line in done.stdout.splitlines() if line.startswith("QUADBAKE_PROBE "))
+    return json.loads(line.split(" ", 1)[1])
+
+
+def to_blender(positions: np.ndarray) -> np.ndarray:
+    """quadbake's +Y up, +Z forward -> Blender's +Z up, -Y forward (both importers' default)."""
+    x, y, z = np.moveaxis(positions, -1, 0)
+    return np.stack([x, -z, y], axis=-1)
+
+
+@pytest.mark.parametrize("suffix, first_frame", [("glb", 0), ("usdc", 0), ("bvh", 1)])
+def test_blender_builds_the_armature_and_action_and_poses_match(tmp_path, suffix, first_frame):
+    result = baked("trot", cycles=2)
+    clip = result.clip
+    path = tmp_path / f"trot.{suffix}"
+    export.write(path, horse(), [clip])
+    keys = [0, 5, 13, clip.frame_count - 1]
+    seen = blender_import(path, clip.fps, [first_frame + key for key in keys])
+
+    assert len(seen["armatures"]) == 1
+    assert sorted(seen["bones"]) == sorted(horse().joint_names)
+    (action,) = seen["actions"]
+    assert seen["active_action"] == action["name"]
+    assert action["frame_range"] == [first_frame, first_frame + clip.frame_count - 1]
+    assert seen["scene_fps"] == clip.fps
+
+    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                                clip.local_rotations)
+    for key in keys:
+        heads = seen["heads"][str(first_frame + key)]
+        for joint, name in enumerate(horse().joint_names):
+            error = np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint]))
+            assert error < 1e-3, (suffix, key, name, error)
+
+
+def test_blender_makes_one_action_per_clip_of_a_gltf(tmp_path):
+    path = tmp_path / "horse.glb"
+    clips = [baked("walk").clip, baked("trot").clip]
+    export.write(path, horse(), clips)
+    seen = blender_import(path, 30, [0])
+    ranges = {action["name"]: action["frame_range"] for action in seen["actions"]}
+    assert len(ranges) == 2
+    for clip in clips:
+        (name,) = [action for action in ranges if action.startswith(clip.name)]
+        assert ranges[name] == [0, clip.frame_count - 1]

@@ -1,0 +1,120 @@
+"""Every format together: the same clip gives the same hoof paths in each, files are
+byte-identical from bake to bake, and whole folders bake in one call."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from quadbake import cli, export
+
+from conftest import PRESETS, ROOT, baked, horse, validate_gltf
+from readers import bvh_joint_paths, gltf_joint_paths, read_bvh, usd_joint_paths
+
+FORMATS = ("glb", "gltf", "usda", "usdc", "usdz", "bvh")
+
+
+def run(*args: str):
+    return CliRunner().invoke(cli.main, list(args))
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_the_same_gait_has_the_same_hoof_paths_in_every_format(tmp_path, name):
+    clip = baked(name, cycles=2).clip
+    paths = {}
+    for suffix in ("glb", "usdc", "bvh"):
+        paths[suffix] = tmp_path / f"{name}.{suffix}"
+        export.write(paths[suffix], horse(), [clip])
+    hooves = list(horse().hoof_joints)
+    names, gltf_positions = gltf_joint_paths(paths["glb"])
+    gltf_hooves = gltf_positions[:, hooves]
+    usd_names, usd_positions = usd_joint_paths(paths["usdc"])
+    assert usd_names == names
+    bvh_names, bvh_positions = bvh_joint_paths(read_bvh(paths["bvh"]))
+    bvh_hooves = bvh_positions[:, [bvh_names.index(names[h]) for h in hooves]]
+    assert gltf_hooves.shape == (clip.frame_count, 4, 3)
+    assert np.abs(usd_positions[:, hooves] - gltf_hooves).max() < 1e-3
+    assert np.abs(bvh_hooves - gltf_hooves).max() < 1e-3
+
+
+@pytest.mark.parametrize("suffix", FORMATS)
+def test_two_bakes_give_byte_identical_files(tmp_path, suffix):
+    contents = []
+    for attempt in ("a", "b"):
+        (tmp_path / attempt).mkdir()
+        output = tmp_path / attempt / f"walk.{suffix}"
+        assert run("--gait", "walk", "--cycles", "2", "-o", str(output)).exit_code == 0
+        contents.append(output.read_bytes())
+    assert contents[0] == contents[1]
+
+
+def test_a_folder_of_gaits_bakes_every_preset_in_every_format(tmp_path):
+    out = tmp_path / "out"
+    report = tmp_path / "report.json"
+    result = run("--gait", str(ROOT / "gaits"), "-o", f"{out}/", "--format",
+                 "glb,usdc,usdz,bvh", "--report", str(report))
+    assert result.exit_code == 0, result.stderr
+    expected = {f"{name}.{suffix}" for name in PRESETS for suffix in ("glb", "usdc", "usdz",
+                                                                       "bvh")}
+    assert {path.name for path in out.iterdir()} == expected
+    assert result.stderr.strip().splitlines()[-1].startswith(
+        f"quadbake: wrote {len(expected)} files for {len(PRESETS)} of {len(PRESETS)} gaits")
+    reports = validate_gltf(*sorted(out.glob("*.glb")))
+    assert all((r["errors"], r["warnings"]) == (0, 0) for r in reports)
+    import json
+    assert [clip["gait"] for clip in json.loads(report.read_text())["clips"]] == PRESETS
+
+
+def test_a_failing_preset_is_named_and_the_others_still_written(tmp_path):
+    gaits = tmp_path / "gaits"
+    gaits.mkdir()
+    for name in ("walk", "trot"):
+        (gaits / f"{name}.yaml").write_text((ROOT / "gaits" / f"{name}.yaml").read_text())
+    (gaits / "broken.yaml").write_text("speed_m_s: 2\nstride_frequency_hz: 1\n")
+    out = tmp_path / "out"
+    result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,bvh")
+    assert result.exit_code == 2
+    assert {path.name for path in out.iterdir()} == {"walk.glb", "walk.bvh", "trot.glb",
+                                                     "trot.bvh"}
+    errors = [line for line in result.stderr.splitlines() if "error:" in line]
+    assert len(errors) == 1 and "broken.yaml" in errors[0] and "legs" in errors[0]
+    assert result.stderr.strip().splitlines()[-1].endswith("failed: broken")
+
+
+def test_one_gait_into_a_folder_and_format_overrides_the_suffix(tmp_path):
+    assert run("--gait", "amble", "-o", f"{tmp_path}/", "--format", "usda").exit_code == 0
+    assert (tmp_path / "amble.usda").read_text().startswith("#usda 1.0")
+    odd = tmp_path / "horse.anim"
+    assert run("--gait", "amble", "-o", str(odd), "--format", "glb").exit_code == 0
+    assert odd.read_bytes()[:4] == b"glTF"
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--gait", "walk", "--gait", "trot", "-o", "two.usdc"], "give a folder"),
+    (["--gait", "walk", "--gait", "trot", "-o", "two.bvh"], "give a folder"),
+    (["--gait", "walk", "-o", "x.glb", "--format", "glb,bvh"], "need a folder"),
+    (["--gait", "walk", "-o", "out/", "--format", "glb,fbx"], "unknown output format 'fbx'"),
+    (["--gait", "walk", "-o", "x"], "has no suffix"),
+    (["--gait", "walk", "--gait", "walk", "-o", "out/"], "same files"),
+])
+def test_impossible_combinations_are_clear_errors(tmp_path, monkeypatch, args, words):
+    monkeypatch.chdir(tmp_path)
+    result = run(*args)
+    assert result.exit_code == 2
+    assert len(result.stderr.splitlines()) == 1 and words in result.stderr, result.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("suffix, wants_pxr", [("glb", False), ("bvh", False), ("usdc", True)])
+def test_only_usd_bakes_import_usd_core(tmp_path, suffix, wants_pxr):
+    code = ("import sys\nfrom quadbake import cli\ntry:\n"
+            f"    cli.main(['--gait', 'walk', '-o', {str(tmp_path / ('x.' + suffix))!r}])\n"
+            "except SystemExit as done:\n    assert done.code == 0\n"
+            "print('pxr' in sys.modules)\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120)
+    assert done.stdout.strip() == str(wants_pxr), done.stderr

@@ -1,0 +1,89 @@
+"""USD files as OpenUSD reads them: every registered validator, stage metadata, and UsdSkel's
+own queries giving back the clip's joint transforms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from pxr import Usd, UsdGeom, UsdSkel, UsdValidation
+
+from quadbake import export, kinematics
+
+from conftest import PRESETS, baked, horse
+from readers import usd_joint_paths
+
+
+@pytest.fixture(scope="module")
+def usd_files(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("usd")
+    files = {}
+    for name in PRESETS:
+        for suffix in ("usda", "usdc", "usdz"):
+            path = folder / f"{name}.{suffix}"
+            export.write(path, horse(), [baked(name).clip])
+            files[(name, suffix)] = path
+    return files
+
+
+def test_every_registered_validator_finds_nothing(usd_files):
+    validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
+    assert len(validators) >= 20  # usdSkel's, usdGeom's, usdUtils' (usdz) and the rest
+    context = UsdValidation.ValidationContext(validators)
+    for path in usd_files.values():
+        errors = context.Validate(Usd.Stage.Open(str(path)))
+        assert [error.GetMessage() for error in errors] == [], path
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_stage_metadata_and_skeleton_binding(usd_files, name):
+    clip = baked(name).clip
+    stage = Usd.Stage.Open(str(usd_files[(name, "usdc")]))
+    assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.y
+    assert UsdGeom.GetStageMetersPerUnit(stage) == 1.0
+    assert stage.GetTimeCodesPerSecond() == stage.GetFramesPerSecond() == clip.fps
+    assert (stage.GetStartTimeCode(), stage.GetEndTimeCode()) == (0, clip.frame_count - 1)
+    root = stage.GetDefaultPrim()
+    assert root.IsA(UsdSkel.Root)
+    skeleton = UsdSkel.Skeleton(root.GetChild("Skeleton"))
+    assert skeleton.GetPrim().HasAPI(UsdSkel.BindingAPI)
+    animation_source = UsdSkel.BindingAPI(skeleton).GetAnimationSourceRel().GetTargets()
+    animation = UsdSkel.Animation(stage.GetPrimAtPath(animation_source[0]))
+    assert len(animation.GetJointsAttr().Get()) == horse().joint_count
+    for attribute in (animation.GetTranslationsAttr(), animation.GetRotationsAttr(),
+                      animation.GetScalesAttr()):
+        assert attribute.GetTimeSamples() == list(range(clip.frame_count))
+    binds = np.array(skeleton.GetBindTransformsAttr().Get())
+    assert np.all(np.linalg.det(binds[:, :3, :3]) > 0)  # no mirrored binds
+    mesh = root.GetChild("Proxy")
+    assert mesh.IsA(UsdGeom.Mesh) and mesh.HasAPI(UsdSkel.BindingAPI)
+    mesh_binding = UsdSkel.BindingAPI(mesh)
+    assert mesh_binding.GetSkeletonRel().GetTargets() == [skeleton.GetPath()]
+    cache = UsdSkel.Cache()
+    cache.Populate(UsdSkel.Root(root), Usd.PrimDefaultPredicate)
+    (binding,) = cache.ComputeSkelBindings(UsdSkel.Root(root), Usd.PrimDefaultPredicate)
+    (skinning,) = binding.GetSkinningTargets()
+    assert skinning.HasBlendShapes() is False and skinning.GetNumInfluencesPerComponent() == 1
+
+
+@pytest.mark.parametrize("suffix", ["usda", "usdc", "usdz"])
+def test_usdskel_gives_back_the_clips_joints(usd_files, suffix):
+    name = "trot"
+    clip = baked(name).clip
+    names, positions = usd_joint_paths(usd_files[(name, suffix)])
+    assert names == list(horse().joint_names)
+    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                                clip.local_rotations)
+    assert np.allclose(positions, expected, atol=1e-5)
+    stage = Usd.Stage.Open(str(usd_files[(name, suffix)]))
+    cache = UsdSkel.Cache()
+    cache.Populate(UsdSkel.Root(stage.GetDefaultPrim()), Usd.PrimDefaultPredicate)
+    query = cache.GetSkelQuery(UsdSkel.Skeleton(stage.GetDefaultPrim().GetChild("Skeleton")))
+    local = np.array(query.ComputeJointLocalTransforms(7))
+    assert np.allclose(local[:, 3, :3], clip.local_translations[7], atol=1e-6)
+
+
+def test_usd_holds_one_clip_per_file(tmp_path):
+    from quadbake.errors import QuadbakeError
+    with pytest.raises(QuadbakeError, match="one clip per file"):
+        export.write(tmp_path / "two.usdc", horse(), [baked("walk").clip, baked("trot").clip])
+    assert list(tmp_path.iterdir()) == []
