@@ -11,7 +11,7 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test setup clean
+.PHONY: demo test setup readme clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
@@ -20,6 +20,12 @@ test: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 	$(BIN)/python -m pytest
 
 setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
+
+# Regenerates the README's preset table from the presets themselves (a test checks it).
+readme: $(BIN)/quadbake
+	$(BIN)/quadbake --preset-table > .preset-table.md
+	$(BIN)/python -c "import re, pathlib; p = pathlib.Path('README.md'); t = pathlib.Path('.preset-table.md').read_text(); p.write_text(re.sub(r'(<!-- preset-table -->\n).*?(<!-- /preset-table -->)', lambda m: m.group(1) + t + m.group(2), p.read_text(), flags=re.S))"
+	rm .preset-table.md
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml

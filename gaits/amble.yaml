@@ -1,7 +1,7 @@
 # The paper's amble (Bhatti et al., §VI and fig. 8), verbatim: motion frequency 4, impact duration
 # 3 for every leg, impact phases FR 1, FL 5, BR 7, BL 3, in eighths of a stride. A lateral-sequence
 # singlefoot (LH, LF, RH, RF), duty factor 3/8, lateral phase 0.25
-# (../shared/reference/horse_gaits.yaml: gaits.amble).
+# (quadbake/reference/horse_gaits.yaml: gaits.amble).
 name: amble
 cycle: 8                        # phases and durations below are in eighths of a stride
 paper_motion_frequency: 4       # the paper's M_freq, rad/s of its expressions' argument:

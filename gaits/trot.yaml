@@ -1,9 +1,10 @@
 # Trot: two-beat diagonal gait, (LH + RF) then (RH + LF), with two moments of suspension a stride.
-# Numbers from ../shared/reference/horse_gaits.yaml, gaits.trot.
+# Figures from quadbake/reference/horse_gaits.yaml, gaits.trot, unless a comment says otherwise.
 name: trot
 cycle: 1                        # phases and durations below are stride fractions
 stride_frequency_hz: 1.5        # reference stride_hz 1.28-1.57 (Groppi 2008)
-speed_m_s: 3.3                  # reference 3.2 collected ... 4.9 extended (Clayton 1994): 2.2 m stride
+speed_m_s: 3.25                 # reference 3.2 collected ... 4.9 extended (Clayton 1994): a 2.17 m stride,
+                                # relative_stride_length 1.64 (1.43-1.66 at Froude 0.5-1.0)
 body:
   bounce_m: 0.036               # trunk_vertical_mm 73 peak to peak (Buchner et al. 2000)
   bounce_phase: 0.2             # lowest at mid-stance of each diagonal pair

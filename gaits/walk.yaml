@@ -1,5 +1,5 @@
 # Walk: four-beat lateral sequence (LH, LF, RH, RF), two and three hooves down in turn.
-# Numbers from ../shared/reference/horse_gaits.yaml, gaits.walk.
+# Figures from quadbake/reference/horse_gaits.yaml, gaits.walk, unless a comment says otherwise.
 name: walk
 cycle: 1                        # phases and durations below are stride fractions
 stride_frequency_hz: 0.9        # reference stride_hz 0.85-0.95 (Nicodemus & Slater 2010)

@@ -13,7 +13,7 @@ import numpy as np
 from . import gait, metrics, quat
 from .clip import Clip, frozen, loop_timing
 from .kinematics import forward_kinematics, solve_legs
-from .skeleton import LEG_NAMES, Skeleton, hip_height, rest_model_transforms
+from .skeleton import LEG_NAMES, Skeleton, rest_model_transforms
 from .spec import GaitSpec
 
 
@@ -50,11 +50,13 @@ def pose(spec: GaitSpec, skeleton: Skeleton, stride_phase: np.ndarray) -> Pose:
 
     # Root motion: the body travels stride_length per stride toward +Z.
     translations[:, 0, 2] += spec.stride_length * stride_phase
-    translations[:, skeleton.pelvis, 1] += gait.trunk_bounce(spec, stride_phase)
+    translations[:, skeleton.pelvis, 1] += spec.trunk_height + gait.trunk_bounce(spec,
+                                                                                  stride_phase)
     turn(skeleton.pelvis, quat.about_x(gait.trunk_pitch(spec, stride_phase)))
+    flex = quat.about_x(gait.spine_flex(spec, stride_phase))
     for joint, yaw in zip(skeleton.spine,
                           gait.spine_swing(spec, stride_phase, len(skeleton.spine)).T):
-        turn(joint, quat.about_y(yaw))
+        turn(joint, quat.multiply(flex, quat.about_y(yaw)))
     translations[:, skeleton.spine[-1], 2] += gait.sternum_offset(spec, stride_phase)
     # Positive about X tips a joint's forward-pointing bone down: the neck rises by minus its
     # angle, the tail (pointing back) by plus.
@@ -112,17 +114,16 @@ def bake(spec: GaitSpec, skeleton: Skeleton, settings: Settings) -> Bake:
                 local_translations=frozen(translations),
                 local_rotations=frozen(quat.hemisphere_continuous(result.local_rotations)),
                 metadata=metadata)
-    report = _report(spec, skeleton, clip, timing.frames_per_stride, result.unreached,
-                     settings.in_place)
+    report = _report(spec, skeleton, clip, timing.frames_per_stride, result.unreached)
     return Bake(clip, report)
 
 
 def _report(spec: GaitSpec, skeleton: Skeleton, clip: Clip, frames_per_stride: int,
-            unreached: np.ndarray, in_place: bool) -> dict:
-    # An in-place clip's world is its model space carried forward at the gait's speed.
-    measured = metrics.measure(clip, skeleton, frames_per_stride,
-                               added_speed=spec.speed if in_place else 0.0)
-    leg_length = hip_height(skeleton)
+            unreached: np.ndarray) -> dict:
+    """What the bake asked for, beside what metrics measured of the clip it made."""
+    measured = metrics.measure(clip, skeleton)
+    for index, name in enumerate(LEG_NAMES):
+        measured["legs"][name]["unreached_ik_frames"] = int(unreached[:, index].sum())
     return {
         "gait": spec.name,
         "source": spec.source,
@@ -130,16 +131,8 @@ def _report(spec: GaitSpec, skeleton: Skeleton, clip: Clip, frames_per_stride: i
         "fps": clip.fps,
         "frames": clip.frame_count,
         "frames_per_stride": frames_per_stride,
-        "strides": (clip.frame_count - 1) // frames_per_stride,
-        "stride_frequency_hz": spec.stride_frequency,
-        "speed_m_s": spec.speed,
-        "stride_length_m": spec.stride_length,
-        "leg_length_m": leg_length,
-        "froude": spec.speed ** 2 / (metrics.GRAVITY * leg_length),
         "root_motion": clip.metadata["root_motion"],
-        "legs": {
-            name: {**measured[name], "unreached_ik_frames": int(unreached[:, index].sum())}
-            for index, name in enumerate(LEG_NAMES)
-        },
-        "loop_seam_error_m": measured["loop_seam_error_m"],
+        "asked": {"stride_frequency_hz": spec.stride_frequency, "speed_m_s": spec.speed,
+                  "stride_length_m": spec.stride_length},
+        **measured,
     }

@@ -6,20 +6,24 @@ error and leaves the other jobs to run.
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
-from . import bake, export, resources, skeleton, spec
+from . import bake, export, metrics, plot, resources, skeleton, spec, speed
 from .errors import QuadbakeError
 from .files import check_folder
 
 
 @dataclass(frozen=True)
 class Job:
-    """Bake `gaits` (spec files) into one clip each and write them all to every output."""
+    """Bake `gaits` (spec files) into one clip each and write them all to every output; draw
+    each clip's footfall plot where `plots` names a file for it; move each gait to `speed`
+    (m/s) by dynamic similarity where one is given."""
 
     gaits: tuple[Path, ...]
     outputs: tuple[tuple[Path, str], ...]  # (path, format name)
+    plots: tuple[Path | None, ...] = ()
+    speed: float | None = None
 
 
 @dataclass(frozen=True)
@@ -49,14 +53,48 @@ def is_folder_output(output: str) -> bool:
     return output.endswith(("/", os.sep)) or Path(output).is_dir()
 
 
-def plan(gait_names: list[str], output: str, formats: list[str] | None) -> list[Job]:
+def plan(gait_names: list[str], output: str, formats: list[str] | None,
+         plot: str | None = None, speed_m_s: float | None = None,
+         skeleton_name: str = "horse") -> list[Job]:
     """The jobs for one command line; every usage problem is a QuadbakeError before any bake.
 
     A folder output gets `<folder>/<gait>.<format>` for each gait and format, one job per gait.
     A file output gets one job: the format from --format or the suffix; several gaits only where
-    the format holds several clips (glTF), one animation each.
+    the format holds several clips (glTF), one animation each. A plot folder gets
+    `<folder>/<gait>.png` for each gait; a plot file takes one gait. With a speed and no gait,
+    the gait is the one a horse uses at that speed.
     """
+    if not gait_names:
+        rig = skeleton.load(resources.find_skeleton(skeleton_name))
+        gait_names = [speed.gait_for(speed_m_s, skeleton.hip_height(rig))]
+    elif speed_m_s is not None:
+        speed.check(speed_m_s)
     gaits = expand_gaits(gait_names)
+    plots = _plots(plot, gaits)
+    jobs = _outputs(gaits, output, formats)
+    return [replace(job, plots=tuple(plots[gaits.index(gait)] for gait in job.gaits),
+                    speed=speed_m_s) for job in jobs]
+
+
+def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
+    if plot is None:
+        return [None] * len(gaits)
+    if is_folder_output(plot):
+        folder = Path(plot)
+        if not folder.parent.is_dir():
+            raise QuadbakeError(f"folder {str(folder.parent)!r} does not exist", file=plot,
+                                key="--plot")
+        return [folder / f"{gait.stem}.png" for gait in gaits]
+    if len(gaits) > 1:
+        raise QuadbakeError(f"one plot file for {len(gaits)} gaits; give a folder (--plot out/)",
+                            file=plot, key="--plot")
+    if Path(plot).suffix.lower() != ".png":
+        raise QuadbakeError("expected a .png file or a folder", file=plot, key="--plot")
+    check_folder(Path(plot))
+    return [Path(plot)]
+
+
+def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[Job]:
     names = [format_name.strip() for format_name in formats or [] if format_name.strip()]
     chosen = [export.check_format(name) for name in names]
     if len(set(chosen)) != len(chosen):
@@ -95,10 +133,17 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings,
     try:
         rig = skeleton.load(resources.find_skeleton(skeleton_name))
         clips = []
-        for gait in job.gaits:
-            result = bake.bake(spec.load(gait), rig, settings)
+        for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
+            gait_spec = spec.load(gait)
+            if job.speed is not None:
+                gait_spec = speed.at_speed(gait_spec, job.speed, skeleton.hip_height(rig))
+            result = bake.bake(gait_spec, rig, settings)
             clips.append(result.clip)
             reports.append(result.report)
+            if plot_path is not None:
+                plot_path.parent.mkdir(exist_ok=True)
+                plot.write(plot_path, result.clip, rig)
+                written.append(plot_path)
         for path, name in job.outputs:
             path.parent.mkdir(exist_ok=True)
             export.write(path, rig, clips, name, options)
@@ -106,3 +151,25 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings,
     except QuadbakeError as error:
         return Outcome(job, tuple(written), tuple(reports), error.one_line())
     return Outcome(job, tuple(written), tuple(reports), None)
+
+
+def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
+    """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
+    (one clip) or a folder (`<folder>/<file>_<clip>.png`)."""
+    from .export import gltf
+    measured = []
+    read = [(path, *gltf.read(path)) for path in paths]
+    clip_count = sum(len(clips) for _, _, clips in read)
+    if plot_to is not None and not is_folder_output(plot_to) and clip_count > 1:
+        raise QuadbakeError(f"one plot file for {clip_count} clips; give a folder "
+                            "(--plot out/)", file=plot_to, key="--plot")
+    for path, rig, clips in read:
+        for clip in clips:
+            measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
+                             "frames": clip.frame_count, **metrics.measure(clip, rig)})
+            if plot_to is not None:
+                target = (Path(plot_to) / f"{path.stem}_{clip.name}.png"
+                          if is_folder_output(plot_to) else Path(plot_to))
+                target.parent.mkdir(exist_ok=True)
+                plot.write(target, clip, rig)
+    return measured

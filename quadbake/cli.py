@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from . import __version__, bake, batch, export, files, resources, spec
+from . import __version__, bake, batch, export, files, gaitbook, resources, spec
 from .errors import QuadbakeError
 from .files import write_bytes
 
@@ -20,6 +20,9 @@ Examples:
   quadbake --gait walk --gait trot -o horse.glb          (one animation per gait)
   quadbake --gait gaits/ -o out/ --format glb,usdc,bvh   (every preset, every format)
   quadbake --gait walk --in-place --report walk.json -o walk.glb
+  quadbake --speed 3.5 -o horse.glb                      (the gait a horse uses at 3.5 m/s)
+  quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
+  quadbake --measure horse.glb                           (measure any glTF clip)
   quadbake --print-spec-reference > my_gait.yaml
 """
 
@@ -73,30 +76,52 @@ def _fail(message: str) -> None:
               help="Keep the root at the origin; the speed goes in the file's metadata.")
 @click.option("--bvh-units", type=click.Choice(["m", "cm"]), default="m", show_default=True,
               help="Length unit of BVH files.")
+@click.option("--speed", "speed_m_s", type=float, metavar="M/S",
+              help="Forward speed; without --gait, bake the gait a horse uses at that speed, "
+                   "with its stride set by dynamic similarity.")
 @click.option("--report", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.json",
-              help="Write what each bake measured: duty factors, touchdowns, slip, IK, Froude.")
+              help="Write what each bake measured: duty factors, phases, footfalls, slip, IK, "
+                   "Froude.")
+@click.option("--plot", "plot_to", metavar="FILE.png|FOLDER/",
+              help="Draw each clip's footfall diagram and hoof heights (needs matplotlib).")
+@click.option("--measure", "measure_paths", metavar="FILE.glb", multiple=True,
+              type=click.Path(dir_okay=False, path_type=Path),
+              help="Measure the animations of an existing glTF file (quadbake's joint names) "
+                   "and print the report; --plot draws them.")
 @click.option("--print-spec-reference", is_flag=True,
               help="Print every gait spec key with its default, unit and meaning, and exit.")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
+@click.option("--preset-table", is_flag=True,
+              help="Bake and measure every bundled gait; print a Markdown table of the figures "
+                   "beside the published ones.")
 @click.version_option(__version__, prog_name="quadbake")
-def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_units, report,
-         print_spec_reference, list_presets):
+def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_units,
+         speed_m_s, report, plot_to, measure_paths, print_spec_reference, list_presets,
+         preset_table):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     if print_spec_reference:
         click.echo(spec.reference_text(), nl=False)
+        return
+    if preset_table:
+        click.echo(gaitbook.markdown(), nl=False)
         return
     if list_presets:
         click.echo("gaits: " + " ".join(resources.names(resources.gaits_folder())))
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
         return
-    if not gait_names:
-        raise click.UsageError("missing --gait (a preset name, a YAML file or a folder)")
-    if output is None:
-        raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
     if report is not None and report.suffix.lower() != ".json":
         raise click.UsageError(f"--report {report}: expected a .json file")
+    if measure_paths:
+        _write_report(report, batch.measure_files(list(measure_paths), plot_to))
+        return
+    if not gait_names and speed_m_s is None:
+        raise click.UsageError("missing --gait (a preset name, a YAML file or a folder) or "
+                               "--speed")
+    if output is None:
+        raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
 
-    jobs = batch.plan(list(gait_names), output, formats.split(",") if formats else None)
+    jobs = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
+                      plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name)
     settings = bake.Settings(fps=fps, cycles=cycles, in_place=in_place)
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
     if len(jobs) == 1:
@@ -110,10 +135,7 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_
     for outcome in failed:
         click.echo(f"quadbake: error: {outcome.error}", err=True)
     if report is not None:
-        reports = [entry for outcome in outcomes for entry in outcome.reports]
-        document = {"quadbake": __version__, "clips": reports}
-        files.check_folder(report)
-        write_bytes(report, (json.dumps(document, indent=2) + "\n").encode("utf-8"))
+        _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
     if len(outcomes) == 1 and not failed:
         (path, _), = outcomes[0].job.outputs
@@ -129,3 +151,13 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_
                       if failed else ""), err=True)
     if failed:
         sys.exit(2)
+
+
+def _write_report(path: Path | None, clips: list[dict]) -> None:
+    """The report document to a file, or to stdout when no file is named."""
+    text = json.dumps({"quadbake": __version__, "clips": clips}, indent=2) + "\n"
+    if path is None:
+        click.echo(text, nl=False)
+        return
+    files.check_folder(path)
+    write_bytes(path, text.encode("utf-8"))

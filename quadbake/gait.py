@@ -36,6 +36,13 @@ def spine_swing(spec: GaitSpec, stride_phase: np.ndarray, joints: int) -> np.nda
     return spec.spine_swing * np.sin(TAU * (spec.spine_c_error * stride_phase[:, None] - lag))
 
 
+def spine_flex(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+    """Eq. (1) in the sagittal plane: flexion (F,) rad of every spine joint, back rounded
+    positive, most rounded at flex_phase."""
+    return spec.spine_flex * np.cos(TAU * spec.spine_flexes_per_stride
+                                    * (stride_phase - spec.spine_flex_phase))
+
+
 def head_nod(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
     """Eq. (2) for the head and neck: nod (F,) rad, head down positive.
 
@@ -99,16 +106,42 @@ def leg_cycle(spec: GaitSpec, stride_phase: np.ndarray) -> LegCycle:
     return LegCycle(stride_index.astype(np.int64), leg_phase, in_stance, swing, stance)
 
 
+# Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
+SWING_RAMP = 0.12
+
+
 def ease(progress: np.ndarray) -> np.ndarray:
     """Minimum-jerk 0 -> 1: zero speed and acceleration at both ends."""
     return progress ** 3 * (10.0 - 15.0 * progress + 6.0 * progress ** 2)
 
 
+def swing_travel(progress: np.ndarray) -> np.ndarray:
+    """How far (0 -> 1) a swinging hoof has gone between lift-off and landing.
+
+    Its speed ramps smoothly up from rest over the first SWING_RAMP of the swing, holds, and
+    ramps down to rest for the last SWING_RAMP: it leaves and meets the ground at rest, and,
+    unlike a minimum-jerk profile, spends little time slower than the body, so it neither trails
+    far behind after lift-off nor overshoots ahead before landing (legs would have to reach).
+    """
+    ramp = SWING_RAMP
+    speed = 1.0 / (1.0 - ramp)  # the held speed; each ramp covers half its length at it
+
+    def ramped(x: np.ndarray) -> np.ndarray:  # integral of smoothstep over [0, x]
+        return x ** 3 - 0.5 * x ** 4
+
+    rising = speed * ramp * ramped(np.clip(progress / ramp, 0.0, 1.0))
+    held = speed * np.clip(progress - ramp, 0.0, 1.0 - 2.0 * ramp)
+    falling = speed * ramp * (0.5 - ramped(np.clip((1.0 - progress) / ramp, 0.0, 1.0)))
+    return rising + held + np.where(progress > 1.0 - ramp, falling, 0.0)
+
+
 def lift_arc(progress: np.ndarray) -> np.ndarray:
-    """0 -> 1 -> 0 over the swing, peaking at SWING_PEAK. Steep at both ends: a hoof leaves and
-    meets the ground vertically (its forward motion eases in and out), not by sliding low."""
-    skew = np.log(0.5) / np.log(SWING_PEAK)
-    return np.sin(np.pi * progress ** skew)
+    """0 -> 1 -> 0 over the swing, peaking at SWING_PEAK: sin(pi * s) of a skewed progress s.
+    Steep and straight at both ends: a hoof leaves and meets the ground vertically (its forward
+    motion eases in and out), not by sliding low."""
+    # s = p (1 + b (1 - p)) has s(SWING_PEAK) = 1/2 and a slope that stays positive.
+    bend = (0.5 / SWING_PEAK - 1.0) / (1.0 - SWING_PEAK)
+    return np.sin(np.pi * progress * (1.0 + bend * (1.0 - progress)))
 
 
 def swing_bump(progress: np.ndarray) -> np.ndarray:
@@ -130,7 +163,7 @@ def toe_targets(spec: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.nd
     lift = np.array([leg.lift for leg in spec.legs])
     landing = (stride_length * (cycle.stride_index + impact) + rest_toes[:, 2]
                + 0.5 * duty * stride_length)
-    forward = landing + stride_length * ease(cycle.swing_progress)
+    forward = landing + stride_length * swing_travel(cycle.swing_progress)
     height = lift * lift_arc(cycle.swing_progress)
     lateral = np.broadcast_to(rest_toes[:, 0], forward.shape)
     return np.stack([lateral, height, forward], axis=-1)

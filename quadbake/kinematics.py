@@ -151,8 +151,6 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         top = body_positions[:, scapula]
         reach = in_plane(quat.rotate(quat.conjugate(frame), fetlock_targets[:, leg_index] - top))
         blade = in_plane(offsets[leg.joint("humerus")])
-        carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
-                                                       np.abs(reach) - np.abs(blade))
         upper, lower = (segment[:, leg_index] for segment in _segments(skeleton, carpus_flex))
         working = np.abs(upper + lower)
         longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
@@ -171,6 +169,10 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         parent_rotations[:, leg_index] = blade_world
         root_positions[:, leg_index] = top + quat.rotate(blade_world,
                                                          offsets[leg.joint("humerus")])
+        shoulder_reach = np.linalg.norm(fetlock_targets[:, leg_index]
+                                        - root_positions[:, leg_index], axis=-1)
+        carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
+                                                       shoulder_reach)
 
     reach = quat.rotate(quat.conjugate(parent_rotations), fetlock_targets - root_positions)
     abduction = np.arctan2(reach[..., 0], -reach[..., 1])
@@ -206,15 +208,20 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
 def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
                        needed: np.ndarray) -> np.ndarray:
     """The fore knee bend (F,) rad, lessened where a leg bent that much could not span `needed`
-    (F,) m from shoulder to fetlock even straight at the elbow (a swinging hoof held low)."""
+    (F,) m from shoulder to fetlock even with the elbow at its straightest (a swinging hoof held
+    low): the knee gives way before the hoof misses its arc."""
     offsets = skeleton.rest_translations
     humerus = np.linalg.norm(offsets[leg.joint("radius")])
     radius = in_plane(offsets[leg.joint("carpus")])
     below = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
-    # |radius + e^{i k} below| = needed - humerus, with a small margin for the elbow's bend limit.
-    lower = np.maximum(needed / np.cos(MIN_BEND) - humerus, 0.0) * 1.01
+    # Longest elbow-to-fetlock span that still lets the shoulder-elbow pair reach `needed`, with
+    # a margin of 1 %: |upper + e^{i MIN_BEND} lower| >= needed.
+    a = humerus
+    lower = (np.sqrt(np.maximum(needed ** 2 - (a * np.sin(MIN_BEND)) ** 2, 0.0))
+             - a * np.cos(MIN_BEND)) * 1.01
+    # |radius + e^{i (rest + k)} below| = lower, the knee's interior bend being rest + k.
     cos_knee = (lower ** 2 - np.abs(radius) ** 2 - np.abs(below) ** 2) / (
         2.0 * np.abs(radius) * np.abs(below))
-    straight = np.abs(wrap(np.angle(below) - np.angle(radius)))
-    most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - straight
+    rest_bend = wrap(np.angle(below) - np.angle(radius))
+    most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - rest_bend
     return np.clip(np.minimum(carpus_flex, most), 0.0, None)

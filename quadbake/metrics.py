@@ -1,29 +1,37 @@
 """What a clip does, measured from the clip alone: joint world positions by forward kinematics,
-never the model's own intentions.
+never the model's intentions, so it measures any looping clip of a rig with quadbake's hoof
+names (a glTF file read back included).
+
+A clip is taken to loop: its last key repeats its first pose, so samples 0 .. F-2 are one period
+T long and events are found cyclically. Contact times are interpolated between frames, so duty
+factors and phases do not snap to whole frames.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from .clip import Clip
 from .kinematics import forward_kinematics
-from .skeleton import LEG_NAMES, Skeleton
+from .skeleton import LEG_NAMES, Rig, hip_height
 
 GRAVITY = 9.81  # m/s^2
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
 # a frame of lift-off.
 CONTACT_HEIGHT = 1e-3
+# Landings closer than this (stride fraction) count as one beat.
+BEAT_TOLERANCE = 0.04
+SHORT_NAMES = {"front_left": "LF", "front_right": "RF", "hind_left": "LH", "hind_right": "RH"}
+# The trunk's height is read at these joints, where the rig has them.
+TRUNK_JOINTS = ("pelvis", "chest")
+HEAD_JOINT = "head"
 
 
-def hoof_world_positions(clip: Clip, skeleton: Skeleton, added_speed: float = 0.0) -> np.ndarray:
-    """(F, L, 3) world positions of the hoof joints; added_speed (m/s, +Z) carries an in-place
-    clip forward."""
-    positions, _ = forward_kinematics(skeleton.parents, clip.local_translations,
-                                      clip.local_rotations)
-    hooves = positions[:, skeleton.hoof_joints].copy()
-    hooves[..., 2] += added_speed * clip.times[:, None]
-    return hooves
+def joint_world_positions(clip: Clip, rig: Rig) -> np.ndarray:
+    """(F, J, 3) positions of every joint, in the clip's own space (world for travelling clips)."""
+    return forward_kinematics(rig.parents, clip.local_translations, clip.local_rotations)[0]
 
 
 def contact_runs(on_ground: np.ndarray) -> list[tuple[int, int]]:
@@ -33,35 +41,210 @@ def contact_runs(on_ground: np.ndarray) -> list[tuple[int, int]]:
     return [(int(start), int(stop) - 1) for start, stop in zip(edges[::2], edges[1::2])]
 
 
-def measure(clip: Clip, skeleton: Skeleton, frames_per_stride: int,
-            added_speed: float = 0.0) -> dict:
-    """Per leg: duty factor, touchdown phase (stride fraction), max stance slip (m, world),
-    lowest toe height (m); and the loop seam error (m, model space)."""
-    hooves = hoof_world_positions(clip, skeleton, added_speed)
-    # The last key repeats the first pose: measure over whole strides only.
-    strides = hooves[:-1]
-    on_ground = strides[..., 1] < CONTACT_HEIGHT
-    result: dict = {}
+def _stances(heights: np.ndarray, positions: np.ndarray, step: float) -> list[tuple]:
+    """Stances of one hoof over one loop: [(touchdown s, lift-off s, slip m)].
+
+    heights (3n,) m and positions (3n, 3) world m: one period of n samples, `step` s apart,
+    repeated three times (positions carried on by the loop's travel each time), so that stances
+    across the loop's seam are whole. Each landing is taken once, at sample 2..n+1.
+    """
+    n = len(heights) // 3
+    down = heights < CONTACT_HEIGHT
+    stances = []
+    for first, last in contact_runs(down):
+        if not 2 <= first <= n + 1 or last + 2 >= len(heights):
+            continue
+        # The hoof meets the ground somewhere between a swing frame and a stance frame: extend
+        # the line through the two swing frames beside it down to the stance frame's height.
+        touchdown = (first - 1 + _crossing(heights[first - 1], heights[first - 2],
+                                           heights[first])) * step
+        liftoff = (last + 1 - _crossing(heights[last + 1], heights[last + 2],
+                                        heights[last])) * step
+        slip = np.max(np.linalg.norm(positions[first:last + 1] - positions[first], axis=-1))
+        stances.append((touchdown, liftoff, float(slip)))
+    return stances
+
+
+def _crossing(near: float, far: float, ground: float) -> float:
+    """How many frames (0..1) past the swing frame of height `near` the hoof reaches the height
+    `ground` of the stance frame beyond it, on the line through `near` and the next swing frame
+    out, `far`."""
+    rise = far - near
+    if rise <= 0.0:
+        return 1.0
+    return float(np.clip((near - ground) / rise, 0.0, 1.0))
+
+
+def _dominant_harmonic(signal: np.ndarray) -> int:
+    """The number of cycles over the signal of its strongest sine (0 if it is flat)."""
+    spectrum = np.abs(np.fft.rfft(signal - signal.mean()))
+    if len(spectrum) < 2 or spectrum[1:].max() < 1e-9:
+        return 0
+    return int(np.argmax(spectrum[1:]) + 1)
+
+
+@dataclass(frozen=True)
+class HoofEvents:
+    """When each hoof is down, over one loop of a clip.
+
+    heights: (F, L) m, the toes' heights at every key. stances: per leg name, [(touchdown s,
+    lift-off s, slip m)] with times from the clip's start (a stance across the loop's seam ends
+    after `period`). speed: m/s, the root's travel plus the planted hooves' slide.
+    """
+
+    period: float
+    strides: int
+    speed: float
+    heights: np.ndarray
+    stances: dict
+
+
+def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None) -> HoofEvents:
+    if positions is None:
+        positions = joint_world_positions(clip, rig)
+    samples = clip.frame_count - 1
+    period = float(clip.times[-1] - clip.times[0])
+    step = period / samples
+    hooves = positions[:, rig.hoof_joints]
+    heights = hooves[..., 1]
+
+    # Speed: the root's travel, plus how fast planted hooves slide back (an in-place clip). The
+    # median over frames on the ground ignores the odd frame of a hoof just touching down.
+    root_travel = positions[-1, 0] - positions[0, 0]
+    down = heights < CONTACT_HEIGHT
+    planted = down[:-1] & down[1:]
+    velocity = np.diff(hooves[..., 2], axis=0) / step
+    slide = -float(np.median(velocity[planted])) if planted.any() else 0.0
+    speed = float(root_travel[2]) / period + slide
+    world = hooves.copy()
+    world[..., 2] += slide * clip.times[:, None]
+    loop_travel = root_travel + np.array([0.0, 0.0, slide * period])
+
+    stances: dict[str, list] = {}
     for index, name in enumerate(LEG_NAMES):
-        runs = contact_runs(on_ground[:, index])
-        slips = [np.max(np.linalg.norm(strides[first:last + 1, index]
-                                       - strides[first, index], axis=-1))
-                 for first, last in runs]
-        touchdowns = [first for first, _ in runs if first > 0 or not on_ground[-1, index]]
-        result[name] = {
-            "duty_factor": float(on_ground[:, index].mean()),
-            "touchdown_phase": (touchdowns[0] % frames_per_stride) / frames_per_stride
-            if touchdowns else None,
-            "max_stance_slip_m": float(max(slips)) if slips else 0.0,
-            "lowest_toe_height_m": float(hooves[:, index, 1].min()),
+        one = world[:-1, index]
+        repeated = np.concatenate([one, one + loop_travel, one + 2 * loop_travel])
+        stances[name] = _stances(np.tile(heights[:-1, index], 3), repeated, step)
+        if not stances[name] and down[:-1, index].all():
+            stances[name] = [(0.0, period, float(np.max(np.linalg.norm(one - one[0], axis=-1))))]
+    strides = max(1, len(stances["hind_left"]))
+    return HoofEvents(period, strides, speed, heights, stances)
+
+
+def measure(clip: Clip, rig: Rig) -> dict:
+    """Everything the report says of a clip's gait; see the README for each figure."""
+    positions = joint_world_positions(clip, rig)
+    events = hoof_events(clip, rig, positions)
+    period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
+    heights = events.heights
+    stride_period = period / strides
+    legs: dict[str, dict] = {}
+    for index, name in enumerate(LEG_NAMES):
+        found = stances[name]
+        first = min((touchdown % period for touchdown, _, _ in found), default=None)
+        legs[name] = {
+            "duty_factor": sum(liftoff - touchdown for touchdown, liftoff, _ in found) / period,
+            "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
+            "max_stance_slip_m": max((slip for _, _, slip in found), default=0.0),
+            "lowest_toe_height_m": float(heights[:, index].min()),
         }
-    result["loop_seam_error_m"] = loop_seam_error(clip, skeleton)
+
+    leg_length = hip_height(rig)
+    stride_frequency = strides / period
+    stride_length = speed / stride_frequency
+    phases = {name: legs[name]["touchdown_phase"] for name in LEG_NAMES}
+    result = {
+        "strides": strides,
+        "duration_s": period,
+        "stride_frequency_hz": stride_frequency,
+        "speed_m_s": speed,
+        "stride_length_m": stride_length,
+        "leg_length_m": leg_length,
+        "relative_stride_length": stride_length / leg_length,
+        "froude": speed ** 2 / (GRAVITY * leg_length),
+        "duty_factor": {
+            "fore": float(np.mean([legs[n]["duty_factor"] for n in LEG_NAMES[:2]])),
+            "hind": float(np.mean([legs[n]["duty_factor"] for n in LEG_NAMES[2:]])),
+        },
+        **_footfalls(phases),
+        **_suspension(stances, period, strides),
+        **_body_rhythm(clip, rig, positions, strides),
+        "lowest_hoof_height_m": float(heights.min()),
+        "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
+        "loop_seam_error_m": loop_seam_error(clip, rig),
+        "legs": legs,
+    }
     return result
 
 
-def loop_seam_error(clip: Clip, skeleton: Skeleton) -> float:
+def _footfalls(phases: dict) -> dict:
+    """Hildebrand's lateral phase, the landings grouped into beats, and the number of beats.
+
+    Beats are landings closer than BEAT_TOLERANCE; they are listed from the one after the
+    longest pause where one pause is longest (an asymmetric gait's suspension), else from the
+    left hind's. Within a beat hinds come before fores, left before right: LH+RF.
+    """
+    if any(phase is None for phase in phases.values()):
+        return {"lateral_phase": None, "footfall_order": [], "beats": 0}
+    start = phases["hind_left"]
+    relative = {name: (phase - start) % 1.0 for name, phase in phases.items()}
+    # Float noise may put a leg landing with the left hind just below a whole stride.
+    relative = {name: 0.0 if value > 1.0 - 1e-9 else value for name, value in relative.items()}
+
+    beats: list[list[str]] = []
+    for name in sorted(LEG_NAMES, key=relative.get):
+        if beats and relative[name] - relative[beats[-1][-1]] <= BEAT_TOLERANCE:
+            beats[-1].append(name)
+        else:
+            beats.append([name])
+    if len(beats) > 1 and 1.0 - relative[beats[-1][0]] + relative[beats[0][0]] <= BEAT_TOLERANCE:
+        beats[0] = beats.pop() + beats[0]
+    beats = [sorted(beat, key=lambda name: (name.startswith("front"), name.endswith("right")))
+             for beat in beats]
+    onsets = [min(relative[name] for name in beat) for beat in beats]
+    pauses = [(onsets[(i + 1) % len(beats)] - onsets[i]) % 1.0 or 1.0 for i in range(len(beats))]
+    longest = [i for i, pause in enumerate(pauses) if max(pauses) - pause <= BEAT_TOLERANCE]
+    if len(longest) == 1:
+        first = (longest[0] + 1) % len(beats)
+        beats = beats[first:] + beats[:first]
+    return {"lateral_phase": relative["front_left"],
+            "footfall_order": [[SHORT_NAMES[name] for name in beat] for beat in beats],
+            "beats": len(beats)}
+
+
+def _suspension(stances: dict, period: float, strides: int) -> dict:
+    """Share of the loop with no hoof on the ground, and how many such moments a stride has."""
+    grid = np.linspace(0.0, period, 8000 * strides, endpoint=False)
+    supported = np.zeros(len(grid), dtype=bool)
+    for found in stances.values():
+        for touchdown, liftoff, _ in found:
+            supported |= ((grid - touchdown) % period) < (liftoff - touchdown)
+    airborne = ~supported
+    starts = int(np.count_nonzero(airborne & ~np.roll(airborne, 1)))
+    if airborne.all():
+        starts = 1
+    return {"suspension_share": float(airborne.mean()), "suspensions_per_stride": starts / strides}
+
+
+def _body_rhythm(clip: Clip, rig: Rig, positions: np.ndarray, strides: int) -> dict:
+    """Head nods and trunk lows per stride (the strongest harmonic of their heights) and the
+    trunk's vertical travel."""
+    head = rig.find(HEAD_JOINT)
+    trunk = rig.find(*TRUNK_JOINTS)
+    result: dict = {"head_nods_per_stride": None, "trunk_bounces_per_stride": None,
+                    "trunk_vertical_mm": None}
+    if head:
+        result["head_nods_per_stride"] = _dominant_harmonic(positions[:-1, head[0], 1]) / strides
+    if trunk:
+        height = positions[:-1, trunk, 1].mean(axis=1)
+        result["trunk_bounces_per_stride"] = _dominant_harmonic(height) / strides
+        result["trunk_vertical_mm"] = float(np.ptp(height) * 1000.0)
+    return result
+
+
+def loop_seam_error(clip: Clip, rig: Rig) -> float:
     """Largest distance (m) between any joint's first and last pose, relative to the root."""
-    positions, _ = forward_kinematics(skeleton.parents, clip.local_translations[[0, -1]],
+    positions, _ = forward_kinematics(rig.parents, clip.local_translations[[0, -1]],
                                       clip.local_rotations[[0, -1]])
     relative = positions - positions[:, :1]
     return float(np.max(np.linalg.norm(relative[1] - relative[0], axis=-1)))

@@ -21,6 +21,8 @@ from .schema import REQUIRED, Field, Located, Reader, read_yaml
 # The fixed leg order used in every (..., L, ...) array.
 LEG_NAMES = ("front_left", "front_right", "hind_left", "hind_right")
 HOOF_JOINTS = ("front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
+# A rig read from a file, with no template, finds its hips by these names (else the pelvis).
+HIP_JOINTS = ("hind_femur_l", "hind_femur_r")
 
 # A fore leg chain: scapula (the girdle, swung by the model), humerus (the IK root, at the point
 # of shoulder), radius (elbow), carpus (knee), cannon, pastern (fetlock), hoof (the toe).
@@ -46,29 +48,20 @@ class LegChain:
 
 
 @dataclass(frozen=True)
-class Skeleton:
-    """A joint hierarchy in its rest pose. Arrays are read-only.
+class Rig:
+    """A joint hierarchy in its rest pose: all a clip needs to be played or measured (a glTF
+    file read back gives one). Arrays are read-only.
 
     parents: (J,) int, -1 for the root; every parent comes before its children.
     rest_translations: (J, 3) metres, local (the joint's offset in its parent's space).
     rest_rotations: (J, 4) local, (x, y, z, w).
-    tips: (J, 3) metres, local: where each joint's bone ends (its main child, or the template's
-        `tip` for leaves); used for proxy meshes and BVH end sites.
     """
 
     name: str
-    source: str
     joint_names: tuple[str, ...]
     parents: np.ndarray
     rest_translations: np.ndarray
     rest_rotations: np.ndarray
-    tips: np.ndarray
-    pelvis: int
-    spine: tuple[int, ...]
-    neck: tuple[int, ...]
-    head: int
-    tail: tuple[int, ...]
-    legs: tuple[LegChain, ...]
 
     @property
     def joint_count(self) -> int:
@@ -77,16 +70,44 @@ class Skeleton:
     def index(self, name: str) -> int:
         return self.joint_names.index(name)
 
-    @property
-    def hoof_joints(self) -> np.ndarray:
-        """(L,) joint indices of the hooves in LEG_NAMES order."""
-        return np.array([leg.joint("hoof") for leg in self.legs])
-
     def children(self, joint: int) -> list[int]:
         return [child for child, parent in enumerate(self.parents) if parent == joint]
 
+    def find(self, *names: str) -> list[int]:
+        """Indices of those of `names` the rig has."""
+        return [self.index(name) for name in names if name in self.joint_names]
 
-def rest_model_transforms(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
+    @property
+    def hoof_joints(self) -> np.ndarray:
+        """(L,) joint indices of the hooves in LEG_NAMES order (every rig names them so)."""
+        return np.array([self.index(name) for name in HOOF_JOINTS])
+
+    def hip_joints(self) -> list[int]:
+        return self.find(*HIP_JOINTS) or self.find("pelvis")
+
+
+@dataclass(frozen=True)
+class Skeleton(Rig):
+    """A Rig from a template, with the body parts and leg chains the model drives.
+
+    tips: (J, 3) metres, local: where each joint's bone ends (its main child, or the template's
+        `tip` for leaves); used for proxy meshes and BVH end sites.
+    """
+
+    source: str
+    tips: np.ndarray
+    pelvis: int
+    spine: tuple[int, ...]
+    neck: tuple[int, ...]
+    head: int
+    tail: tuple[int, ...]
+    legs: tuple[LegChain, ...]
+
+    def hip_joints(self) -> list[int]:
+        return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
+
+
+def rest_model_transforms(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
     """Model-space rest positions (J, 3) and rotations (J, 4)."""
     positions = np.zeros((skeleton.joint_count, 3))
     rotations = np.zeros((skeleton.joint_count, 4))
@@ -101,11 +122,11 @@ def rest_model_transforms(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
     return positions, rotations
 
 
-def hip_height(skeleton: Skeleton) -> float:
-    """Rest height of the hind IK roots (m): the leg length used for Froude numbers."""
-    positions, _ = rest_model_transforms(skeleton)
-    hips = [leg.joint("femur") for leg in skeleton.legs if not leg.is_fore]
-    return float(np.mean(positions[hips, 1]))
+def hip_height(rig: Rig) -> float:
+    """Rest height (m) of the hip joints: the leg length of Froude numbers and stride laws."""
+    positions, _ = rest_model_transforms(rig)
+    hips = rig.hip_joints()
+    return float(np.mean(positions[hips, 1])) if hips else float("nan")
 
 
 _VECTOR = Field("offset", "vector3", REQUIRED, "m", "")

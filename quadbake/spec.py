@@ -47,6 +47,8 @@ SCHEMA = Section("", "", (
     Field("speed_m_s", "number", REQUIRED, "m/s",
           "forward speed; stride length = speed / stride frequency", 0.0, 20.0),
     Section("body", "the trunk", (
+        Field("height_m", "number", 0.0, "m",
+              "raises (+) or lowers (-) the trunk from its rest height", -0.3, 0.1),
         Field("bounce_m", "number", 0.02, "m", "Bounce: vertical amplitude of the trunk",
               0.0, 0.3),
         Field("bounces_per_stride", "integer", 2, "", "trunk lows per stride", 0, 4),
@@ -65,6 +67,11 @@ SCHEMA = Section("", "", (
         Field("c_error", "number", 1.0, "", "C_error: spine swings per stride", 0.0, 8.0),
         Field("wave_lag", "number", 0.0, _PHASE,
               "delay of the swing from one spine joint to the next: a travelling wave", 0.0),
+        Field("flex_deg", "number", 0.0, "deg",
+              "flexion (back rounded) and extension of each spine joint, as eq. (1) in the "
+              "sagittal plane", 0.0, 20.0),
+        Field("flexes_per_stride", "number", 1.0, "", "flexions per stride", 0.0, 4.0),
+        Field("flex_phase", "number", 0.0, _PHASE, "when the back is most rounded", 0.0),
     )),
     Section("sternum", "front leg frame, eq. (4): tZ = cos(tf * M_freq - pi/4) * L_osc * C_error"
                        " + J_error", (
@@ -124,6 +131,7 @@ class GaitSpec:
     source: str
     stride_frequency: float  # strides/s
     speed: float  # m/s
+    trunk_height: float  # m
     bounce: float  # m
     bounces_per_stride: int
     bounce_phase: float
@@ -134,6 +142,9 @@ class GaitSpec:
     spine_swing: float  # rad, M_osc
     spine_c_error: float
     spine_wave_lag: float
+    spine_flex: float  # rad
+    spine_flexes_per_stride: float
+    spine_flex_phase: float
     sternum_l_osc: float  # m
     sternum_c_error: float
     sternum_j_error: float  # m
@@ -166,7 +177,8 @@ def load(path: Path) -> GaitSpec:
 
     cycle = values["cycle"]
     for section, key in (("body", "bounce_phase"), ("body", "pitch_phase"),
-                         ("spine", "wave_lag"), ("head", "nod_phase"), ("tail", "wave_lag")):
+                         ("spine", "wave_lag"), ("spine", "flex_phase"), ("head", "nod_phase"),
+                         ("tail", "wave_lag")):
         value = values[section][key]
         if value >= cycle:
             node = entries[section].value[key]
@@ -205,12 +217,14 @@ def load(path: Path) -> GaitSpec:
     return GaitSpec(
         name=values["name"] or path.stem, source=str(path),
         stride_frequency=frequency, speed=values["speed_m_s"],
-        bounce=body["bounce_m"], bounces_per_stride=body["bounces_per_stride"],
+        trunk_height=body["height_m"], bounce=body["bounce_m"], bounces_per_stride=body["bounces_per_stride"],
         bounce_phase=body["bounce_phase"] / cycle, pitch=math.radians(body["pitch_deg"]),
         pitches_per_stride=body["pitches_per_stride"], pitch_phase=body["pitch_phase"] / cycle,
         high=math.radians(body["high_deg"]),
         spine_swing=math.radians(spine["m_osc_deg"]), spine_c_error=spine["c_error"],
-        spine_wave_lag=spine["wave_lag"] / cycle,
+        spine_wave_lag=spine["wave_lag"] / cycle, spine_flex=math.radians(spine["flex_deg"]),
+        spine_flexes_per_stride=spine["flexes_per_stride"],
+        spine_flex_phase=spine["flex_phase"] / cycle,
         sternum_l_osc=sternum["l_osc_m"], sternum_c_error=sternum["c_error"],
         sternum_j_error=sternum["j_error_m"],
         head_high=math.radians(head["head_high_deg"]), head_pos=math.radians(head["head_pos_deg"]),

@@ -15,7 +15,7 @@ from quadbake import bake, resources, skeleton, spec
 
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = Path(__file__).resolve().parent / "tools"
-REFERENCE = yaml.safe_load((Path(__file__).parent / "reference" / "horse_gaits.yaml").read_text())
+REFERENCE = yaml.safe_load((ROOT / "quadbake" / "reference" / "horse_gaits.yaml").read_text())
 PRESETS = resources.names(resources.gaits_folder())
 
 

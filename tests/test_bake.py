@@ -27,7 +27,7 @@ def test_key_times_are_k_over_fps_with_both_ends(preset):
 
 def test_planted_hooves_do_not_slip_and_never_go_below_ground(preset):
     result = baked(preset, cycles=2)
-    hooves = metrics.hoof_world_positions(result.clip, horse())
+    hooves = metrics.joint_world_positions(result.clip, horse())[:, horse().hoof_joints]
     assert hooves[..., 1].min() >= -1e-9
     for leg, name in enumerate(LEGS):
         assert result.report["legs"][name]["unreached_ik_frames"] == 0
@@ -53,7 +53,7 @@ def test_the_clip_loops_exactly(preset):
     assert np.max(np.abs(relative[-1] - relative[0])) < 1e-9
     assert np.max(quat_angle(rotations[-1], rotations[0])) < 1e-6
     travel = clip_.local_translations[-1, 0] - clip_.local_translations[0, 0]
-    assert np.allclose(travel, [0, 0, 3 * result.report["stride_length_m"]])
+    assert np.allclose(travel, [0, 0, 3 * result.report["asked"]["stride_length_m"]])
     assert result.report["loop_seam_error_m"] < 1e-9
 
 
@@ -130,7 +130,7 @@ def test_the_stride_is_rounded_to_whole_frames():
 
 
 def test_an_unreachable_gait_is_counted_not_hidden(write_yaml):
-    text = resources.find_gait("trot").read_text().replace("speed_m_s: 3.3", "speed_m_s: 9.0")
+    text = resources.find_gait("trot").read_text().replace("speed_m_s: 3.25", "speed_m_s: 9.0")
     result = bake.bake(spec.load(write_yaml(text)), horse(), bake.Settings())
     unreached = [result.report["legs"][name]["unreached_ik_frames"] for name in LEGS]
     assert sum(unreached) > 0

@@ -120,7 +120,7 @@ def test_a_failed_run_never_clobbers_an_existing_file(tmp_path):
     output = tmp_path / "horse.glb"
     output.write_bytes(b"keep me")
     bad = tmp_path / "bad.yaml"
-    bad.write_text(GOOD_SPEC.replace("speed_m_s: 3.3", "speed_m_s: -3"))
+    bad.write_text(GOOD_SPEC.replace("speed_m_s: 3.25", "speed_m_s: -3"))
     assert run("--gait", str(bad), "-o", str(output)).exit_code == 2
     assert output.read_bytes() == b"keep me"
 

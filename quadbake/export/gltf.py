@@ -18,9 +18,10 @@ import pygltflib as gl
 
 from .. import __version__, quat
 from ..clip import Clip
+from ..errors import QuadbakeError
 from ..files import write_bytes
 from ..proxy import proxy_mesh
-from ..skeleton import Skeleton, rest_model_transforms
+from ..skeleton import HOOF_JOINTS, Rig, Skeleton, rest_model_transforms
 
 _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -156,3 +157,98 @@ def _unique(name: str, taken: set[str]) -> str:
         candidate = f"{name}_{number}"
     taken.add(candidate)
     return candidate
+
+
+def read(path: Path) -> tuple[Rig, list[Clip]]:
+    """A glTF file's skin as a Rig and each of its animations as a Clip, resampled at the
+    animation's own key spacing; for measuring clips, ours or anyone's with quadbake's joint
+    names. Joints the animation does not key keep their node's rest transform."""
+    try:
+        document = gl.GLTF2().load(str(path))
+    except FileNotFoundError:
+        raise QuadbakeError("no such file", file=str(path)) from None
+    except Exception as error:  # pygltflib raises many kinds on files that are not glTF
+        raise QuadbakeError(f"is not a readable glTF file ({type(error).__name__})",
+                            file=str(path)) from None
+    if document is None or not document.skins:
+        raise QuadbakeError("has no skin; expected a skinned glTF", file=str(path))
+    blob = _buffer(document, path)
+    nodes = document.nodes
+    listed = list(document.skins[0].joints)
+    parent_of = {child: node for node, item in enumerate(nodes) for child in item.children or []}
+
+    def depth(node: int) -> int:  # below the skin's topmost joint
+        return 0 if parent_of.get(node) not in listed else 1 + depth(parent_of[node])
+    parents_first = all(parent_of.get(node) not in listed
+                        or listed.index(parent_of[node]) < position
+                        for position, node in enumerate(listed))
+    joints = listed if parents_first else sorted(
+        listed, key=lambda node: (depth(node), listed.index(node)))
+    if any(nodes[node].matrix for node in joints):
+        raise QuadbakeError("has joints with a matrix; expected TRS joints", file=str(path))
+    rest_translations = np.array([nodes[n].translation or [0.0, 0.0, 0.0] for n in joints])
+    rest_rotations = np.array([nodes[n].rotation or [0.0, 0.0, 0.0, 1.0] for n in joints])
+    names = tuple(nodes[node].name or f"joint_{node}" for node in joints)
+    missing = [name for name in HOOF_JOINTS if name not in names]
+    if missing:
+        raise QuadbakeError(f"has no joint named {', '.join(missing)}; expected quadbake's hoof "
+                            "names", file=str(path))
+    parents = np.array([joints.index(parent_of[node]) if parent_of.get(node) in joints else -1
+                        for node in joints])
+    rig = Rig(nodes[joints[0]].name or "rig", names, parents, rest_translations, rest_rotations)
+
+    def accessor(index: int) -> np.ndarray:
+        info = document.accessors[index]
+        if info.componentType != _FLOAT:
+            raise QuadbakeError("has animation data that is not float; expected float keys",
+                                file=str(path))
+        view = document.bufferViews[info.bufferView]
+        width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[info.type]
+        data = np.frombuffer(blob, dtype="<f4", count=info.count * width,
+                             offset=(view.byteOffset or 0) + (info.byteOffset or 0))
+        return data.reshape(info.count, width).astype(float) if width > 1 else data.astype(float)
+
+    clips = []
+    for number, animation in enumerate(document.animations):
+        inputs = [accessor(sampler.input) for sampler in animation.samplers]
+        start = min(times[0] for times in inputs)
+        end = max(times[-1] for times in inputs)
+        step = float(np.median(np.concatenate([np.diff(times) for times in inputs])))
+        count = int(round((end - start) / step)) + 1
+        times = start + np.arange(count) * step
+        translations = np.broadcast_to(rest_translations, (count, len(joints), 3)).copy()
+        rotations = np.broadcast_to(rest_rotations, (count, len(joints), 4)).copy()
+        for channel in animation.channels:
+            if channel.target.node not in joints or channel.target.path not in (
+                    "translation", "rotation"):
+                continue
+            sampler = animation.samplers[channel.sampler]
+            keys = accessor(sampler.output)
+            key_times = accessor(sampler.input)
+            joint = joints.index(channel.target.node)
+            if channel.target.path == "translation":
+                translations[:, joint] = np.stack(
+                    [np.interp(times, key_times, keys[:, axis]) for axis in range(3)], axis=-1)
+            else:
+                keys = quat.hemisphere_continuous(keys)
+                rotations[:, joint] = quat.normalize(np.stack(
+                    [np.interp(times, key_times, keys[:, axis]) for axis in range(4)], axis=-1))
+        clips.append(Clip(name=animation.name or f"animation_{number}",
+                          fps=max(1, int(round(1.0 / step))), times=times,
+                          local_translations=translations, local_rotations=rotations))
+    if not clips:
+        raise QuadbakeError("has no animation to measure", file=str(path))
+    return rig, clips
+
+
+def _buffer(document: gl.GLTF2, path: Path) -> bytes:
+    blob = document.binary_blob()
+    if blob is not None:
+        return blob
+    uri = document.buffers[0].uri or ""
+    if uri.startswith("data:"):
+        return document.decode_data_uri(uri)
+    try:
+        return (path.parent / uri).read_bytes()
+    except OSError:
+        raise QuadbakeError(f"buffer {uri!r} cannot be read", file=str(path)) from None

@@ -37,14 +37,14 @@ joints:
   - {name: front_cannon_r, parent: front_carpus_r, offset: [0, -0.07, 0]}
   - {name: front_pastern_r, parent: front_cannon_r, offset: [0, -0.26, 0]}  # fetlock
   - {name: front_hoof_r, parent: front_pastern_r, offset: [0, -0.17, 0.11], tip: [0, 0, -0.13]}  # toe, on the ground; the tip is the heel
-  - {name: hind_femur_l, parent: pelvis, offset: [0.2, -0.16, -0.06]}  # hip joint
-  - {name: hind_tibia_l, parent: hind_femur_l, offset: [0, -0.34, 0.22]}  # stifle (patella)
+  - {name: hind_femur_l, parent: pelvis, offset: [0.2, -0.1, -0.08]}  # hip joint
+  - {name: hind_tibia_l, parent: hind_femur_l, offset: [0, -0.4, 0.24]}  # stifle (patella)
   - {name: hind_hock_l, parent: hind_tibia_l, offset: [0, -0.35, -0.34]}  # hock (calcaneus)
   - {name: hind_cannon_l, parent: hind_hock_l, offset: [0, -0.08, 0]}
   - {name: hind_pastern_l, parent: hind_cannon_l, offset: [0, -0.32, 0.02]}  # fetlock
   - {name: hind_hoof_l, parent: hind_pastern_l, offset: [0, -0.17, 0.11], tip: [0, 0, -0.12]}  # toe, on the ground; the tip is the heel
-  - {name: hind_femur_r, parent: pelvis, offset: [-0.2, -0.16, -0.06]}  # hip joint
-  - {name: hind_tibia_r, parent: hind_femur_r, offset: [0, -0.34, 0.22]}  # stifle (patella)
+  - {name: hind_femur_r, parent: pelvis, offset: [-0.2, -0.1, -0.08]}  # hip joint
+  - {name: hind_tibia_r, parent: hind_femur_r, offset: [0, -0.4, 0.24]}  # stifle (patella)
   - {name: hind_hock_r, parent: hind_tibia_r, offset: [0, -0.35, -0.34]}  # hock (calcaneus)
   - {name: hind_cannon_r, parent: hind_hock_r, offset: [0, -0.08, 0]}
   - {name: hind_pastern_r, parent: hind_cannon_r, offset: [0, -0.32, 0.02]}  # fetlock

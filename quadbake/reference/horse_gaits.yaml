@@ -1,4 +1,5 @@
-# Copied from the project's shared/reference/horse_gaits.yaml so that the tests run from any clone.
+# Bundled with quadbake: presets cite it, --speed follows its scaling laws, and the preset table and
+# tests compare the baked gaits with it. Copied from the project's shared/reference/horse_gaits.yaml.
 # Published horse gait measurements, for setting the presets in gaits/ and for the project's own
 # realism tests. Each block names its source; "derived" means arithmetic on the cited numbers.
 #

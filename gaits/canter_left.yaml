@@ -1,0 +1,35 @@
+# Canter, left lead: three beats then one suspension: the trailing hind, the diagonal pair together,
+# then the leading fore, after whose lift-off the horse is in the air. The head nods and the trunk
+# rocks once a stride. Figures from quadbake/reference/horse_gaits.yaml, gaits.canter, unless a comment says otherwise.
+name: canter_left
+cycle: 1                        # phases and durations below are stride fractions
+stride_frequency_hz: 1.8        # stride_hz 1.6-2.06 (Wickler et al. 2002: 1.85 at 5 m/s)
+speed_m_s: 5.5                  # speed_m_s 4.4-7.5
+body:
+  height_m: -0.02               # not in the reference: a slightly lowered trunk lengthens the reach
+  bounce_m: 0.03                # not in the reference
+  bounces_per_stride: 1         # the canter rocks once a stride
+  bounce_phase: 0.2             # lowest with the diagonal pair down
+  pitch_deg: 2.5                # not in the reference: the rocking, forehand up after the lead
+  pitches_per_stride: 1
+  pitch_phase: 0.45             # forehand lowest as the leading fore takes the weight
+head:
+  nod_deg: 5
+  head_oscillation: 1           # head_nods_per_stride 1
+  nod_phase: 0.4
+tail:
+  swing_deg: 2
+  tail_swing: 1
+spine:
+  m_osc_deg: 1.0
+  flex_deg: 1.5                 # not in the reference: the back flexes once a stride
+  flexes_per_stride: 1
+  flex_phase: 0.9               # rounded in the suspension, hinds coming under
+leg_action:
+  carpus_flex_deg: 90
+  hoof_flex_deg: 75
+legs:                           # sequence [RH, [LH, RF], LF], the mirror of the right lead; duty factor not in the reference (0.35)
+  hind_right:  {impact_phase: 0.00, impact_duration: 0.35, lift_m: 0.12}   # trailing hind
+  hind_left:   {impact_phase: 0.20, impact_duration: 0.35, lift_m: 0.12}   # diagonal pair
+  front_right: {impact_phase: 0.20, impact_duration: 0.35, lift_m: 0.15}
+  front_left:  {impact_phase: 0.40, impact_duration: 0.35, lift_m: 0.15}   # leading fore
