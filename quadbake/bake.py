@@ -1,7 +1,10 @@
-"""The pipeline: gait spec + skeleton + settings -> Clip and what the bake measured.
+"""The pipeline: a gait (or a sequence of gaits) + skeleton + settings -> clips and what the bake
+measured.
 
-    stride phase (clip.py) -> body oscillations (gait.py, eq. 1, 2, 4) -> body FK
-    -> leg cycle and toe targets (gait.py) -> leg IK and hoof FK (kinematics.py) -> Clip
+    track of values over time (timeline.py) -> stride phase, travel, oscillator cycles
+    -> body oscillations (gait.py, eq. 1, 2, 4) -> the animator's layer on the body (layers.py)
+    -> body FK -> leg cycle and toe targets (gait.py) -> leg IK and hoof FK (kinematics.py)
+    -> the animator's layer on the legs -> root motion mode -> Clip
 """
 
 from __future__ import annotations
@@ -10,27 +13,39 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from . import gait, metrics, quat
+from . import gait, layers, metrics, quat
 from .clip import Clip, frozen, loop_timing
 from .kinematics import forward_kinematics, solve_legs
 from .skeleton import LEG_NAMES, Skeleton, rest_model_transforms
-from .spec import GaitSpec
+from .spec import GaitSpec, Sequence
+from .timeline import Track, track_of
+
+ROOT_MOTIONS = ("travel", "in_place", "pelvis")
 
 
 @dataclass(frozen=True)
 class Settings:
-    """How to sample: frames per second, strides in the clip, and root motion."""
+    """How to sample and where the forward motion goes.
+
+    root_motion: "travel" (the root joint carries it), "in_place" (nothing does; the speed goes
+    in the metadata) or "pelvis" (the pelvis carries it, for tools that expect motion on the
+    hips). seconds: the length of a clip that does not loop (animated values, sequences); a
+    steady gait loops over `cycles` strides. base_layer: also return the procedural base alone.
+    """
 
     fps: int = 30
     cycles: int = 1
-    in_place: bool = False  # True: the root stays at the origin; the speed goes in the metadata
+    root_motion: str = "travel"
+    seconds: float | None = None
+    base_layer: bool = False
 
 
 @dataclass(frozen=True)
 class Pose:
     """Local transforms over frames, plus what the IK could not reach.
 
-    local_translations (F, J, 3) m, local_rotations (F, J, 4), unreached (F, L) bool.
+    local_translations (F, J, 3) m, local_rotations (F, J, 4), unreached (F, L) bool; the root
+    travels toward +Z.
     """
 
     local_translations: np.ndarray
@@ -38,50 +53,56 @@ class Pose:
     unreached: np.ndarray
 
 
-def pose(spec: GaitSpec, skeleton: Skeleton, stride_phase: np.ndarray) -> Pose:
-    """The travelling pose at each stride phase (F,): every frame independent of the others."""
-    frames = len(stride_phase)
-    joints = skeleton.joint_count
+def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool = True) -> Pose:
+    """The travelling pose at `times` (F,) s: each frame depends only on its own time."""
+    values = track.values(times)
+    stride_phase = track.stride_phase(times)
+    frames, joints = len(times), skeleton.joint_count
     translations = np.broadcast_to(skeleton.rest_translations, (frames, joints, 3)).copy()
     rotations = np.broadcast_to(skeleton.rest_rotations, (frames, joints, 4)).copy()
 
     def turn(joint: int, rotation: np.ndarray) -> None:
         rotations[:, joint] = quat.multiply(rotations[:, joint], rotation)
 
-    # Root motion: the body travels stride_length per stride toward +Z.
-    translations[:, 0, 2] += spec.stride_length * stride_phase
-    translations[:, skeleton.pelvis, 1] += spec.trunk_height + gait.trunk_bounce(spec,
-                                                                                  stride_phase)
-    turn(skeleton.pelvis, quat.about_x(gait.trunk_pitch(spec, stride_phase)))
-    flex = quat.about_x(gait.spine_flex(spec, stride_phase))
-    for joint, yaw in zip(skeleton.spine,
-                          gait.spine_swing(spec, stride_phase, len(skeleton.spine)).T):
+    def cycles(harmonic: str) -> np.ndarray:
+        return track.cycles(harmonic, times)
+
+    translations[:, 0, 2] += track.travel(times)
+    translations[:, skeleton.pelvis, 1] += values.trunk_height + gait.trunk_bounce(
+        values, cycles("bounces_per_stride"))
+    turn(skeleton.pelvis, quat.about_x(gait.trunk_pitch(values, cycles("pitches_per_stride"))))
+    flex = quat.about_x(gait.spine_flex(values, cycles("spine_flexes_per_stride")))
+    swing = gait.spine_swing(values, cycles("spine_c_error"), len(skeleton.spine))
+    for joint, yaw in zip(skeleton.spine, swing.T):
         turn(joint, quat.multiply(flex, quat.about_y(yaw)))
-    translations[:, skeleton.spine[-1], 2] += gait.sternum_offset(spec, stride_phase)
+    translations[:, skeleton.spine[-1], 2] += gait.sternum_offset(values, stride_phase)
     # Positive about X tips a joint's forward-pointing bone down: the neck rises by minus its
     # angle, the tail (pointing back) by plus.
-    turn(skeleton.neck[0], quat.about_x(np.full(frames, -(spec.high + spec.head_high))))
-    nod = gait.head_nod(spec, stride_phase) / len(skeleton.neck)
+    turn(skeleton.neck[0], quat.about_x(-(values.high + values.head_high)))
+    nod = gait.head_nod(values, cycles("head_oscillation")) / len(skeleton.neck)
     for joint in skeleton.neck:
         turn(joint, quat.about_x(nod))
-    turn(skeleton.head, quat.about_x(np.full(frames, -spec.head_pos)))
-    turn(skeleton.tail[0], quat.about_x(np.full(frames, spec.high)))
-    for joint, yaw in zip(skeleton.tail, gait.tail_swing(spec, stride_phase,
-                                                           len(skeleton.tail)).T):
+    turn(skeleton.head, quat.about_x(-values.head_pos))
+    turn(skeleton.tail[0], quat.about_x(values.high))
+    tail = gait.tail_swing(values, cycles("tail_swing"), len(skeleton.tail))
+    for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
 
+    body_layer, leg_layer = layers.split(track.user_layer if with_layer else (), skeleton)
+    layers.compose(body_layer, skeleton, times, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
     rest_positions, _ = rest_model_transforms(skeleton)
-    cycle = gait.leg_cycle(spec, stride_phase)
+    cycle = gait.leg_cycle(track.events, track.travel, times)
     is_fore = np.array([leg.is_fore for leg in skeleton.legs])
     leg_rotations, unreached = solve_legs(
         skeleton, body_positions, body_rotations,
-        toe_targets=gait.toe_targets(spec, cycle, rest_positions[skeleton.hoof_joints]),
-        hoof_pitch=gait.hoof_pitch(spec, cycle),
-        carpus_flex=gait.carpus_flex(spec, cycle, is_fore),
-        coffin_flex=gait.coffin_flex(spec, cycle))
+        toe_targets=gait.toe_targets(values, cycle, rest_positions[skeleton.hoof_joints]),
+        hoof_pitch=gait.hoof_pitch(values, cycle),
+        carpus_flex=gait.carpus_flex(values, cycle, is_fore),
+        coffin_flex=gait.coffin_flex(values, cycle))
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
+    layers.compose(leg_layer, skeleton, times, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
 
 
@@ -89,50 +110,93 @@ def pose(spec: GaitSpec, skeleton: Skeleton, stride_phase: np.ndarray) -> Pose:
 class Bake:
     clip: Clip
     report: dict
+    base: Clip | None = None  # the procedural base alone, where Settings.base_layer asked
 
 
-def bake(spec: GaitSpec, skeleton: Skeleton, settings: Settings) -> Bake:
-    """Sample the gait into a looping clip and measure what came out."""
-    timing = loop_timing(spec.stride_frequency, settings.fps, settings.cycles)
-    # The rounded stride keeps the asked speed; the stride length follows.
-    spec = replace(spec, stride_frequency=timing.stride_frequency)
-    result = pose(spec, skeleton, timing.stride_phase())
-    translations = result.local_translations
-    if settings.in_place:
+def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.ndarray, int | None]:
+    """The track to sample, the key times, and the frames per stride of a looping clip (None
+    for a clip that does not loop).
+
+    A steady gait loops over whole strides of whole frames: its stride frequency is rounded so a
+    stride is a whole number of frames (clip.loop_timing). Anything that changes over time plays
+    for its own length: the sequence's seconds, the last key's time, or settings.seconds.
+    """
+    if isinstance(gait, GaitSpec) and gait.is_steady and settings.seconds is None:
+        timing = loop_timing(gait.stride_frequency, settings.fps, settings.cycles)
+        steady = replace(gait, stride_frequency=timing.stride_frequency)
+        times = timing.key_times()
+        return track_of(steady, float(times[-1])), times, timing.frames_per_stride
+    track = track_of(gait, settings.seconds)
+    frames = max(1, int(round(track.duration * settings.fps)))
+    return track, np.arange(frames + 1) / settings.fps, None
+
+
+def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> Bake:
+    """Sample the gait into a clip and measure what came out."""
+    track, times, frames_per_stride = sampling(gait, settings)
+    result = pose(track, skeleton, times)
+    clip = _clip(track, skeleton, times, result, settings)
+    base = None
+    if settings.base_layer:
+        base_pose = pose(track, skeleton, times, with_layer=False)
+        base = replace(_clip(track, skeleton, times, base_pose, settings),
+                       name=f"{track.name}_base")
+    report = _report(track, skeleton, clip, frames_per_stride, result.unreached)
+    return Bake(clip, report, base)
+
+
+def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
+          settings: Settings) -> Clip:
+    translations = result.local_translations.copy()
+    travel = translations[:, 0, 2] - skeleton.rest_translations[0, 2]
+    if settings.root_motion != "travel":
         translations[:, 0] = skeleton.rest_translations[0]
+    if settings.root_motion == "pelvis":
+        translations[:, skeleton.pelvis, 2] += travel
+    duration = float(times[-1] - times[0])
     metadata = {
         "generator": "quadbake",
-        "gait": spec.name,
-        "root_motion": "in_place" if settings.in_place else "travel",
-        "speed_m_s": spec.speed,
-        "stride_frequency_hz": timing.stride_frequency,
-        "stride_length_m": spec.stride_length,
+        "gait": track.name,
+        "root_motion": settings.root_motion,
+        "speed_m_s": float(travel[-1] - travel[0]) / duration if duration > 0 else 0.0,
         "fps": settings.fps,
-        "strides": settings.cycles,
+        "looping": track.is_steady,
     }
-    clip = Clip(name=spec.name, fps=settings.fps, times=frozen(timing.key_times()),
+    if track.is_steady:
+        spec = track.segments[0].spec
+        metadata.update(speed_m_s=spec.speed, stride_frequency_hz=spec.stride_frequency,
+                        stride_length_m=spec.stride_length, strides=settings.cycles)
+    else:
+        # The speed as it changes, four times a second: what an in-place clip's user drives the
+        # character with.
+        at = np.arange(0.0, duration + 1e-9, 0.25)
+        metadata["speed_keys_s_m_s"] = [[float(t), float(v)] for t, v in
+                                        zip(at, track.values(at).speed)]
+    return Clip(name=track.name, fps=settings.fps, times=frozen(times),
                 local_translations=frozen(translations),
                 local_rotations=frozen(quat.hemisphere_continuous(result.local_rotations)),
                 metadata=metadata)
-    report = _report(spec, skeleton, clip, timing.frames_per_stride, result.unreached)
-    return Bake(clip, report)
 
 
-def _report(spec: GaitSpec, skeleton: Skeleton, clip: Clip, frames_per_stride: int,
+def _report(track: Track, skeleton: Skeleton, clip: Clip, frames_per_stride: int | None,
             unreached: np.ndarray) -> dict:
     """What the bake asked for, beside what metrics measured of the clip it made."""
-    measured = metrics.measure(clip, skeleton)
+    measured = metrics.measure(clip, skeleton, looping=frames_per_stride is not None)
     for index, name in enumerate(LEG_NAMES):
         measured["legs"][name]["unreached_ik_frames"] = int(unreached[:, index].sum())
+    asked = {}
+    if track.is_steady:
+        spec = track.segments[0].spec
+        asked = {"stride_frequency_hz": spec.stride_frequency, "speed_m_s": spec.speed,
+                 "stride_length_m": spec.stride_length}
     return {
-        "gait": spec.name,
-        "source": spec.source,
+        "gait": track.name,
+        "source": track.source,
         "skeleton": skeleton.name,
         "fps": clip.fps,
         "frames": clip.frame_count,
         "frames_per_stride": frames_per_stride,
         "root_motion": clip.metadata["root_motion"],
-        "asked": {"stride_frequency_hz": spec.stride_frequency, "speed_m_s": spec.speed,
-                  "stride_length_m": spec.stride_length},
+        "asked": asked,
         **measured,
     }

@@ -55,7 +55,7 @@ def is_folder_output(output: str) -> bool:
 
 def plan(gait_names: list[str], output: str, formats: list[str] | None,
          plot: str | None = None, speed_m_s: float | None = None,
-         skeleton_name: str = "horse") -> list[Job]:
+         skeleton_name: str = "horse", base_layer: bool = False) -> list[Job]:
     """The jobs for one command line; every usage problem is a QuadbakeError before any bake.
 
     A folder output gets `<folder>/<gait>.<format>` for each gait and format, one job per gait.
@@ -72,6 +72,13 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
     gaits = expand_gaits(gait_names)
     plots = _plots(plot, gaits)
     jobs = _outputs(gaits, output, formats)
+    if base_layer:
+        single = sorted({name for job in jobs for _, name in job.outputs
+                         if not export.FORMATS[name].several_clips})
+        if single:
+            raise QuadbakeError(f"--layers writes the base as a second animation, which "
+                                f"{', '.join(single)} cannot hold; expected glTF (glb, gltf)",
+                                key="--layers")
     return [replace(job, plots=tuple(plots[gaits.index(gait)] for gait in job.gaits),
                     speed=speed_m_s) for job in jobs]
 
@@ -136,9 +143,14 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings,
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
             gait_spec = spec.load(gait)
             if job.speed is not None:
+                if not (isinstance(gait_spec, spec.GaitSpec) and gait_spec.is_steady):
+                    raise QuadbakeError("--speed moves a steady gait; this is a sequence or has "
+                                        "animated values", file=str(gait))
                 gait_spec = speed.at_speed(gait_spec, job.speed, skeleton.hip_height(rig))
             result = bake.bake(gait_spec, rig, settings)
             clips.append(result.clip)
+            if result.base is not None:
+                clips.append(result.base)
             reports.append(result.report)
             if plot_path is not None:
                 plot_path.parent.mkdir(exist_ok=True)

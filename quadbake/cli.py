@@ -72,8 +72,17 @@ def _fail(message: str) -> None:
               help="Keys per second.")
 @click.option("--cycles", type=click.IntRange(1, 100000), default=1, show_default=True,
               help="Strides in the clip (it loops either way).")
-@click.option("--in-place", is_flag=True,
-              help="Keep the root at the origin; the speed goes in the file's metadata.")
+@click.option("--root-motion", type=click.Choice(["travel", "in-place", "pelvis"]),
+              default="travel", show_default=True,
+              help="Where the forward motion goes: the root joint (Unity, Unreal), nowhere "
+                   "(the speed goes in the file's metadata), or the pelvis.")
+@click.option("--in-place", is_flag=True, help="Short for --root-motion in-place.")
+@click.option("--seconds", type=click.FloatRange(0.0, 86400.0, min_open=True), metavar="S",
+              help="Length of a clip that does not loop (sequences, animated values); a steady "
+                   "gait loops over --cycles strides.")
+@click.option("--layers", is_flag=True,
+              help="Also write the procedural base alone, as a second animation <name>_base "
+                   "(glTF).")
 @click.option("--bvh-units", type=click.Choice(["m", "cm"]), default="m", show_default=True,
               help="Length unit of BVH files.")
 @click.option("--speed", "speed_m_s", type=float, metavar="M/S",
@@ -95,7 +104,8 @@ def _fail(message: str) -> None:
               help="Bake and measure every bundled gait; print a Markdown table of the figures "
                    "beside the published ones.")
 @click.version_option(__version__, prog_name="quadbake")
-def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_units,
+def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, in_place, seconds,
+         layers, bvh_units,
          speed_m_s, report, plot_to, measure_paths, print_spec_reference, list_presets,
          preset_table):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
@@ -121,8 +131,10 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, in_place, bvh_
         raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
 
     jobs = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
-                      plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name)
-    settings = bake.Settings(fps=fps, cycles=cycles, in_place=in_place)
+                      plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
+                      base_layer=layers)
+    settings = bake.Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
+                             root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
     if len(jobs) == 1:
         outcomes = [batch.run(jobs[0], skeleton_name, settings, options)]

@@ -1,17 +1,22 @@
 """The paper's trigonometric model (§V, eq. 1, 2, 4) and the leg cycle that replaces eq. (3).
 
-Every function takes the stride phase: stride cycles since the clip's start, shape (F,). The
-paper's expression argument tf * M_freq (tf in seconds, radians) is 2*pi times the stride phase,
-so a harmonic count (C_error, J_error) is the number of oscillations per stride.
+The functions take a gait's values at each frame (a GaitSpec of arrays (F,), from
+timeline.Track.values) and the integrated counts of its oscillators: the paper's expression
+argument tf * M_freq (tf in seconds, radians) is 2*pi times the stride phase, and a harmonic
+count (C_error, J_error) is the number of oscillations per stride, so an oscillator's argument is
+2*pi times its cycles, the integral over time of count * stride frequency (Track.cycles). For a
+steady gait that is count * stride phase, the paper's expressions as written.
 
 Eq. (3) is garbled as printed; the leg cycle of §V.A replaces it. Its terms map onto ours:
 - L_cycle (leg cycles per second) is the stride frequency: each leg steps once per stride;
 - L_ip, the impact phase, is when the hoof lands, as a stride fraction (`LegTiming.impact_phase`);
 - L_dp, the duration phase, is how long the hoof stays down (`LegTiming.duty_factor`);
-- L_cp, the contact phase, is the leg's own cyclic time 0..1, 0 at its landing (`leg_phase`);
+- L_cp, the contact phase, is the leg's own cyclic time 0..1 from its landing (stance then
+  swing progress below);
 - FPS only turns frames into seconds: we sample time k / fps (clip.py), never per-frame steps.
-A leg's cycle starts at its stance (§V.A, fig. 4): planted for leg_phase < duty factor, then a
-swing that ends at the next landing.
+A leg's cycle starts at its stance (§V.A, fig. 4): planted from its landing (its own cycle count,
+stride phase less impact phase, at a whole number) until the count less its duty factor reaches
+that number, then a swing that ends at the next landing (timeline.LegEvents).
 """
 
 from __future__ import annotations
@@ -25,89 +30,104 @@ from .spec import GaitSpec
 TAU = 2.0 * np.pi
 # Where in the swing (0..1) the hoof is highest and the knee most bent: horses lift early.
 SWING_PEAK = 0.4
+# Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
+SWING_RAMP = 0.12
 
 
-def spine_swing(spec: GaitSpec, stride_phase: np.ndarray, joints: int) -> np.ndarray:
+def _column(values: np.ndarray) -> np.ndarray:
+    return np.asarray(values)[:, None]
+
+
+def spine_swing(values: GaitSpec, cycles: np.ndarray, joints: int) -> np.ndarray:
     """Eq. (1) per spine joint: S_sw = sin(tf * M_freq * C_error) * M_osc, as yaw (F, joints) rad.
 
-    Joint k lags k * wave_lag strides behind the pelvis end, so the swing travels along the spine.
+    cycles: (F,) the swing's cycles (C_error per stride). Joint k lags k * wave_lag strides behind
+    the pelvis end, so the swing travels along the spine.
     """
-    lag = spec.spine_wave_lag * np.arange(joints)
-    return spec.spine_swing * np.sin(TAU * (spec.spine_c_error * stride_phase[:, None] - lag))
+    lag = _column(values.spine_wave_lag) * np.arange(joints)
+    return _column(values.spine_swing) * np.sin(TAU * (_column(cycles) - lag))
 
 
-def spine_flex(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def spine_flex(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     """Eq. (1) in the sagittal plane: flexion (F,) rad of every spine joint, back rounded
     positive, most rounded at flex_phase."""
-    return spec.spine_flex * np.cos(TAU * spec.spine_flexes_per_stride
-                                    * (stride_phase - spec.spine_flex_phase))
+    shift = values.spine_flexes_per_stride * values.spine_flex_phase
+    return values.spine_flex * np.cos(TAU * (cycles - shift))
 
 
-def head_nod(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def head_nod(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     """Eq. (2) for the head and neck: nod (F,) rad, head down positive.
 
     sin(tf * M_freq * J_error) shifted a quarter period so that nod_phase is the lowest point.
     """
-    return spec.nod * np.sin(TAU * spec.head_oscillation * (stride_phase - spec.nod_phase)
-                             + 0.5 * np.pi)
+    shift = values.head_oscillation * values.nod_phase
+    return values.nod * np.sin(TAU * (cycles - shift) + 0.5 * np.pi)
 
 
-def tail_swing(spec: GaitSpec, stride_phase: np.ndarray, joints: int) -> np.ndarray:
+def tail_swing(values: GaitSpec, cycles: np.ndarray, joints: int) -> np.ndarray:
     """Eq. (2) for the tail, per tail joint: yaw (F, joints) rad, a wave travelling to the tip."""
-    lag = spec.tail_wave_lag * np.arange(joints)
-    return spec.tail_swing_amplitude * np.sin(TAU * (spec.tail_swing * stride_phase[:, None]
-                                                      - lag))
+    lag = _column(values.tail_wave_lag) * np.arange(joints)
+    return _column(values.tail_swing_amplitude) * np.sin(TAU * (_column(cycles) - lag))
 
 
-def sternum_offset(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def sternum_offset(values: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
     """Eq. (4): LegSternum.tZ = cos(tf * M_freq - pi/4) * L_osc * C_error + J_error, (F,) m."""
-    return (np.cos(TAU * stride_phase - 0.25 * np.pi) * spec.sternum_l_osc * spec.sternum_c_error
-            + spec.sternum_j_error)
+    return (np.cos(TAU * stride_phase - 0.25 * np.pi) * values.sternum_l_osc
+            * values.sternum_c_error + values.sternum_j_error)
 
 
-def trunk_bounce(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def trunk_bounce(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     """Bounce: the trunk's height change (F,) m, lowest at bounce_phase."""
-    return -spec.bounce * np.cos(TAU * spec.bounces_per_stride
-                                 * (stride_phase - spec.bounce_phase))
+    shift = values.bounces_per_stride * values.bounce_phase
+    return -values.bounce * np.cos(TAU * (cycles - shift))
 
 
-def trunk_pitch(spec: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def trunk_pitch(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     """Trunk pitch (F,) rad, nose down positive, furthest down at pitch_phase."""
-    return spec.pitch * np.cos(TAU * spec.pitches_per_stride * (stride_phase - spec.pitch_phase))
+    shift = values.pitches_per_stride * values.pitch_phase
+    return values.pitch * np.cos(TAU * (cycles - shift))
 
 
 @dataclass(frozen=True)
 class LegCycle:
-    """Where each leg is in its own cycle, (F, L) arrays.
+    """Where each leg is in its own cycle at each frame, (F, L) arrays.
 
-    stride_index: which of the leg's landings was the last (int; -1 before its first).
-    leg_phase: the leg's cyclic time 0..1 since that landing (the paper's contact phase).
-    in_stance: leg_phase < duty factor.
-    swing_progress: 0..1 through the swing (0 throughout stance).
-    stance_progress: 0..1 through the stance (1 throughout swing).
+    in_stance: the hoof is planted. stance_progress: 0..1 through the stance (1 in swing).
+    swing_progress: 0..1 through the swing (0 in stance). planted, next_planted: the world Z (m)
+    of the stance the hoof is in or last left, and of the one it swings to, relative to the
+    hoof's rest place.
     """
 
-    stride_index: np.ndarray
-    leg_phase: np.ndarray
     in_stance: np.ndarray
-    swing_progress: np.ndarray
     stance_progress: np.ndarray
+    swing_progress: np.ndarray
+    planted: np.ndarray
+    next_planted: np.ndarray
 
 
-def leg_cycle(spec: GaitSpec, stride_phase: np.ndarray) -> LegCycle:
-    impact = np.array([leg.impact_phase for leg in spec.legs])
-    duty = np.array([leg.duty_factor for leg in spec.legs])
-    since_impact = stride_phase[:, None] - impact
-    stride_index = np.floor(since_impact)
-    leg_phase = since_impact - stride_index
-    in_stance = leg_phase < duty
-    swing = np.where(in_stance, 0.0, (leg_phase - duty) / (1.0 - duty))
-    stance = np.where(in_stance, leg_phase / duty, 1.0)
-    return LegCycle(stride_index.astype(np.int64), leg_phase, in_stance, swing, stance)
+def leg_cycle(events, travel, times: np.ndarray) -> LegCycle:
+    """Each leg's cycle at `times` (F,) from its landings and lift-offs (timeline.LegEvents).
 
-
-# Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
-SWING_RAMP = 0.12
+    A hoof lands half the body's travel during that stance ahead of its rest place and stays
+    there, so the stance is centred on the rest place and a planted hoof never moves in world
+    space, whatever the speed does; `travel` (callable, s -> m) is the body's travel.
+    """
+    columns = {name: [] for name in LegCycle.__dataclass_fields__}
+    for touchdown, liftoff in zip(events.touchdown, events.liftoff):
+        planted = travel(touchdown) + 0.5 * (travel(liftoff) - travel(touchdown))
+        stance = np.clip(np.searchsorted(touchdown, times, side="right") - 1, 0,
+                         len(touchdown) - 2)
+        landed, lifted, lands_next = touchdown[stance], liftoff[stance], touchdown[stance + 1]
+        in_stance = times < lifted
+        columns["in_stance"].append(in_stance)
+        columns["stance_progress"].append(np.where(
+            in_stance, np.clip((times - landed) / np.maximum(lifted - landed, 1e-12), 0, 1), 1.0))
+        columns["swing_progress"].append(np.where(
+            in_stance, 0.0,
+            np.clip((times - lifted) / np.maximum(lands_next - lifted, 1e-12), 0.0, 1.0)))
+        columns["planted"].append(planted[stance])
+        columns["next_planted"].append(planted[stance + 1])
+    return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 
 def ease(progress: np.ndarray) -> np.ndarray:
@@ -149,45 +169,40 @@ def swing_bump(progress: np.ndarray) -> np.ndarray:
     return lift_arc(progress) ** 2
 
 
-def toe_targets(spec: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.ndarray:
+def toe_targets(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.ndarray:
     """World toe positions (F, L, 3) m: planted where they landed, a smooth arc between.
 
-    rest_toes (L, 3): the toes' model-space rest positions. The body travels stride_length per
-    stride toward +Z, so at a landing it has travelled stride_length * (stride_index + impact
-    phase); the hoof lands half its stance sweep ahead of its rest place and stays there, so a
-    planted hoof never moves in world space. A swing goes one stride length further.
+    rest_toes (L, 3): the toes' model-space rest positions.
     """
-    stride_length = spec.stride_length
-    impact = np.array([leg.impact_phase for leg in spec.legs])
-    duty = np.array([leg.duty_factor for leg in spec.legs])
-    lift = np.array([leg.lift for leg in spec.legs])
-    landing = (stride_length * (cycle.stride_index + impact) + rest_toes[:, 2]
-               + 0.5 * duty * stride_length)
-    forward = landing + stride_length * swing_travel(cycle.swing_progress)
+    lift = np.stack([leg.lift for leg in values.legs], axis=1)
+    forward = rest_toes[:, 2] + cycle.planted + (cycle.next_planted - cycle.planted) \
+        * swing_travel(cycle.swing_progress)
     height = lift * lift_arc(cycle.swing_progress)
     lateral = np.broadcast_to(rest_toes[:, 0], forward.shape)
     return np.stack([lateral, height, forward], axis=-1)
 
 
-def hoof_pitch(spec: GaitSpec, cycle: LegCycle) -> np.ndarray:
+def hoof_pitch(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
     """Pastern and hoof pitch (F, L) rad: flat in stance, breaking over the toe before lift-off,
     flexed toe-back in swing, flat again at landing."""
-    share = spec.breakover_share
-    breaking = np.clip((cycle.stance_progress - (1.0 - share)) / max(share, 1e-9), 0.0, 1.0)
-    stance = spec.breakover * _smoothstep(breaking)
-    swing = (spec.breakover * (1.0 - ease(cycle.swing_progress))
-             + spec.hoof_flex * swing_bump(cycle.swing_progress))
+    share = _column(values.breakover_share)
+    breaking = np.clip((cycle.stance_progress - (1.0 - share)) / np.maximum(share, 1e-9),
+                       0.0, 1.0)
+    breakover = _column(values.breakover)
+    stance = breakover * _smoothstep(breaking)
+    swing = (breakover * (1.0 - ease(cycle.swing_progress))
+             + _column(values.hoof_flex) * swing_bump(cycle.swing_progress))
     return np.where(cycle.in_stance, stance, swing)
 
 
-def carpus_flex(spec: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Fore knee flexion (F, L) rad: straight in stance, folded in swing; 0 for hind legs."""
-    return np.where(is_fore, spec.carpus_flex * swing_bump(cycle.swing_progress), 0.0)
+    return np.where(is_fore, _column(values.carpus_flex) * swing_bump(cycle.swing_progress), 0.0)
 
 
-def coffin_flex(spec: GaitSpec, cycle: LegCycle) -> np.ndarray:
+def coffin_flex(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
-    return spec.hoof_flex / 3.0 * swing_bump(cycle.swing_progress)
+    return _column(values.hoof_flex) / 3.0 * swing_bump(cycle.swing_progress)
 
 
 def _smoothstep(x: np.ndarray) -> np.ndarray:

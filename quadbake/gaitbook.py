@@ -35,8 +35,10 @@ def rows() -> list[dict]:
     rig = skeleton.load(resources.find_skeleton("horse"))
     table = []
     for name in resources.names(resources.gaits_folder()):
-        report = bake.bake(spec.load(resources.find_gait(name)), rig,
-                           bake.Settings(fps=_FPS, cycles=2)).report
+        gait = spec.load(resources.find_gait(name))
+        if not (isinstance(gait, spec.GaitSpec) and gait.is_steady and gait.speed > 0):
+            continue  # sequences and the standing horse are not gaits to measure against
+        report = bake.bake(gait, rig, bake.Settings(fps=_FPS, cycles=2)).report
         published = reference.gait(name)
         duty = published.get("duty_factor")
         lateral = report["lateral_phase"]

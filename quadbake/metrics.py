@@ -41,14 +41,16 @@ def contact_runs(on_ground: np.ndarray) -> list[tuple[int, int]]:
     return [(int(start), int(stop) - 1) for start, stop in zip(edges[::2], edges[1::2])]
 
 
-def _stances(heights: np.ndarray, positions: np.ndarray, step: float) -> list[tuple]:
+def _stances(heights: np.ndarray, positions: np.ndarray, step: float,
+             whole: bool = False) -> list[tuple]:
     """Stances of one hoof over one loop: [(touchdown s, lift-off s, slip m)].
 
     heights (3n,) m and positions (3n, 3) world m: one period of n samples, `step` s apart,
     repeated three times (positions carried on by the loop's travel each time), so that stances
-    across the loop's seam are whole. Each landing is taken once, at sample 2..n+1.
+    across the loop's seam are whole. Each landing is taken once, at sample 2..n+1. With `whole`,
+    heights and positions are a clip that does not loop: every stance inside it is taken.
     """
-    n = len(heights) // 3
+    n = len(heights) - 3 if whole else len(heights) // 3
     down = heights < CONTACT_HEIGHT
     stances = []
     for first, last in contact_runs(down):
@@ -94,12 +96,17 @@ class HoofEvents:
 
     period: float
     strides: int
+    stride_period: float  # s
     speed: float
     heights: np.ndarray
     stances: dict
+    looping: bool
 
 
-def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None) -> HoofEvents:
+def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
+                looping: bool = True) -> HoofEvents:
+    """When each hoof is down. A looping clip is read as one period, stances found across its
+    seam; any other clip keeps only the stances that begin and end within it."""
     if positions is None:
         positions = joint_world_positions(clip, rig)
     samples = clip.frame_count - 1
@@ -122,35 +129,47 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None) -> Ho
 
     stances: dict[str, list] = {}
     for index, name in enumerate(LEG_NAMES):
-        one = world[:-1, index]
-        repeated = np.concatenate([one, one + loop_travel, one + 2 * loop_travel])
-        stances[name] = _stances(np.tile(heights[:-1, index], 3), repeated, step)
+        if looping:
+            one = world[:-1, index]
+            repeated = np.concatenate([one, one + loop_travel, one + 2 * loop_travel])
+            stances[name] = _stances(np.tile(heights[:-1, index], 3), repeated, step)
+        else:
+            stances[name] = _stances(heights[:, index], world[:, index], step, whole=True)
         if not stances[name] and down[:-1, index].all():
+            one = world[:, index]
             stances[name] = [(0.0, period, float(np.max(np.linalg.norm(one - one[0], axis=-1))))]
-    strides = max(1, len(stances["hind_left"]))
-    return HoofEvents(period, strides, speed, heights, stances)
+    if looping:
+        strides = max(1, len(stances["hind_left"]))
+        stride_period = period / strides
+    else:
+        landings = [touchdown for touchdown, _, _ in stances["hind_left"]]
+        strides = max(1, len(landings) - 1)
+        stride_period = (landings[-1] - landings[0]) / strides if len(landings) > 1 else period
+    return HoofEvents(period, strides, stride_period, speed, heights, stances, looping)
 
 
-def measure(clip: Clip, rig: Rig) -> dict:
-    """Everything the report says of a clip's gait; see the README for each figure."""
+def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
+    """Everything the report says of a clip's gait; see the README for each figure. A clip that
+    does not loop is measured over the stances and strides that lie wholly inside it."""
     positions = joint_world_positions(clip, rig)
-    events = hoof_events(clip, rig, positions)
+    events = hoof_events(clip, rig, positions, looping)
     period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
     heights = events.heights
-    stride_period = period / strides
+    stride_period = events.stride_period
     legs: dict[str, dict] = {}
     for index, name in enumerate(LEG_NAMES):
         found = stances[name]
         first = min((touchdown % period for touchdown, _, _ in found), default=None)
+        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
         legs[name] = {
-            "duty_factor": sum(liftoff - touchdown for touchdown, liftoff, _ in found) / period,
+            "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
             "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
             "max_stance_slip_m": max((slip for _, _, slip in found), default=0.0),
             "lowest_toe_height_m": float(heights[:, index].min()),
         }
 
     leg_length = hip_height(rig)
-    stride_frequency = strides / period
+    stride_frequency = 1.0 / stride_period
     stride_length = speed / stride_frequency
     phases = {name: legs[name]["touchdown_phase"] for name in LEG_NAMES}
     result = {
@@ -167,11 +186,11 @@ def measure(clip: Clip, rig: Rig) -> dict:
             "hind": float(np.mean([legs[n]["duty_factor"] for n in LEG_NAMES[2:]])),
         },
         **_footfalls(phases),
-        **_suspension(stances, period, strides),
+        **_suspension(events),
         **_body_rhythm(clip, rig, positions, strides),
         "lowest_hoof_height_m": float(heights.min()),
         "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
-        "loop_seam_error_m": loop_seam_error(clip, rig),
+        "loop_seam_error_m": loop_seam_error(clip, rig) if looping else None,
         "legs": legs,
     }
     return result
@@ -212,13 +231,23 @@ def _footfalls(phases: dict) -> dict:
             "beats": len(beats)}
 
 
-def _suspension(stances: dict, period: float, strides: int) -> dict:
-    """Share of the loop with no hoof on the ground, and how many such moments a stride has."""
-    grid = np.linspace(0.0, period, 8000 * strides, endpoint=False)
+def _suspension(events: HoofEvents) -> dict:
+    """Share of the time with no hoof on the ground, and how many such moments a stride has:
+    over the loop, or over whole strides of a clip that does not loop."""
+    stances, strides = events.stances, events.strides
+    if events.looping:
+        start, span = 0.0, events.period
+    else:
+        landings = [touchdown for touchdown, _, _ in stances["hind_left"]] or [0.0]
+        start, span = landings[0], events.stride_period * strides
+    grid = start + np.linspace(0.0, span, 8000 * strides, endpoint=False)
     supported = np.zeros(len(grid), dtype=bool)
     for found in stances.values():
         for touchdown, liftoff, _ in found:
-            supported |= ((grid - touchdown) % period) < (liftoff - touchdown)
+            since = grid - touchdown
+            if events.looping:
+                since = since % span
+            supported |= (since >= 0) & (since < liftoff - touchdown)
     airborne = ~supported
     starts = int(np.count_nonzero(airborne & ~np.roll(airborne, 1)))
     if airborne.all():

@@ -37,7 +37,7 @@ def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def about_axis(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotation by `angle` radians (...) about the unit `axis` (3,) -> (..., 4)."""
+    """Rotation by `angle` radians (...) about the unit `axis` (3,) or axes (..., 3)."""
     half = 0.5 * np.asarray(angle, dtype=float)[..., None]
     return np.concatenate([np.sin(half) * np.asarray(axis, dtype=float), np.cos(half)], axis=-1)
 
@@ -140,3 +140,17 @@ def from_euler_zyx(angles: np.ndarray) -> np.ndarray:
     """Unit quaternions (..., 4) of R = Rz(z) Ry(y) Rx(x), angles (..., 3) = (x, y, z) radians."""
     return multiply(about_z(angles[..., 2]), multiply(about_y(angles[..., 1]),
                                                       about_x(angles[..., 0])))
+
+
+def slerp(a: np.ndarray, b: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """The rotation `weight` (...) of the way from a to b (..., 4) the short way round."""
+    a, b = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float))
+    weight = np.asarray(weight, float)
+    dot = np.sum(a * b, axis=-1)
+    b = np.where((dot < 0)[..., None], -b, b)
+    relative = multiply(conjugate(a), b)
+    angle = 2.0 * np.arctan2(np.linalg.norm(relative[..., :3], axis=-1), relative[..., 3])
+    length = np.linalg.norm(relative[..., :3], axis=-1, keepdims=True)
+    axis = np.where(length > 1e-12, relative[..., :3] / np.maximum(length, 1e-12),
+                    np.array([1.0, 0.0, 0.0]))
+    return normalize(multiply(a, about_axis(axis, weight * angle)))

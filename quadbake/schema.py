@@ -20,6 +20,18 @@ from .errors import QuadbakeError
 
 
 @dataclass(frozen=True)
+class Keys:
+    """An animated value: values at times (s, increasing), eased between keys and held beyond
+    the first and last. Any number field of a gait spec may be given so: `{0: 1.4, 6: 1.8}`."""
+
+    times: tuple[float, ...]
+    values: tuple[float, ...]
+
+    def map(self, function) -> "Keys":
+        return Keys(self.times, tuple(function(value) for value in self.values))
+
+
+@dataclass(frozen=True)
 class Located:
     """A YAML value with the line (1-based) it starts on.
 
@@ -66,6 +78,8 @@ def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None)
         for key_node, value_node in node.value:
             key = _SCALARS.construct_object(key_node)
             key_line = key_node.start_mark.line + 1
+            if isinstance(key, (int, float)) and not isinstance(key, bool):
+                key = str(key)  # the times of animated values: {0: 1.4, 6: 1.8}
             if not isinstance(key, str):
                 raise QuadbakeError(f"key {key!r} is not a name", file=file, line=key_line,
                                     key=path or None)
@@ -96,6 +110,7 @@ class Field:
     high: float | None = None
     low_open: bool = False  # True: value must be > low, not >=
     high_open: bool = False
+    animatable: bool = True  # a number field may be given as keys over time
 
 
 @dataclass(frozen=True)
@@ -161,6 +176,8 @@ class Reader:
                 raise self.fail(f"{describe(value)} is not a name; expected {expectation(field)}",
                                 node, path)
             return value
+        if field.kind == "number" and isinstance(value, dict) and field.animatable:
+            return self.keys(node, field, path)
         if field.kind == "vector3":
             items = value if isinstance(value, list) else None
             if items is None or len(items) != 3:
@@ -169,6 +186,24 @@ class Reader:
             return tuple(self.number(item, field, f"{path}[{index}]")
                          for index, item in enumerate(items))
         return self.number(node, field, path)
+
+    def keys(self, node: Located, field: Field, path: str) -> Keys:
+        """{seconds: value, ...} -> Keys, every value checked as the field's number."""
+        if not node.value:
+            raise self.fail("has no keys; expected {seconds: value, ...}", node, path)
+        times, values = [], []
+        for time_text, value in node.value.items():
+            try:
+                time = float(time_text)
+            except ValueError:
+                raise self.fail(f"key time {time_text!r} is not a number of seconds",
+                                value, path) from None
+            if not math.isfinite(time) or time < 0 or (times and time <= times[-1]):
+                raise self.fail(f"key time {time_text!r} is out of order; expected seconds "
+                                ">= 0, increasing", value, path)
+            times.append(time)
+            values.append(self.number(value, field, f"{path}[{time_text}]"))
+        return Keys(tuple(times), tuple(values))
 
     def number(self, node: Located, field: Field, path: str) -> float | int:
         value = node.value

@@ -8,10 +8,10 @@ the paper's amble reads verbatim in eighths. `quadbake --print-spec-reference` p
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
-from .schema import REQUIRED, Field, Reader, Section, read_yaml, reference
+from .schema import REQUIRED, Field, Keys, Located, Reader, Section, read_yaml, reference
 from .skeleton import LEG_NAMES
 
 # The paper's "motion frequency" M_freq is the rate of the argument tf * M_freq of its
@@ -28,8 +28,8 @@ _LEG = (
     Field("impact_phase", "number", REQUIRED, _PHASE,
           "when the hoof lands (the paper's L_ip), measured from the stride's start", 0.0),
     Field("impact_duration", "number", REQUIRED, _PHASE,
-          "how long the hoof stays planted (L_dp); impact_duration / cycle is the duty factor",
-          0.0, low_open=True),
+          "how long the hoof stays planted (L_dp); impact_duration / cycle is the duty factor; "
+          "equal to cycle: never lifts (speed 0)", 0.0, low_open=True),
     Field("lift_m", "number", 0.10, "m", "hoof lift at the top of its swing arc", 0.0, 0.5),
 )
 
@@ -37,7 +37,7 @@ SCHEMA = Section("", "", (
     Field("name", "string", None, "", "the clip's name (default: the file's name)"),
     Field("cycle", "number", 1.0, "",
           "the unit of every phase and duration: 1 = stride fractions, 8 = the paper's eighths, "
-          "100 = percent", 0.0, 1000.0, low_open=True),
+          "100 = percent", 0.0, 1000.0, low_open=True, animatable=False),
     Field("stride_frequency_hz", "number", None, "strides/s",
           "motion frequency, the GUI's 'Speed'; give this or paper_motion_frequency",
           0.0, 5.0, low_open=True),
@@ -114,90 +114,187 @@ SCHEMA = Section("", "", (
 ))
 
 
+Number = "float | Keys"  # a constant, or Keys (an animated value) wherever a spec allows it
+
+
 @dataclass(frozen=True)
 class LegTiming:
     """One leg's cycle in stride fractions: lands at impact_phase, planted for duty_factor."""
 
-    impact_phase: float  # [0, 1)
-    duty_factor: float  # (0, 1)
-    lift: float  # m
+    impact_phase: Number  # [0, 1)
+    duty_factor: Number  # (0, 1]; 1 = never lifts (a standing horse)
+    lift: Number  # m
+
+
+@dataclass(frozen=True)
+class LayerEntry:
+    """One joint of the animator's layer (the paper's top tier), composed over the base pose.
+
+    rotate: (x, y, z) rad, a local rotation about X, then Y, then Z; translate: (x, y, z) m, in
+    the parent's space; mode "add" (on top of the procedural pose) or "replace" (instead of it);
+    weight 0..1, constant or keyed. `where` names the spec line for errors found at bake time.
+    """
+
+    joint: str
+    rotate: tuple[float, float, float]
+    translate: tuple[float, float, float]
+    mode: str
+    weight: Number
+    where: tuple[str, int]
 
 
 @dataclass(frozen=True)
 class GaitSpec:
-    """A validated gait in code units: m, s, rad; phases and durations in stride fractions."""
+    """A validated gait in code units: m, s, rad; phases and durations in stride fractions.
+
+    Any number may be Keys (animated over the clip's seconds) instead of a constant.
+    """
 
     name: str
     source: str
-    stride_frequency: float  # strides/s
-    speed: float  # m/s
-    trunk_height: float  # m
-    bounce: float  # m
-    bounces_per_stride: int
-    bounce_phase: float
-    pitch: float  # rad
-    pitches_per_stride: int
-    pitch_phase: float
-    high: float  # rad
-    spine_swing: float  # rad, M_osc
-    spine_c_error: float
-    spine_wave_lag: float
-    spine_flex: float  # rad
-    spine_flexes_per_stride: float
-    spine_flex_phase: float
-    sternum_l_osc: float  # m
-    sternum_c_error: float
-    sternum_j_error: float  # m
-    head_high: float  # rad
-    head_pos: float  # rad
-    nod: float  # rad
-    head_oscillation: float  # nods per stride (J_error)
-    nod_phase: float
-    tail_swing_amplitude: float  # rad
-    tail_swing: float  # swings per stride (J_error)
-    tail_wave_lag: float
-    carpus_flex: float  # rad
-    hoof_flex: float  # rad
-    breakover: float  # rad
-    breakover_share: float
+    stride_frequency: Number  # strides/s
+    speed: Number  # m/s
+    trunk_height: Number  # m
+    bounce: Number  # m
+    bounces_per_stride: Number
+    bounce_phase: Number
+    pitch: Number  # rad
+    pitches_per_stride: Number
+    pitch_phase: Number
+    high: Number  # rad
+    spine_swing: Number  # rad, M_osc
+    spine_c_error: Number
+    spine_wave_lag: Number
+    spine_flex: Number  # rad
+    spine_flexes_per_stride: Number
+    spine_flex_phase: Number
+    sternum_l_osc: Number  # m
+    sternum_c_error: Number
+    sternum_j_error: Number  # m
+    head_high: Number  # rad
+    head_pos: Number  # rad
+    nod: Number  # rad
+    head_oscillation: Number  # nods per stride (J_error)
+    nod_phase: Number
+    tail_swing_amplitude: Number  # rad
+    tail_swing: Number  # swings per stride (J_error)
+    tail_wave_lag: Number
+    carpus_flex: Number  # rad
+    hoof_flex: Number  # rad
+    breakover: Number  # rad
+    breakover_share: Number
     legs: tuple[LegTiming, ...]  # in LEG_NAMES order
+    user_layer: tuple[LayerEntry, ...] = ()
 
     @property
     def stride_length(self) -> float:
-        """Metres per stride: speed / stride frequency."""
+        """Metres per stride: speed / stride frequency (of a steady gait)."""
         return self.speed / self.stride_frequency
 
+    @property
+    def is_steady(self) -> bool:
+        """No value changes over time: the gait loops."""
+        values = [getattr(self, f.name) for f in fields(self)
+                  if f.name not in ("legs", "user_layer")]
+        values += [getattr(leg, f.name) for leg in self.legs for f in fields(leg)]
+        values += [entry.weight for entry in self.user_layer]
+        return not any(isinstance(value, Keys) for value in values)
 
-def load(path: Path) -> GaitSpec:
-    """Read and validate a gait spec file; every problem is a QuadbakeError naming file and line."""
-    reader = Reader(str(path))
+
+@dataclass(frozen=True)
+class SequenceItem:
+    """One gait of a sequence, held for `seconds`; its first `blend` seconds change over from
+    the gait before."""
+
+    spec: GaitSpec
+    seconds: float
+    blend: float
+
+
+@dataclass(frozen=True)
+class Sequence:
+    """Gaits one after another in one continuous clip, with the animator's layer over all."""
+
+    name: str
+    source: str
+    items: tuple[SequenceItem, ...]
+    user_layer: tuple[LayerEntry, ...] = ()
+
+    @property
+    def seconds(self) -> float:
+        return sum(item.seconds for item in self.items)
+
+
+_LAYER_KEYS = ["joint", "rotate_deg", "translate_m", "mode", "weight"]
+_LAYER_FIELDS = {
+    "joint": Field("joint", "string", REQUIRED, "", "the joint's name in the skeleton"),
+    "rotate_deg": Field("rotate_deg", "vector3", (0.0, 0.0, 0.0), "deg",
+                        "local rotation about X, then Y, then Z"),
+    "translate_m": Field("translate_m", "vector3", (0.0, 0.0, 0.0), "m",
+                         "translation in the parent's space"),
+    "weight": Field("weight", "number", 1.0, "", "how much of the layer applies", 0.0, 1.0),
+}
+_SEQUENCE_KEYS = ["gait", "seconds", "blend"]
+_SEQUENCE_FIELDS = {
+    "gait": Field("gait", "string", REQUIRED, "", "a preset name or a gait spec file"),
+    "seconds": Field("seconds", "number", REQUIRED, "s", "how long the gait lasts", 0.0, 3600.0,
+                     low_open=True, animatable=False),
+    "blend": Field("blend", "number", 0.0, "s", "seconds spent changing from the gait before",
+                   0.0, 60.0, animatable=False),
+}
+
+
+def load(path: Path) -> GaitSpec | Sequence:
+    """Read and validate a gait spec or a sequence of them; every problem is a QuadbakeError
+    naming file and line."""
     root = read_yaml(path)
-    values = reader.section(root, SCHEMA, "")
-    entries = root.value
+    if isinstance(root.value, dict) and "sequence" in root.value:
+        return _load_sequence(path, root)
+    return _load_gait(path, root)
+
+
+def _convert(value, function):
+    """function applied to a constant, or to every value of Keys."""
+    return value.map(function) if isinstance(value, Keys) else function(value)
+
+
+def _each(value) -> tuple:
+    return value.values if isinstance(value, Keys) else (value,)
+
+
+def _load_gait(path: Path, root: Located) -> GaitSpec:
+    reader = Reader(str(path))
+    entries = reader.mapping(root, "", [member.key for member in SCHEMA.members] + ["user_layer"])
+    values = reader.section(Located({k: v for k, v in entries.items() if k != "user_layer"},
+                                    root.line), SCHEMA, "")
 
     cycle = values["cycle"]
     for section, key in (("body", "bounce_phase"), ("body", "pitch_phase"),
                          ("spine", "wave_lag"), ("spine", "flex_phase"), ("head", "nod_phase"),
                          ("tail", "wave_lag")):
-        value = values[section][key]
-        if value >= cycle:
-            node = entries[section].value[key]
-            raise reader.fail(f"{value!r} is out of range; expected a number in [0, {cycle:g}) "
-                              f"(cycle units, cycle = {cycle:g})", node, f"{section}.{key}")
+        for value in _each(values[section][key]):
+            if value >= cycle:
+                node = entries[section].value[key]
+                raise reader.fail(f"{value!r} is out of range; expected a number in "
+                                  f"[0, {cycle:g}) (cycle units, cycle = {cycle:g})", node,
+                                  f"{section}.{key}")
     legs = []
     for leg_name in LEG_NAMES:
         leg = values["legs"][leg_name]
         leg_node = entries["legs"].value[leg_name].value
-        if leg["impact_phase"] >= cycle:
-            raise reader.fail(f"{leg['impact_phase']!r} is out of range; expected a number in "
-                              f"[0, {cycle:g}) (cycle units, cycle = {cycle:g})",
-                              leg_node["impact_phase"], f"legs.{leg_name}.impact_phase")
-        if leg["impact_duration"] >= cycle:
-            raise reader.fail(f"{leg['impact_duration']!r} is out of range; expected a number in "
-                              f"(0, {cycle:g}): a hoof must leave the ground once a stride "
-                              f"(cycle units, cycle = {cycle:g})",
-                              leg_node["impact_duration"], f"legs.{leg_name}.impact_duration")
-        legs.append(LegTiming(leg["impact_phase"] / cycle, leg["impact_duration"] / cycle,
+        for value in _each(leg["impact_phase"]):
+            if value >= cycle:
+                raise reader.fail(f"{value!r} is out of range; expected a number in "
+                                  f"[0, {cycle:g}) (cycle units, cycle = {cycle:g})",
+                                  leg_node["impact_phase"], f"legs.{leg_name}.impact_phase")
+        for value in _each(leg["impact_duration"]):
+            if value > cycle:
+                raise reader.fail(f"{value!r} is out of range; expected a number in "
+                                  f"(0, {cycle:g}], {cycle:g} for a hoof that never lifts "
+                                  f"(cycle units, cycle = {cycle:g})",
+                                  leg_node["impact_duration"], f"legs.{leg_name}.impact_duration")
+        legs.append(LegTiming(_convert(leg["impact_phase"], lambda v: v / cycle),
+                              _convert(leg["impact_duration"], lambda v: v / cycle),
                               leg["lift_m"]))
 
     given = [key for key in ("stride_frequency_hz", "paper_motion_frequency")
@@ -210,33 +307,98 @@ def load(path: Path) -> GaitSpec:
         raise reader.fail("is given beside stride_frequency_hz; expected only one of the two",
                           entries["paper_motion_frequency"], "paper_motion_frequency")
     frequency = values["stride_frequency_hz"] if given == ["stride_frequency_hz"] else \
-        strides_per_second(values["paper_motion_frequency"])
+        _convert(values["paper_motion_frequency"], strides_per_second)
+    never_lifts = [name for name, leg in zip(LEG_NAMES, legs) if max(_each(leg.duty_factor)) >= 1]
+    if never_lifts and max(_each(values["speed_m_s"])) > 0:
+        raise reader.fail(f"a hoof that never lifts ({never_lifts[0]}) needs speed_m_s 0",
+                          entries["speed_m_s"], "speed_m_s")
 
     body, spine, sternum = values["body"], values["spine"], values["sternum"]
     head, tail, action = values["head"], values["tail"], values["leg_action"]
+    radians, per_cycle = math.radians, (lambda v: v / cycle)
     return GaitSpec(
         name=values["name"] or path.stem, source=str(path),
         stride_frequency=frequency, speed=values["speed_m_s"],
-        trunk_height=body["height_m"], bounce=body["bounce_m"], bounces_per_stride=body["bounces_per_stride"],
-        bounce_phase=body["bounce_phase"] / cycle, pitch=math.radians(body["pitch_deg"]),
-        pitches_per_stride=body["pitches_per_stride"], pitch_phase=body["pitch_phase"] / cycle,
-        high=math.radians(body["high_deg"]),
-        spine_swing=math.radians(spine["m_osc_deg"]), spine_c_error=spine["c_error"],
-        spine_wave_lag=spine["wave_lag"] / cycle, spine_flex=math.radians(spine["flex_deg"]),
+        trunk_height=body["height_m"], bounce=body["bounce_m"],
+        bounces_per_stride=body["bounces_per_stride"],
+        bounce_phase=_convert(body["bounce_phase"], per_cycle),
+        pitch=_convert(body["pitch_deg"], radians),
+        pitches_per_stride=body["pitches_per_stride"],
+        pitch_phase=_convert(body["pitch_phase"], per_cycle),
+        high=_convert(body["high_deg"], radians),
+        spine_swing=_convert(spine["m_osc_deg"], radians), spine_c_error=spine["c_error"],
+        spine_wave_lag=_convert(spine["wave_lag"], per_cycle),
+        spine_flex=_convert(spine["flex_deg"], radians),
         spine_flexes_per_stride=spine["flexes_per_stride"],
-        spine_flex_phase=spine["flex_phase"] / cycle,
+        spine_flex_phase=_convert(spine["flex_phase"], per_cycle),
         sternum_l_osc=sternum["l_osc_m"], sternum_c_error=sternum["c_error"],
         sternum_j_error=sternum["j_error_m"],
-        head_high=math.radians(head["head_high_deg"]), head_pos=math.radians(head["head_pos_deg"]),
-        nod=math.radians(head["nod_deg"]), head_oscillation=head["head_oscillation"],
-        nod_phase=head["nod_phase"] / cycle,
-        tail_swing_amplitude=math.radians(tail["swing_deg"]), tail_swing=tail["tail_swing"],
-        tail_wave_lag=tail["wave_lag"] / cycle,
-        carpus_flex=math.radians(action["carpus_flex_deg"]),
-        hoof_flex=math.radians(action["hoof_flex_deg"]),
-        breakover=math.radians(action["breakover_deg"]),
+        head_high=_convert(head["head_high_deg"], radians),
+        head_pos=_convert(head["head_pos_deg"], radians),
+        nod=_convert(head["nod_deg"], radians), head_oscillation=head["head_oscillation"],
+        nod_phase=_convert(head["nod_phase"], per_cycle),
+        tail_swing_amplitude=_convert(tail["swing_deg"], radians), tail_swing=tail["tail_swing"],
+        tail_wave_lag=_convert(tail["wave_lag"], per_cycle),
+        carpus_flex=_convert(action["carpus_flex_deg"], radians),
+        hoof_flex=_convert(action["hoof_flex_deg"], radians),
+        breakover=_convert(action["breakover_deg"], radians),
         breakover_share=action["breakover_share"],
-        legs=tuple(legs))
+        legs=tuple(legs),
+        user_layer=_load_layer(reader, entries.get("user_layer")))
+
+
+def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
+    if node is None:
+        return ()
+    if not isinstance(node.value, list):
+        raise reader.fail("expected a list of joints to layer", node, "user_layer")
+    layer = []
+    for index, item in enumerate(node.value):
+        key = f"user_layer[{index}]"
+        entries = reader.mapping(item, key, _LAYER_KEYS)
+        values = {name: reader.field(entries.get(name), field, key, parent=item)
+                  for name, field in _LAYER_FIELDS.items()}
+        mode_node = entries.get("mode")
+        mode = "add" if mode_node is None else mode_node.value
+        if mode not in ("add", "replace"):
+            raise reader.fail(f"{mode!r} is not a mode; expected add or replace", mode_node,
+                              f"{key}.mode")
+        layer.append(LayerEntry(values["joint"], tuple(math.radians(v) for v in
+                                                       values["rotate_deg"]),
+                                values["translate_m"], mode, values["weight"],
+                                (reader.file, item.line)))
+    return tuple(layer)
+
+
+def _load_sequence(path: Path, root: Located) -> Sequence:
+    from .resources import find_gait
+    reader = Reader(str(path))
+    entries = reader.mapping(root, "", ["name", "sequence", "user_layer"])
+    node = entries["sequence"]
+    if not isinstance(node.value, list) or not node.value:
+        raise reader.fail("expected a list of {gait, seconds, blend}", node, "sequence")
+    items = []
+    for index, item in enumerate(node.value):
+        key = f"sequence[{index}]"
+        fields_ = reader.mapping(item, key, _SEQUENCE_KEYS)
+        values = {name: reader.field(fields_.get(name), field, key, parent=item)
+                  for name, field in _SEQUENCE_FIELDS.items()}
+        if index == 0 and values["blend"] > 0:
+            raise reader.fail("the first gait has nothing to blend from; expected no blend",
+                              fields_["blend"], f"{key}.blend")
+        if values["blend"] > values["seconds"]:
+            raise reader.fail(f"{values['blend']:g} s is longer than the gait's "
+                              f"{values['seconds']:g} s", fields_["blend"], f"{key}.blend")
+        beside = path.parent / values["gait"]
+        gait_path = beside if beside.is_file() else find_gait(values["gait"])
+        gait = load(gait_path)
+        if isinstance(gait, Sequence):
+            raise reader.fail(f"{values['gait']!r} is a sequence; expected a single gait",
+                              fields_["gait"], f"{key}.gait")
+        items.append(SequenceItem(gait, values["seconds"], values["blend"]))
+    name_node = entries.get("name")
+    return Sequence(name=name_node.value if name_node else path.stem, source=str(path),
+                    items=tuple(items), user_layer=_load_layer(reader, entries.get("user_layer")))
 
 
 def reference_text() -> str:
@@ -245,4 +407,19 @@ def reference_text() -> str:
               "# Phases and durations are in units of `cycle` (1 = stride fractions, 8 = eighths).",
               "# legs.* need impact_phase and impact_duration; everything else has a default.",
               "# Give exactly one of stride_frequency_hz and paper_motion_frequency."]
-    return "\n".join(header + reference(SCHEMA)) + "\n"
+    layer = ["", "# The animator's layer, over the procedural pose (a gait spec or a sequence):",
+             "user_layer:",
+             "  - joint: head                 # a joint of the skeleton",
+             "    rotate_deg: [0, 0, 0]       # local rotation about X, then Y, then Z (deg)",
+             "    translate_m: [0, 0, 0]      # translation in the parent's space (m)",
+             "    mode: add                   # add (on top of the procedural pose) or replace",
+             "    weight: 1                   # 0..1, or keys: {0: 0, 1: 1, 3: 1, 4: 0}"]
+    sequence = ["", "# A sequence instead of a single gait: one continuous clip.",
+                "# sequence:",
+                "#   - gait: walk                # a preset name or a gait spec file",
+                "#     seconds: 4                # how long it lasts (s)",
+                "#   - gait: trot",
+                "#     seconds: 4",
+                "#     blend: 1.0                # seconds spent changing from the gait before",
+                "# Any number above may also be keys over time, {seconds: value}, eased between."]
+    return "\n".join(header + reference(SCHEMA) + layer + sequence) + "\n"

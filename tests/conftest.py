@@ -16,7 +16,11 @@ from quadbake import bake, resources, skeleton, spec
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = Path(__file__).resolve().parent / "tools"
 REFERENCE = yaml.safe_load((ROOT / "quadbake" / "reference" / "horse_gaits.yaml").read_text())
-PRESETS = resources.names(resources.gaits_folder())
+ALL_PRESETS = resources.names(resources.gaits_folder())
+# The steady locomotion presets (each loops); the others are sequences and the standing horse.
+PRESETS = [name for name in ALL_PRESETS
+           if isinstance(gait := spec.load(resources.find_gait(name)), spec.GaitSpec)
+           and gait.is_steady and gait.speed > 0]
 
 
 @cache
@@ -25,9 +29,11 @@ def horse() -> skeleton.Skeleton:
 
 
 @cache
-def baked(gait: str, fps: int = 30, cycles: int = 1, in_place: bool = False) -> bake.Bake:
+def baked(gait: str, fps: int = 30, cycles: int = 1, root_motion: str = "travel",
+          base_layer: bool = False) -> bake.Bake:
     return bake.bake(spec.load(resources.find_gait(gait)), horse(),
-                     bake.Settings(fps=fps, cycles=cycles, in_place=in_place))
+                     bake.Settings(fps=fps, cycles=cycles, root_motion=root_motion,
+                                   base_layer=base_layer))
 
 
 def validate_gltf(*paths: Path) -> list[dict]:

@@ -64,10 +64,10 @@ def quat_angle(a, b):
 
 def test_frames_computed_one_at_a_time_equal_all_at_once(preset):
     gait = spec.load(resources.find_gait(preset))
-    phases = clip.loop_timing(gait.stride_frequency, 30, 1).stride_phase()
-    together = bake.pose(gait, horse(), phases)
-    for index in (0, 3, len(phases) // 2, len(phases) - 1):
-        alone = bake.pose(gait, horse(), phases[index:index + 1])
+    track, times, _ = bake.sampling(gait, bake.Settings())
+    together = bake.pose(track, horse(), times)
+    for index in (0, 3, len(times) // 2, len(times) - 1):
+        alone = bake.pose(track, horse(), times[index:index + 1])
         assert np.allclose(alone.local_rotations[0], together.local_rotations[index],
                            atol=1e-12)
         assert np.allclose(alone.local_translations[0], together.local_translations[index],
@@ -75,7 +75,7 @@ def test_frames_computed_one_at_a_time_equal_all_at_once(preset):
 
 
 def test_in_place_keeps_the_root_and_the_pose(preset):
-    travelling, in_place = baked(preset), baked(preset, in_place=True)
+    travelling, in_place = baked(preset), baked(preset, root_motion="in_place")
     assert np.all(in_place.clip.local_translations[:, 0] == 0.0)
     assert np.array_equal(in_place.clip.local_rotations, travelling.clip.local_rotations)
     assert np.array_equal(in_place.clip.local_translations[:, 1:],

@@ -67,3 +67,24 @@ def test_blender_makes_one_action_per_clip_of_a_gltf(tmp_path):
     for clip in clips:
         (name,) = [action for action in ranges if action.startswith(clip.name)]
         assert ranges[name] == [0, clip.frame_count - 1]
+
+
+def test_blender_plays_the_walk_trot_canter_sequence(tmp_path):
+    """The sequence preset, dropped into Blender: one action over the whole 12 s, poses matching
+    quadbake's through both gait changes."""
+    from quadbake import bake, resources, spec
+    result = bake.bake(spec.load(resources.find_gait("walk_trot_canter")), horse(),
+                       bake.Settings())
+    clip = result.clip
+    path = tmp_path / "walk_trot_canter.glb"
+    export.write(path, horse(), [clip])
+    keys = [0, 135, 150, 255, 270, clip.frame_count - 1]  # inside each blend and at the ends
+    seen = blender_import(path, clip.fps, keys)
+    (action,) = seen["actions"]
+    assert action["frame_range"] == [0, clip.frame_count - 1]
+    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                                clip.local_rotations)
+    for key in keys:
+        heads = seen["heads"][str(key)]
+        for joint, name in enumerate(horse().joint_names):
+            assert np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint])) < 1e-3

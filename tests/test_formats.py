@@ -12,7 +12,7 @@ from click.testing import CliRunner
 
 from quadbake import cli, export
 
-from conftest import PRESETS, ROOT, baked, horse, validate_gltf
+from conftest import ALL_PRESETS, PRESETS, ROOT, baked, horse, validate_gltf
 from readers import bvh_joint_paths, gltf_joint_paths, read_bvh, usd_joint_paths
 
 FORMATS = ("glb", "gltf", "usda", "usdc", "usdz", "bvh")
@@ -58,15 +58,15 @@ def test_a_folder_of_gaits_bakes_every_preset_in_every_format(tmp_path):
     result = run("--gait", str(ROOT / "gaits"), "-o", f"{out}/", "--format",
                  "glb,usdc,usdz,bvh", "--report", str(report))
     assert result.exit_code == 0, result.stderr
-    expected = {f"{name}.{suffix}" for name in PRESETS for suffix in ("glb", "usdc", "usdz",
+    expected = {f"{name}.{suffix}" for name in ALL_PRESETS for suffix in ("glb", "usdc", "usdz",
                                                                        "bvh")}
     assert {path.name for path in out.iterdir()} == expected
     assert result.stderr.strip().splitlines()[-1].startswith(
-        f"quadbake: wrote {len(expected)} files for {len(PRESETS)} of {len(PRESETS)} gaits")
+        f"quadbake: wrote {len(expected)} files for {len(ALL_PRESETS)} of {len(ALL_PRESETS)} gaits")
     reports = validate_gltf(*sorted(out.glob("*.glb")))
     assert all((r["errors"], r["warnings"]) == (0, 0) for r in reports)
     import json
-    assert [clip["gait"] for clip in json.loads(report.read_text())["clips"]] == PRESETS
+    assert [clip["gait"] for clip in json.loads(report.read_text())["clips"]] == ALL_PRESETS
 
 
 def test_a_failing_preset_is_named_and_the_others_still_written(tmp_path):

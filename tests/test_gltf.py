@@ -23,7 +23,7 @@ def preset_files(tmp_path_factory):
             export.write(path, horse(), [baked(name).clip])
             paths.append(path)
     in_place = folder / "walk_in_place.glb"
-    export.write(in_place, horse(), [baked("walk", in_place=True).clip])
+    export.write(in_place, horse(), [baked("walk", root_motion="in_place").clip])
     return paths + [in_place]
 
 

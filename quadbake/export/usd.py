@@ -11,6 +11,7 @@ the .usdc packaged by UsdUtils. usd-core is imported here only, when a USD file 
 
 from __future__ import annotations
 
+import json
 import struct
 import tempfile
 from pathlib import Path
@@ -51,7 +52,10 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
     stage.SetFramesPerSecond(clip.fps)
     stage.SetStartTimeCode(0)
     stage.SetEndTimeCode(clip.frame_count - 1)
-    stage.GetRootLayer().customLayerData = {"quadbake": dict(clip.metadata)}
+    # Layer metadata holds scalars; a list (the speed over time) goes in as JSON text.
+    stage.GetRootLayer().customLayerData = {"quadbake": {
+        key: json.dumps(value) if isinstance(value, list) else value
+        for key, value in clip.metadata.items()}}
 
     root_path = Sdf.Path(f"/{skeleton.name}")
     skel_root = UsdSkel.Root.Define(stage, root_path)

@@ -1,0 +1,192 @@
+"""A gait's values over a clip's seconds, and the integrals the model needs of them.
+
+A Track is one gait or a sequence of gaits. Within a gait any value may be animated (Keys, eased
+between keys); across a sequence each gait takes over from the one before during its `blend`
+seconds, phases changing the short way round the circle. The stride phase, the body's travel and
+every oscillator's cycles are integrals over time of the changing frequency (so they never jump),
+taken on a fine grid; each leg's landings and lift-offs are found on the same grid, so a frame's
+pose depends only on its time, never on which other frames are sampled.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+from functools import cached_property
+
+import numpy as np
+
+from .schema import Keys
+from .spec import GaitSpec, LayerEntry, Sequence
+
+# Samples per second of the integration grid: phases interpolate exactly for steady gaits and to
+# micro-strides for changing ones.
+GRID_RATE = 240
+# Values that are phases (stride fractions) blend the short way round the circle.
+PHASES = {"bounce_phase", "pitch_phase", "spine_flex_phase", "nod_phase", "impact_phase"}
+# Oscillators counted per stride: each runs on its own integrated cycle count.
+HARMONICS = ("spine_c_error", "head_oscillation", "tail_swing", "bounces_per_stride",
+             "pitches_per_stride", "spine_flexes_per_stride")
+_NUMBERS = [f.name for f in fields(GaitSpec)
+            if f.name not in ("name", "source", "legs", "user_layer")]
+_LEG_NUMBERS = ("impact_phase", "duty_factor", "lift")
+
+
+def ease_between_keys(keys: Keys, times: np.ndarray) -> np.ndarray:
+    """Keys at times (s): smoothstep between neighbouring keys, held before and after."""
+    key_times = np.asarray(keys.times)
+    values = np.asarray(keys.values, dtype=float)
+    if len(key_times) == 1:
+        return np.full(np.shape(times), values[0])
+    right = np.clip(np.searchsorted(key_times, times, side="right"), 1, len(key_times) - 1)
+    left = right - 1
+    span = key_times[right] - key_times[left]
+    x = np.clip((times - key_times[left]) / span, 0.0, 1.0)
+    return values[left] + (values[right] - values[left]) * x * x * (3.0 - 2.0 * x)
+
+
+def value_at(value, times: np.ndarray) -> np.ndarray:
+    if isinstance(value, Keys):
+        return ease_between_keys(value, times)
+    return np.full(np.shape(times), float(value))
+
+
+@dataclass(frozen=True)
+class Segment:
+    spec: GaitSpec
+    start: float  # s
+    seconds: float
+    blend: float  # s, from the segment before
+
+
+@dataclass(frozen=True)
+class LegEvents:
+    """Per leg, every landing and lift-off of the track: touchdown (n,) and liftoff (n,) s,
+    stance k lasting from touchdown[k] to liftoff[k]."""
+
+    touchdown: tuple[np.ndarray, ...]
+    liftoff: tuple[np.ndarray, ...]
+
+
+@dataclass(frozen=True)
+class Track:
+    name: str
+    source: str
+    segments: tuple[Segment, ...]
+    duration: float  # s
+    user_layer: tuple[LayerEntry, ...]
+
+    @property
+    def is_steady(self) -> bool:
+        return len(self.segments) == 1 and self.segments[0].spec.is_steady
+
+    def values(self, times: np.ndarray) -> GaitSpec:
+        """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too."""
+        def blended(read, is_phase: bool) -> np.ndarray:
+            result = value_at(read(self.segments[0]), times - self.segments[0].start)
+            for segment in self.segments[1:]:
+                if segment.blend > 0:
+                    x = np.clip((times - segment.start) / segment.blend, 0.0, 1.0)
+                    weight = x * x * (3.0 - 2.0 * x)
+                else:
+                    weight = (times >= segment.start).astype(float)
+                value = value_at(read(segment), times - segment.start)
+                step = value - result
+                if is_phase:
+                    step = np.mod(step + 0.5, 1.0) - 0.5
+                result = result + weight * step
+            return result
+
+        numbers = {name: blended(lambda segment, n=name: getattr(segment.spec, n),
+                                 name in PHASES) for name in _NUMBERS}
+        legs = tuple(
+            replace(self.segments[0].spec.legs[leg], **{
+                name: blended(lambda segment, n=name, l=leg: getattr(segment.spec.legs[l], n),
+                              name in PHASES) for name in _LEG_NUMBERS})
+            for leg in range(len(self.segments[0].spec.legs)))
+        return replace(self.segments[0].spec, name=self.name, source=self.source, legs=legs,
+                       **numbers)
+
+    # --- the integration grid ---------------------------------------------------------------
+
+    @cached_property
+    def _grid(self) -> dict:
+        slowest = min(min(_each(segment.spec.stride_frequency)) for segment in self.segments)
+        pad = 2.0 / max(slowest, 0.05) + 1.0
+        count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
+        times = -pad + np.arange(count) / GRID_RATE
+        values = self.values(times)
+
+        def integral(rate: np.ndarray) -> np.ndarray:
+            steps = 0.5 * (rate[1:] + rate[:-1]) / GRID_RATE
+            total = np.concatenate([[0.0], np.cumsum(steps)])
+            return total - np.interp(0.0, times, total)
+
+        frequency = values.stride_frequency
+        grid = {"times": times, "stride_phase": integral(frequency),
+                "travel": integral(values.speed)}
+        for name in HARMONICS:
+            grid[name] = integral(getattr(values, name) * frequency)
+        touchdowns, liftoffs = [], []
+        for leg in values.legs:
+            impact = np.unwrap(leg.impact_phase * 2 * np.pi) / (2 * np.pi)
+            # A leg's own cycle count (its landings at whole numbers) and the count less its
+            # duty factor (its lift-offs at whole numbers); never running backwards.
+            own = np.maximum.accumulate(grid["stride_phase"] - impact)
+            # While a leg's phase shifts (a blend), its cycle runs faster or slower than the
+            # stride. Running faster, its stance gives up the time and its swing keeps the
+            # seconds of a steady gait, so no hoof flicks through a hurried swing; running
+            # slower, its stance keeps its seconds and its swing takes the rest, so no stance
+            # outlasts the legs' reach.
+            pace = np.gradient(own, times) / np.maximum(frequency, 1e-9)
+            duty = np.clip(np.where(pace >= 1.0, 1.0 - (1.0 - leg.duty_factor) * pace,
+                                    leg.duty_factor * pace), 0.02, 1.0)
+            lifting = np.maximum.accumulate(own - duty)
+            first, last = int(np.ceil(own[0])), int(np.floor(lifting[-1]))
+            counts = np.arange(first, last + 1, dtype=float)
+            touchdowns.append(np.interp(counts, own, times))
+            liftoffs.append(np.interp(counts, lifting, times))
+        grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs))
+        return grid
+
+    def stride_phase(self, times: np.ndarray) -> np.ndarray:
+        """Strides since time 0, (F,)."""
+        return np.interp(times, self._grid["times"], self._grid["stride_phase"])
+
+    def travel(self, times: np.ndarray) -> np.ndarray:
+        """Metres the body has travelled toward +Z since time 0, (F,)."""
+        return np.interp(times, self._grid["times"], self._grid["travel"])
+
+    def cycles(self, harmonic: str, times: np.ndarray) -> np.ndarray:
+        """How many oscillations of `harmonic` (a per-stride count) have run since time 0."""
+        return np.interp(times, self._grid["times"], self._grid[harmonic])
+
+    @property
+    def events(self) -> LegEvents:
+        return self._grid["events"]
+
+
+def _each(value) -> tuple:
+    return value.values if isinstance(value, Keys) else (value,)
+
+
+def track_of(gait: GaitSpec | Sequence, seconds: float | None = None) -> Track:
+    """The Track of a gait (lasting `seconds`, else its last key's time, at least 1 s) or of a
+    sequence (its gaits' seconds)."""
+    if isinstance(gait, Sequence):
+        segments, start = [], 0.0
+        for item in gait.items:
+            segments.append(Segment(item.spec, start, item.seconds, item.blend))
+            start += item.seconds
+        return Track(gait.name, gait.source, tuple(segments), seconds or start, gait.user_layer)
+    last_key = max((max(value.times) for value in _all_values(gait) if isinstance(value, Keys)),
+                   default=0.0)
+    duration = seconds or max(1.0, last_key)
+    return Track(gait.name, gait.source, (Segment(gait, 0.0, duration, 0.0),), duration,
+                 gait.user_layer)
+
+
+def _all_values(gait: GaitSpec) -> list:
+    values = [getattr(gait, name) for name in _NUMBERS]
+    values += [getattr(leg, name) for leg in gait.legs for name in _LEG_NUMBERS]
+    values += [entry.weight for entry in gait.user_layer]
+    return values
