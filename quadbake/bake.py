@@ -10,10 +10,11 @@ measured.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
-from . import gait, layers, metrics, quat
+from . import gait, layers, quat
 from .clip import Clip, frozen, loop_timing
 from .kinematics import forward_kinematics, solve_legs
 from .skeleton import LEG_NAMES, Skeleton, rest_model_transforms
@@ -108,9 +109,20 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
 
 @dataclass(frozen=True)
 class Bake:
+    """A baked clip, the procedural base alone where Settings.base_layer asked, and what the
+    bake measured (`report`, worked out when first read: measuring costs more than baking)."""
+
     clip: Clip
-    report: dict
-    base: Clip | None = None  # the procedural base alone, where Settings.base_layer asked
+    base: Clip | None
+    track: Track
+    skeleton: Skeleton
+    frames_per_stride: int | None
+    unreached: np.ndarray
+
+    @cached_property
+    def report(self) -> dict:
+        return _report(self.track, self.skeleton, self.clip, self.frames_per_stride,
+                       self.unreached)
 
 
 def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.ndarray, int | None]:
@@ -141,8 +153,7 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
         base_pose = pose(track, skeleton, times, with_layer=False)
         base = replace(_clip(track, skeleton, times, base_pose, settings),
                        name=f"{track.name}_base")
-    report = _report(track, skeleton, clip, frames_per_stride, result.unreached)
-    return Bake(clip, report, base)
+    return Bake(clip, base, track, skeleton, frames_per_stride, result.unreached)
 
 
 def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
@@ -181,6 +192,7 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
 def _report(track: Track, skeleton: Skeleton, clip: Clip, frames_per_stride: int | None,
             unreached: np.ndarray) -> dict:
     """What the bake asked for, beside what metrics measured of the clip it made."""
+    from . import metrics
     measured = metrics.measure(clip, skeleton, looping=frames_per_stride is not None)
     for index, name in enumerate(LEG_NAMES):
         measured["legs"][name]["unreached_ik_frames"] = int(unreached[:, index].sum())

@@ -9,7 +9,7 @@ import os
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from . import bake, export, metrics, plot, resources, skeleton, spec, speed
+from . import bake, export, resources, skeleton, spec, speed
 from .errors import QuadbakeError
 from .files import check_folder
 
@@ -30,7 +30,8 @@ class Job:
 class Outcome:
     job: Job
     written: tuple[Path, ...]
-    reports: tuple[dict, ...]
+    clips: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
+    reports: tuple[dict, ...]  # what each bake measured, where asked
     error: str | None  # one line, or None when every output was written
 
 
@@ -132,11 +133,13 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
     return [Job(tuple(gaits), ((path, name),))]
 
 
-def run(job: Job, skeleton_name: str, settings: bake.Settings,
-        options: export.Options) -> Outcome:
-    """Bake and write one job; a QuadbakeError becomes the outcome's error line."""
+def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
+        measure: bool = False) -> Outcome:
+    """Bake and write one job, measuring each clip where asked; a QuadbakeError becomes the
+    outcome's error line."""
     written: list[Path] = []
     reports: list[dict] = []
+    baked: list[tuple[str, int]] = []
     try:
         rig = skeleton.load(resources.find_skeleton(skeleton_name))
         clips = []
@@ -149,10 +152,13 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings,
                 gait_spec = speed.at_speed(gait_spec, job.speed, skeleton.hip_height(rig))
             result = bake.bake(gait_spec, rig, settings)
             clips.append(result.clip)
+            baked.append((result.clip.name, result.clip.frame_count))
             if result.base is not None:
                 clips.append(result.base)
-            reports.append(result.report)
+            if measure:
+                reports.append(result.report)
             if plot_path is not None:
+                from . import plot  # matplotlib: only for plots
                 plot_path.parent.mkdir(exist_ok=True)
                 plot.write(plot_path, result.clip, rig)
                 written.append(plot_path)
@@ -161,13 +167,14 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings,
             export.write(path, rig, clips, name, options)
             written.append(path)
     except QuadbakeError as error:
-        return Outcome(job, tuple(written), tuple(reports), error.one_line())
-    return Outcome(job, tuple(written), tuple(reports), None)
+        return Outcome(job, tuple(written), tuple(baked), tuple(reports), error.one_line())
+    return Outcome(job, tuple(written), tuple(baked), tuple(reports), None)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
     """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
     (one clip) or a folder (`<folder>/<file>_<clip>.png`)."""
+    from . import metrics, plot
     from .export import gltf
     measured = []
     read = [(path, *gltf.read(path)) for path in paths]

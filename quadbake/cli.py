@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from . import __version__, bake, batch, export, files, gaitbook, resources, spec
+from . import __version__, bake, batch, export, files, resources, spec
 from .errors import QuadbakeError
 from .files import write_bytes
 
@@ -113,6 +113,7 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
         click.echo(spec.reference_text(), nl=False)
         return
     if preset_table:
+        from . import gaitbook  # bakes every preset: imported only when asked
         click.echo(gaitbook.markdown(), nl=False)
         return
     if list_presets:
@@ -136,13 +137,14 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
     settings = bake.Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
                              root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
+    measure = report is not None
     if len(jobs) == 1:
-        outcomes = [batch.run(jobs[0], skeleton_name, settings, options)]
+        outcomes = [batch.run(jobs[0], skeleton_name, settings, options, measure)]
     else:
         with click.progressbar(jobs, label="baking", file=sys.stderr,
                                item_show_func=lambda job: job.gaits[0].stem if job else "") \
                 as bar:
-            outcomes = [batch.run(job, skeleton_name, settings, options) for job in bar]
+            outcomes = [batch.run(job, skeleton_name, settings, options, measure) for job in bar]
     failed = [outcome for outcome in outcomes if outcome.error]
     for outcome in failed:
         click.echo(f"quadbake: error: {outcome.error}", err=True)
@@ -151,10 +153,10 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
     written = [path for outcome in outcomes for path in outcome.written]
     if len(outcomes) == 1 and not failed:
         (path, _), = outcomes[0].job.outputs
-        clips = outcomes[0].reports
-        what = (f"{clips[0]['gait']}: {clips[0]['frames']} keys at {fps} fps, "
-                f"{(clips[0]['frames'] - 1) / fps:.3f} s" if len(clips) == 1 else
-                f"{len(clips)} clips: {', '.join(clip['gait'] for clip in clips)}")
+        clips = outcomes[0].clips
+        what = (f"{clips[0][0]}: {clips[0][1]} keys at {fps} fps, "
+                f"{(clips[0][1] - 1) / fps:.3f} s" if len(clips) == 1 else
+                f"{len(clips)} clips: {', '.join(name for name, _ in clips)}")
         click.echo(f"quadbake: wrote {path} ({what})", err=True)
     elif len(outcomes) > 1:
         click.echo(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "

@@ -41,31 +41,33 @@ class ProxyMesh:
 
 def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
     rest_positions, rest_rotations = rest_model_transforms(skeleton)
+    # One box per joint with a bone: the root is a ground marker, not a bone.
+    bones = quat.rotate(rest_rotations, skeleton.tips)
+    lengths = np.linalg.norm(bones, axis=-1)
+    joints = np.flatnonzero((np.arange(skeleton.joint_count) > 0) & (lengths > 1e-6))
+    starts, bones, lengths = rest_positions[joints], bones[joints], lengths[joints]
+    along = bones / lengths[:, None]
+    helper = np.where((np.abs(along[:, 1]) < 0.9)[:, None], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
+    side = np.cross(helper, along)
+    side /= np.linalg.norm(side, axis=-1, keepdims=True)
+    up = np.cross(along, side)
     thick = {skeleton.pelvis: TRUNK_THICKNESS, skeleton.head: HEAD_THICKNESS}
     thick.update({joint: TRUNK_THICKNESS for joint in skeleton.spine})
     thick.update({joint: NECK_THICKNESS for joint in skeleton.neck})
-    positions, normals, joints, triangles = [], [], [], []
-    for joint in range(1, skeleton.joint_count):  # the root is a ground marker, not a bone
-        start = rest_positions[joint]
-        bone = quat.rotate(rest_rotations[joint], skeleton.tips[joint])
-        length = float(np.linalg.norm(bone))
-        if length < 1e-6:
-            continue
-        along = bone / length
-        helper = np.array([0.0, 1.0, 0.0]) if abs(along[1]) < 0.9 else np.array([0.0, 0.0, 1.0])
-        side = np.cross(helper, along)
-        side /= np.linalg.norm(side)
-        up = np.cross(along, side)
-        width = thick.get(joint, float(np.clip(THICKNESS_SHARE * length, THINNEST, THICKEST)))
-        corners = np.array([start + along * length * (c & 1) + side * width * ((c >> 1 & 1) - 0.5)
-                            + up * width * ((c >> 2 & 1) - 0.5) for c in range(8)])
-        for face in _FACES:
-            quad = corners[face]
-            normal = np.cross(quad[1] - quad[0], quad[2] - quad[0])
-            base = len(positions) * 4
-            positions.append(quad)
-            normals.append(np.broadcast_to(normal / np.linalg.norm(normal), (4, 3)))
-            joints.append(np.full(4, joint))
-            triangles.extend([[base, base + 1, base + 2], [base, base + 2, base + 3]])
-    return ProxyMesh(np.concatenate(positions), np.concatenate(normals),
-                     np.concatenate(joints), np.array(triangles, dtype=np.int64))
+    widths = np.array([thick.get(joint, np.clip(THICKNESS_SHARE * length, THINNEST, THICKEST))
+                       for joint, length in zip(joints, lengths)])
+    # Corner c: bit 0 along the bone, bit 1 to the side, bit 2 up; (B, 8, 3).
+    bits = np.arange(8)
+    corners = (starts[:, None] + along[:, None] * (lengths[:, None] * (bits & 1))[..., None]
+               + side[:, None] * (widths[:, None] * ((bits >> 1 & 1) - 0.5))[..., None]
+               + up[:, None] * (widths[:, None] * ((bits >> 2 & 1) - 0.5))[..., None])
+    quads = corners[:, _FACES]  # (B, 6, 4, 3)
+    normals = np.cross(quads[:, :, 1] - quads[:, :, 0], quads[:, :, 2] - quads[:, :, 0])
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    count = len(joints) * 6
+    base = 4 * np.arange(count)[:, None]
+    triangles = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
+    return ProxyMesh(quads.reshape(-1, 3),
+                     np.repeat(normals.reshape(-1, 3), 4, axis=0),
+                     np.repeat(joints, 24),
+                     triangles.astype(np.int64))

@@ -54,7 +54,7 @@ def read_yaml(path: Path) -> Located:
     except (OSError, UnicodeDecodeError) as error:
         raise QuadbakeError(f"cannot be read ({error})", file=name) from None
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_LOADER)
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
         line = mark.line + 1 if mark else None
@@ -68,6 +68,8 @@ def read_yaml(path: Path) -> Located:
 
 
 _SCALARS = yaml.SafeLoader("")
+# libyaml's parser where PyYAML was built with it: the same nodes, several times faster.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None) -> Located:

@@ -1,4 +1,4 @@
-"""glTF 2.0 writer (.glb and .gltf) via pygltflib.
+"""glTF 2.0 writer (.glb and .gltf), and a reader of skinned glTF clips for measuring them.
 
 What makes the file import cleanly (DESIGN.md, "glTF"): a skinned proxy mesh at the scene root,
 untransformed; the joints under a named non-joint node; one skin listing every joint, root first,
@@ -6,20 +6,25 @@ with exact inverse bind matrices; TRS joints; per clip one named animation keyin
 translation and rotation, LINEAR, on one shared time accessor whose min/max equal the written
 float32 values; 4-byte aligned buffer views without byteStride; no extensions. A .gltf embeds its
 buffer as a data URI so that one file is one atomic write.
+
+The document is written as plain JSON and the .glb container by hand (a 12-byte header and two
+chunks): pygltflib's object model costs more to import than the whole bake, and its save copies
+the binary buffer three times, which matters for hour-long clips. pygltflib reads files back.
 """
 
 from __future__ import annotations
 
 import base64
+import json
+import struct
 from pathlib import Path
 
 import numpy as np
-import pygltflib as gl
 
 from .. import __version__, quat
 from ..clip import Clip
 from ..errors import QuadbakeError
-from ..files import write_bytes
+from ..files import write_atomically
 from ..proxy import proxy_mesh
 from ..skeleton import HOOF_JOINTS, Rig, Skeleton, rest_model_transforms
 
@@ -27,6 +32,7 @@ _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _TYPES = {1: "SCALAR", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
 _DTYPES = {_FLOAT: "<f4", _UNSIGNED_BYTE: "u1", _UNSIGNED_SHORT: "<u2", _UNSIGNED_INT: "<u4"}
+_GLB_MAGIC, _GLB_VERSION, _JSON_CHUNK, _BIN_CHUNK = b"glTF", 2, b"JSON", b"BIN\0"
 
 
 class _Blob:
@@ -35,8 +41,8 @@ class _Blob:
     def __init__(self) -> None:
         self.parts: list[bytes] = []
         self.length = 0
-        self.views: list[gl.BufferView] = []
-        self.accessors: list[gl.Accessor] = []
+        self.views: list[dict] = []
+        self.accessors: list[dict] = []
 
     def add(self, values: np.ndarray, component: int, target: int | None = None,
             bounds: bool = False) -> int:
@@ -45,25 +51,31 @@ class _Blob:
         count = data.shape[0]
         width = 1 if data.ndim == 1 else int(np.prod(data.shape[1:]))
         raw = data.tobytes()
-        self.views.append(gl.BufferView(buffer=0, byteOffset=self.length, byteLength=len(raw),
-                                        target=target))
+        view = {"buffer": 0, "byteOffset": self.length, "byteLength": len(raw)}
+        if target is not None:
+            view["target"] = target
+        self.views.append(view)
         padding = -len(raw) % 4
-        self.parts.append(raw + b"\0" * padding)
+        self.parts.append(raw)
+        if padding:
+            self.parts.append(b"\0" * padding)
         self.length += len(raw) + padding
-        flat = data.reshape(count, width)
-        accessor = gl.Accessor(bufferView=len(self.views) - 1, componentType=component,
-                               count=count, type=_TYPES[width])
+        accessor = {"bufferView": len(self.views) - 1, "componentType": component,
+                    "count": count, "type": _TYPES[width]}
         if bounds:
-            accessor.min = [float(value) for value in flat.min(axis=0)]
-            accessor.max = [float(value) for value in flat.max(axis=0)]
+            # As Python floats of the written values: the validator compares them exactly.
+            flat = data.reshape(count, width)
+            accessor["min"] = [_number(value) for value in flat.min(axis=0)]
+            accessor["max"] = [_number(value) for value in flat.max(axis=0)]
         self.accessors.append(accessor)
         return len(self.accessors) - 1
 
-    def data(self) -> bytes:
-        return b"".join(self.parts)
+
+def _number(value) -> float | int:
+    return int(value) if np.issubdtype(type(value), np.integer) else float(value)
 
 
-def inverse_bind_matrices(skeleton: Skeleton) -> np.ndarray:
+def inverse_bind_matrices(skeleton: Rig) -> np.ndarray:
     """(J, 4, 4) inverses of each joint's model-space rest transform, row-major, float64."""
     positions, rotations = rest_model_transforms(skeleton)
     inverse_rotations = np.swapaxes(quat.to_matrix(rotations), -1, -2)
@@ -74,8 +86,8 @@ def inverse_bind_matrices(skeleton: Skeleton) -> np.ndarray:
     return matrices
 
 
-def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[gl.GLTF2, bytes]:
-    """The glTF document and its binary buffer."""
+def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
+    """The glTF document (JSON-ready), its binary buffer as parts, and the buffer's length."""
     blob = _Blob()
     joints = skeleton.joint_count
     mesh_node, armature_node, first_joint = 0, 1, 2
@@ -83,13 +95,16 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[gl.GLTF2, bytes]:
     mesh_name = _unique(f"{skeleton.name}_proxy", taken)
     armature_name = _unique(skeleton.name, taken)
 
-    nodes = [gl.Node(name=mesh_name, mesh=0, skin=0),
-             gl.Node(name=armature_name, children=[first_joint])]
+    nodes = [{"name": mesh_name, "mesh": 0, "skin": 0},
+             {"name": armature_name, "children": [first_joint]}]
     for joint, name in enumerate(skeleton.joint_names):
+        node = {"name": name,
+                "translation": [float(v) for v in skeleton.rest_translations[joint]],
+                "rotation": [float(v) for v in skeleton.rest_rotations[joint]]}
         children = [first_joint + child for child in skeleton.children(joint)]
-        nodes.append(gl.Node(name=name, children=children or [],
-                             translation=[float(v) for v in skeleton.rest_translations[joint]],
-                             rotation=[float(v) for v in skeleton.rest_rotations[joint]]))
+        if children:
+            node["children"] = children
+        nodes.append(node)
 
     proxy = proxy_mesh(skeleton)
     influences = np.zeros((len(proxy.joints), 4))
@@ -97,56 +112,74 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[gl.GLTF2, bytes]:
     weights = np.zeros((len(proxy.joints), 4))
     weights[:, 0] = 1.0
     index_type = _UNSIGNED_SHORT if len(proxy.positions) < 65536 else _UNSIGNED_INT
-    attributes = gl.Attributes(
-        POSITION=blob.add(proxy.positions, _FLOAT, _ARRAY_BUFFER, bounds=True),
-        NORMAL=blob.add(proxy.normals, _FLOAT, _ARRAY_BUFFER),
-        JOINTS_0=blob.add(influences, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
-                          _ARRAY_BUFFER),
-        WEIGHTS_0=blob.add(weights, _FLOAT, _ARRAY_BUFFER))
+    attributes = {
+        "POSITION": blob.add(proxy.positions, _FLOAT, _ARRAY_BUFFER, bounds=True),
+        "NORMAL": blob.add(proxy.normals, _FLOAT, _ARRAY_BUFFER),
+        "JOINTS_0": blob.add(influences, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
+                             _ARRAY_BUFFER),
+        "WEIGHTS_0": blob.add(weights, _FLOAT, _ARRAY_BUFFER),
+    }
     indices = blob.add(proxy.triangles.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER,
                        bounds=True)
-    mesh = gl.Mesh(name=mesh_name, primitives=[gl.Primitive(attributes=attributes,
-                                                            indices=indices, mode=4)])
+    mesh = {"name": mesh_name,
+            "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}]}
     # glTF matrices are column-major: the transpose of the row-major matrix, flattened.
     matrices = np.swapaxes(inverse_bind_matrices(skeleton), -1, -2).reshape(joints, 16)
-    skin = gl.Skin(name=armature_name, joints=list(range(first_joint, first_joint + joints)),
-                   skeleton=first_joint, inverseBindMatrices=blob.add(matrices, _FLOAT))
+    skin = {"name": armature_name, "joints": list(range(first_joint, first_joint + joints)),
+            "skeleton": first_joint, "inverseBindMatrices": blob.add(matrices, _FLOAT)}
 
     animations = []
     names: set[str] = set()
     for clip in clips:
         times = blob.add(clip.times.astype(np.float32), _FLOAT, bounds=True)
+        translations = clip.local_translations.astype(np.float32)
+        rotations = quat.normalize(clip.local_rotations).astype(np.float32)
         samplers, channels = [], []
         for joint in range(joints):
-            for path, values in (("translation", clip.local_translations[:, joint]),
-                                 ("rotation", quat.normalize(clip.local_rotations[:, joint]))):
-                samplers.append(gl.AnimationSampler(input=times, output=blob.add(values, _FLOAT),
-                                                    interpolation="LINEAR"))
-                channels.append(gl.AnimationChannel(
-                    sampler=len(samplers) - 1,
-                    target=gl.AnimationChannelTarget(node=first_joint + joint, path=path)))
-        animations.append(gl.Animation(name=_unique(clip.name, names), samplers=samplers,
-                                       channels=channels, extras=dict(clip.metadata)))
+            for path, values in (("translation", translations[:, joint]),
+                                 ("rotation", rotations[:, joint])):
+                samplers.append({"input": times, "output": blob.add(values, _FLOAT),
+                                 "interpolation": "LINEAR"})
+                channels.append({"sampler": len(samplers) - 1,
+                                 "target": {"node": first_joint + joint, "path": path}})
+        animations.append({"name": _unique(clip.name, names), "channels": channels,
+                           "samplers": samplers, "extras": dict(clip.metadata)})
 
-    document = gl.GLTF2(
-        asset=gl.Asset(version="2.0", generator=f"quadbake {__version__}"),
-        scene=0, scenes=[gl.Scene(name=skeleton.name, nodes=[mesh_node, armature_node])],
-        nodes=nodes, meshes=[mesh], skins=[skin], animations=animations,
-        accessors=blob.accessors, bufferViews=blob.views,
-        buffers=[gl.Buffer(byteLength=blob.length)])
-    return document, blob.data()
+    document = {
+        "asset": {"version": "2.0", "generator": f"quadbake {__version__}"},
+        "scene": 0,
+        "scenes": [{"name": skeleton.name, "nodes": [mesh_node, armature_node]}],
+        "nodes": nodes, "meshes": [mesh], "skins": [skin], "animations": animations,
+        "accessors": blob.accessors, "bufferViews": blob.views,
+        "buffers": [{"byteLength": blob.length}],
+    }
+    return document, blob.parts, blob.length
 
 
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "glb",
           options=None) -> None:
-    document, data = build(skeleton, clips)
+    document, parts, length = build(skeleton, clips)
     if format_name == "gltf":
-        document.buffers[0].uri = ("data:application/octet-stream;base64,"
-                                   + base64.b64encode(data).decode("ascii"))
-        write_bytes(path, document.gltf_to_json().encode("utf-8"))
-    else:
-        document.set_binary_blob(data)
-        write_bytes(path, b"".join(document.save_to_bytes()))
+        document["buffers"][0]["uri"] = ("data:application/octet-stream;base64,"
+                                         + base64.b64encode(b"".join(parts)).decode("ascii"))
+        text = json.dumps(document, indent=2, allow_nan=False) + "\n"
+        write_atomically(path, lambda temporary: temporary.write_text(text, encoding="utf-8"))
+        return
+    # GLB: header, then a JSON chunk padded with spaces and a BIN chunk padded with zeros, each
+    # 4-byte aligned; the buffer is written part by part, never joined.
+    text = json.dumps(document, separators=(",", ":"), allow_nan=False).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    total = 12 + 8 + len(text) + 8 + length
+
+    def write_glb(temporary: Path) -> None:
+        with open(temporary, "wb") as out:
+            out.write(struct.pack("<4sII", _GLB_MAGIC, _GLB_VERSION, total))
+            out.write(struct.pack("<I4s", len(text), _JSON_CHUNK))
+            out.write(text)
+            out.write(struct.pack("<I4s", length, _BIN_CHUNK))
+            for part in parts:
+                out.write(part)
+    write_atomically(path, write_glb)
 
 
 def _unique(name: str, taken: set[str]) -> str:
@@ -163,6 +196,8 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
     """A glTF file's skin as a Rig and each of its animations as a Clip, resampled at the
     animation's own key spacing; for measuring clips, ours or anyone's with quadbake's joint
     names. Joints the animation does not key keep their node's rest transform."""
+    import pygltflib as gl  # for reading only
+
     try:
         document = gl.GLTF2().load(str(path))
     except FileNotFoundError:
@@ -241,7 +276,7 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
     return rig, clips
 
 
-def _buffer(document: gl.GLTF2, path: Path) -> bytes:
+def _buffer(document, path: Path) -> bytes:
     blob = document.binary_blob()
     if blob is not None:
         return blob
