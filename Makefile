@@ -11,7 +11,7 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test setup readme clean
+.PHONY: demo test bench setup readme clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
@@ -20,6 +20,10 @@ test: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 	$(BIN)/python -m pytest
 
 setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
+
+# Measures start-up, stages, batches, long clips and file sizes; writes BENCHMARKS.md and .json.
+bench: $(BIN)/quadbake
+	$(BIN)/python tests/benchmark.py
 
 # Regenerates the README's preset table from the presets themselves (a test checks it).
 readme: $(BIN)/quadbake

@@ -30,8 +30,8 @@ class Settings:
 
     root_motion: "travel" (the root joint carries it), "in_place" (nothing does; the speed goes
     in the metadata) or "pelvis" (the pelvis carries it, for tools that expect motion on the
-    hips). seconds: the length of a clip that does not loop (animated values, sequences); a
-    steady gait loops over `cycles` strides. base_layer: also return the procedural base alone.
+    hips). seconds: the clip's length (a steady gait: whole strides nearest it, looping).
+    base_layer: also return the procedural base alone.
     """
 
     fps: int = 30
@@ -39,6 +39,10 @@ class Settings:
     root_motion: str = "travel"
     seconds: float | None = None
     base_layer: bool = False
+
+    def __post_init__(self) -> None:
+        if self.root_motion not in ROOT_MOTIONS:
+            raise ValueError(f"root_motion {self.root_motion!r}; expected one of {ROOT_MOTIONS}")
 
 
 @dataclass(frozen=True)
@@ -130,11 +134,16 @@ def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.n
     for a clip that does not loop).
 
     A steady gait loops over whole strides of whole frames: its stride frequency is rounded so a
-    stride is a whole number of frames (clip.loop_timing). Anything that changes over time plays
-    for its own length: the sequence's seconds, the last key's time, or settings.seconds.
+    stride is a whole number of frames (clip.loop_timing), over settings.cycles strides or the
+    whole strides nearest settings.seconds. Anything that changes over time plays for its own
+    length: settings.seconds, else the sequence's seconds or the last key's time.
     """
-    if isinstance(gait, GaitSpec) and gait.is_steady and settings.seconds is None:
-        timing = loop_timing(gait.stride_frequency, settings.fps, settings.cycles)
+    if isinstance(gait, GaitSpec) and gait.is_steady:
+        cycles = settings.cycles
+        if settings.seconds is not None:  # the whole strides nearest that length
+            stride = loop_timing(gait.stride_frequency, settings.fps, 1).stride_frequency
+            cycles = max(1, int(round(settings.seconds * stride)))
+        timing = loop_timing(gait.stride_frequency, settings.fps, cycles)
         steady = replace(gait, stride_frequency=timing.stride_frequency)
         times = timing.key_times()
         return track_of(steady, float(times[-1])), times, timing.frames_per_stride
@@ -143,14 +152,38 @@ def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.n
     return track, np.arange(frames + 1) / settings.fps, None
 
 
+# Frames posed at a time: bounds the working memory of long clips (every array of a pose is a few
+# times frames x joints).
+CHUNK_FRAMES = 4096
+
+
+def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
+                   with_layer: bool = True) -> Pose:
+    """pose() over `times`, CHUNK_FRAMES at a time, with rotations made hemisphere-continuous
+    along the whole clip; the same arrays pose() would give, in bounded working memory."""
+    frames, joints = len(times), skeleton.joint_count
+    translations = np.empty((frames, joints, 3))
+    rotations = np.empty((frames, joints, 4))
+    unreached = np.empty((frames, len(skeleton.legs)), dtype=bool)
+    previous = None
+    for start in range(0, frames, CHUNK_FRAMES):
+        part = slice(start, start + CHUNK_FRAMES)
+        result = pose(track, skeleton, times[part], with_layer)
+        translations[part] = result.local_translations
+        rotations[part] = quat.hemisphere_continuous(result.local_rotations, previous)
+        unreached[part] = result.unreached
+        previous = rotations[part][-1]
+    return Pose(translations, rotations, unreached)
+
+
 def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> Bake:
-    """Sample the gait into a clip and measure what came out."""
+    """Sample the gait into a clip; its report measures what came out."""
     track, times, frames_per_stride = sampling(gait, settings)
-    result = pose(track, skeleton, times)
+    result = pose_in_chunks(track, skeleton, times)
     clip = _clip(track, skeleton, times, result, settings)
     base = None
     if settings.base_layer:
-        base_pose = pose(track, skeleton, times, with_layer=False)
+        base_pose = pose_in_chunks(track, skeleton, times, with_layer=False)
         base = replace(_clip(track, skeleton, times, base_pose, settings),
                        name=f"{track.name}_base")
     return Bake(clip, base, track, skeleton, frames_per_stride, result.unreached)
@@ -158,9 +191,10 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
 
 def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
           settings: Settings) -> Clip:
-    translations = result.local_translations.copy()
+    translations = result.local_translations  # pose_in_chunks made it for this clip alone
     travel = translations[:, 0, 2] - skeleton.rest_translations[0, 2]
     if settings.root_motion != "travel":
+        travel = travel.copy()
         translations[:, 0] = skeleton.rest_translations[0]
     if settings.root_motion == "pelvis":
         translations[:, skeleton.pelvis, 2] += travel
@@ -185,7 +219,7 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
                                         zip(at, track.values(at).speed)]
     return Clip(name=track.name, fps=settings.fps, times=frozen(times),
                 local_translations=frozen(translations),
-                local_rotations=frozen(quat.hemisphere_continuous(result.local_rotations)),
+                local_rotations=frozen(result.local_rotations),
                 metadata=metadata)
 
 

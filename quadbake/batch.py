@@ -134,7 +134,7 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
 
 
 def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
-        measure: bool = False) -> Outcome:
+        measure: bool = False, tolerance_m: float | None = None) -> Outcome:
     """Bake and write one job, measuring each clip where asked; a QuadbakeError becomes the
     outcome's error line."""
     written: list[Path] = []
@@ -162,13 +162,37 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.O
                 plot_path.parent.mkdir(exist_ok=True)
                 plot.write(plot_path, result.clip, rig)
                 written.append(plot_path)
+        reduced = None
         for path, name in job.outputs:
             path.parent.mkdir(exist_ok=True)
-            export.write(path, rig, clips, name, options)
+            chosen = clips
+            if tolerance_m is not None and export.FORMATS[name].several_clips:
+                # Only glTF keeps keys per channel; the other formats key every frame.
+                from .reduce import reduce_keys
+                reduced = reduced or [reduce_keys(clip, rig, tolerance_m) for clip in clips]
+                chosen = reduced
+            export.write(path, rig, chosen, name, options)
             written.append(path)
     except QuadbakeError as error:
         return Outcome(job, tuple(written), tuple(baked), tuple(reports), error.one_line())
     return Outcome(job, tuple(written), tuple(baked), tuple(reports), None)
+
+
+def run_all(jobs: list[Job], skeleton_name: str, settings: bake.Settings,
+            options: export.Options, measure: bool = False, workers: int = 1,
+            tolerance_m: float | None = None):
+    """Outcomes of every job, in order, as they finish; on `workers` processes where more than
+    one (each job is independent and deterministic, so the files are the same either way)."""
+    if workers <= 1 or len(jobs) <= 1:
+        for job in jobs:
+            yield run(job, skeleton_name, settings, options, measure, tolerance_m)
+        return
+    from concurrent.futures import ProcessPoolExecutor
+    from functools import partial
+    with ProcessPoolExecutor(max_workers=min(workers, len(jobs))) as pool:
+        yield from pool.map(partial(run, skeleton_name=skeleton_name, settings=settings,
+                                    options=options, measure=measure,
+                                    tolerance_m=tolerance_m), jobs)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -78,11 +79,16 @@ def _fail(message: str) -> None:
                    "(the speed goes in the file's metadata), or the pelvis.")
 @click.option("--in-place", is_flag=True, help="Short for --root-motion in-place.")
 @click.option("--seconds", type=click.FloatRange(0.0, 86400.0, min_open=True), metavar="S",
-              help="Length of a clip that does not loop (sequences, animated values); a steady "
-                   "gait loops over --cycles strides.")
+              help="Clip length: a steady gait loops over the whole strides nearest it "
+                   "(instead of --cycles); a sequence or animated gait plays that long.")
 @click.option("--layers", is_flag=True,
               help="Also write the procedural base alone, as a second animation <name>_base "
                    "(glTF).")
+@click.option("--tolerance", "tolerance_mm", type=click.FloatRange(0.0, 1000.0, min_open=True),
+              metavar="MM", help="glTF: drop the keys that linear interpolation reproduces, "
+                                 "every joint's world position within MM millimetres.")
+@click.option("--jobs", type=click.IntRange(1, 256), metavar="N",
+              help="Processes for a batch of gaits (default: the machine's cores).")
 @click.option("--bvh-units", type=click.Choice(["m", "cm"]), default="m", show_default=True,
               help="Length unit of BVH files.")
 @click.option("--speed", "speed_m_s", type=float, metavar="M/S",
@@ -105,7 +111,7 @@ def _fail(message: str) -> None:
                    "beside the published ones.")
 @click.version_option(__version__, prog_name="quadbake")
 def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, in_place, seconds,
-         layers, bvh_units,
+         layers, tolerance_mm, jobs, bvh_units,
          speed_m_s, report, plot_to, measure_paths, print_spec_reference, list_presets,
          preset_table):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
@@ -131,20 +137,23 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
     if output is None:
         raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
 
-    jobs = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
+    workers = jobs or os.cpu_count() or 1
+    planned = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
                       plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
                       base_layer=layers)
     settings = bake.Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
                              root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
     measure = report is not None
-    if len(jobs) == 1:
-        outcomes = [batch.run(jobs[0], skeleton_name, settings, options, measure)]
+    results = batch.run_all(planned, skeleton_name, settings, options, measure, workers,
+                            None if tolerance_mm is None else tolerance_mm / 1000.0)
+    if len(planned) == 1:
+        outcomes = list(results)
     else:
-        with click.progressbar(jobs, label="baking", file=sys.stderr,
-                               item_show_func=lambda job: job.gaits[0].stem if job else "") \
-                as bar:
-            outcomes = [batch.run(job, skeleton_name, settings, options, measure) for job in bar]
+        with click.progressbar(results, length=len(planned), label="baking", file=sys.stderr,
+                               item_show_func=lambda done: done.job.gaits[0].stem if done
+                               else "") as bar:
+            outcomes = list(bar)
     failed = [outcome for outcome in outcomes if outcome.error]
     for outcome in failed:
         click.echo(f"quadbake: error: {outcome.error}", err=True)

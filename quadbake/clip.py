@@ -53,6 +53,8 @@ class Clip:
     times: (F,) s. local_translations: (F, J, 3) m. local_rotations: (F, J, 4) unit (x, y, z, w),
     hemisphere-continuous along F. Joint order and names are the skeleton's.
     metadata: plain values for the file (speed, stride frequency, root motion mode).
+    kept: where keys were reduced (reduce.py), per joint the frame indices of the translation
+    keys and of the rotation keys to write; None writes every key.
     """
 
     name: str
@@ -61,6 +63,7 @@ class Clip:
     local_translations: np.ndarray
     local_rotations: np.ndarray
     metadata: dict = field(default_factory=dict)
+    kept: tuple[tuple[np.ndarray, np.ndarray], ...] | None = None
 
     @property
     def frame_count(self) -> int:

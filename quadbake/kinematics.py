@@ -38,6 +38,21 @@ def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
     return positions, rotations
 
 
+# Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).
+SOFT_LENGTH = 0.02
+SOFT_ANGLE = 0.15
+
+
+def soft_min(a: np.ndarray, b: np.ndarray, width: float) -> np.ndarray:
+    """A smooth min(a, b), never above either: it rounds the corner over about `width`."""
+    return 0.5 * (a + b - np.sqrt((a - b) ** 2 + width ** 2))
+
+
+def soft_max(a: np.ndarray, b: np.ndarray, width: float) -> np.ndarray:
+    """A smooth max(a, b), never below either."""
+    return 0.5 * (a + b + np.sqrt((a - b) ** 2 + width ** 2))
+
+
 def in_plane(vectors: np.ndarray) -> np.ndarray:
     """(..., 3) vectors of a leg plane as complex y + i*z."""
     return vectors[..., 1] + 1j * vectors[..., 2]
@@ -154,9 +169,10 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         upper, lower = (segment[:, leg_index] for segment in _segments(skeleton, carpus_flex))
         working = np.abs(upper + lower)
         longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
-        length = np.clip(working, np.abs(np.abs(reach) - np.abs(blade)),
-                         np.abs(reach) + np.abs(blade))
-        length = np.minimum(length, longest)
+        # Soft bounds: a hard clamp would put a kink in the blade's motion where it engages.
+        length = soft_min(soft_max(soft_min(working, np.abs(reach) + np.abs(blade), SOFT_LENGTH),
+                                   np.abs(np.abs(reach) - np.abs(blade)), SOFT_LENGTH),
+                          longest, SOFT_LENGTH)
         rest_reach = in_plane(quat.rotate(
             quat.conjugate(rest_rotations[skeleton.parents[scapula]]),
             rest_positions[leg.joint("pastern")] - rest_positions[leg.joint("humerus")]))
@@ -224,4 +240,4 @@ def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
         2.0 * np.abs(radius) * np.abs(below))
     rest_bend = wrap(np.angle(below) - np.angle(radius))
     most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - rest_bend
-    return np.clip(np.minimum(carpus_flex, most), 0.0, None)
+    return np.clip(soft_min(carpus_flex, most, SOFT_ANGLE), 0.0, None)

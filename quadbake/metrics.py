@@ -14,10 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .clip import Clip
+from .reference import GRAVITY
 from .kinematics import forward_kinematics
 from .skeleton import LEG_NAMES, Rig, hip_height
 
-GRAVITY = 9.81  # m/s^2
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
 # a frame of lift-off.
 CONTACT_HEIGHT = 1e-3
@@ -29,9 +29,18 @@ TRUNK_JOINTS = ("pelvis", "chest")
 HEAD_JOINT = "head"
 
 
+# Frames put through forward kinematics at a time: bounds the working memory of long clips.
+_CHUNK = 8192
+
+
 def joint_world_positions(clip: Clip, rig: Rig) -> np.ndarray:
     """(F, J, 3) positions of every joint, in the clip's own space (world for travelling clips)."""
-    return forward_kinematics(rig.parents, clip.local_translations, clip.local_rotations)[0]
+    positions = np.empty(clip.local_translations.shape)
+    for start in range(0, clip.frame_count, _CHUNK):
+        part = slice(start, start + _CHUNK)
+        positions[part] = forward_kinematics(rig.parents, clip.local_translations[part],
+                                             clip.local_rotations[part])[0]
+    return positions
 
 
 def contact_runs(on_ground: np.ndarray) -> list[tuple[int, int]]:

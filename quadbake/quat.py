@@ -80,14 +80,17 @@ def normalize(q: np.ndarray) -> np.ndarray:
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
-def hemisphere_continuous(q: np.ndarray) -> np.ndarray:
-    """Flip signs along axis 0 (time) so each key lies in the hemisphere of the one before.
+def hemisphere_continuous(q: np.ndarray, previous: np.ndarray | None = None) -> np.ndarray:
+    """Flip signs along axis 0 (time) so each key lies in the hemisphere of the one before
+    (and the first in that of `previous`, the key before q, where given).
 
     q and -q are the same rotation, but interpolating between keys of opposite sign takes the
     long way round; importers interpolate keys as given.
     """
     dots = np.sum(q[1:] * q[:-1], axis=-1)
-    flips = np.concatenate([np.zeros((1,) + dots.shape[1:], dtype=bool), dots < 0.0], axis=0)
+    first = (np.zeros(q.shape[1:-1], dtype=bool) if previous is None
+             else np.sum(q[0] * previous, axis=-1) < 0.0)
+    flips = np.concatenate([first[None], dots < 0.0], axis=0)
     signs = np.where(np.logical_xor.accumulate(flips, axis=0), -1.0, 1.0)
     return q * signs[..., None]
 
@@ -102,9 +105,10 @@ def angle_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 _GIMBAL = 1e-9
 
 
-def euler_zyx_continuous(q: np.ndarray) -> np.ndarray:
+def euler_zyx_continuous(q: np.ndarray, previous: np.ndarray | None = None) -> np.ndarray:
     """Euler angles (F, ..., 3) radians, (x, y, z) with R = Rz(z) Ry(y) Rx(x), from unit
-    quaternions (F, ..., 4), continuous along axis 0 (time).
+    quaternions (F, ..., 4), continuous along axis 0 (time), and with `previous` (..., 3), the
+    angles of the frame before q, where given (so a long clip can be done in pieces).
 
     Each rotation has two decompositions, (x, y, z) and (x + pi, pi - y, z + pi); the one closer
     to the previous frame is kept, then each angle is unwrapped by whole turns, so a sequence
@@ -128,6 +132,10 @@ def euler_zyx_continuous(q: np.ndarray) -> np.ndarray:
         z = np.where(locked, np.arctan2(rest_m[..., 1, 0], rest_m[..., 0, 0]), z)
     principal = np.stack([x, y, z], axis=-1)
     alternative = np.stack([x + np.pi, np.pi - y, z + np.pi], axis=-1)
+    if previous is not None:
+        # Start from the branch, and the whole turns, nearest the frame before.
+        principal = np.concatenate([previous[None], principal])
+        alternative = np.concatenate([previous[None], alternative])
 
     def distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         step = np.mod(a - b + np.pi, 2.0 * np.pi) - np.pi
@@ -138,7 +146,9 @@ def euler_zyx_continuous(q: np.ndarray) -> np.ndarray:
     flipped = np.logical_xor.accumulate(
         np.concatenate([np.zeros_like(switch[:1]), switch], axis=0), axis=0)
     chosen = np.where(flipped[..., None], alternative, principal)
-    return np.unwrap(chosen, axis=0)
+    if previous is None:
+        return np.unwrap(chosen, axis=0)
+    return np.unwrap(chosen, axis=0)[1:]
 
 
 def from_euler_zyx(angles: np.ndarray) -> np.ndarray:

@@ -9,6 +9,7 @@ from pathlib import Path
 import yaml
 
 FILE = Path(__file__).resolve().parent / "reference" / "horse_gaits.yaml"
+GRAVITY = 9.81  # m/s^2, for Froude numbers
 # Stride length from the Froude number (Alexander 1976, the file's scaling.stride_vs_speed):
 # stride / hip height = 2.3 * Froude^0.3.
 STRIDE_LAW_GAIN = 2.3

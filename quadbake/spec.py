@@ -225,7 +225,6 @@ class Sequence:
         return sum(item.seconds for item in self.items)
 
 
-_LAYER_KEYS = ["joint", "rotate_deg", "translate_m", "mode", "weight"]
 _LAYER_FIELDS = {
     "joint": Field("joint", "string", REQUIRED, "", "the joint's name in the skeleton"),
     "rotate_deg": Field("rotate_deg", "vector3", (0.0, 0.0, 0.0), "deg",
@@ -234,7 +233,6 @@ _LAYER_FIELDS = {
                          "translation in the parent's space"),
     "weight": Field("weight", "number", 1.0, "", "how much of the layer applies", 0.0, 1.0),
 }
-_SEQUENCE_KEYS = ["gait", "seconds", "blend"]
 _SEQUENCE_FIELDS = {
     "gait": Field("gait", "string", REQUIRED, "", "a preset name or a gait spec file"),
     "seconds": Field("seconds", "number", REQUIRED, "s", "how long the gait lasts", 0.0, 3600.0,
@@ -350,14 +348,9 @@ def _load_gait(path: Path, root: Located) -> GaitSpec:
 def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
     if node is None:
         return ()
-    if not isinstance(node.value, list):
-        raise reader.fail("expected a list of joints to layer", node, "user_layer")
     layer = []
-    for index, item in enumerate(node.value):
-        key = f"user_layer[{index}]"
-        entries = reader.mapping(item, key, _LAYER_KEYS)
-        values = {name: reader.field(entries.get(name), field, key, parent=item)
-                  for name, field in _LAYER_FIELDS.items()}
+    for key, item, entries, values in reader.records(node, "user_layer", _LAYER_FIELDS,
+                                                     ("mode",), "joints to layer"):
         mode_node = entries.get("mode")
         mode = "add" if mode_node is None else mode_node.value
         if mode not in ("add", "replace"):
@@ -374,15 +367,10 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
     from .resources import find_gait
     reader = Reader(str(path))
     entries = reader.mapping(root, "", ["name", "sequence", "user_layer"])
-    node = entries["sequence"]
-    if not isinstance(node.value, list) or not node.value:
-        raise reader.fail("expected a list of {gait, seconds, blend}", node, "sequence")
     items = []
-    for index, item in enumerate(node.value):
-        key = f"sequence[{index}]"
-        fields_ = reader.mapping(item, key, _SEQUENCE_KEYS)
-        values = {name: reader.field(fields_.get(name), field, key, parent=item)
-                  for name, field in _SEQUENCE_FIELDS.items()}
+    records = reader.records(entries["sequence"], "sequence", _SEQUENCE_FIELDS,
+                             what="{gait, seconds, blend}")
+    for index, (key, item, fields_, values) in enumerate(records):
         if index == 0 and values["blend"] > 0:
             raise reader.fail("the first gait has nothing to blend from; expected no blend",
                               fields_["blend"], f"{key}.blend")

@@ -15,7 +15,7 @@ from dataclasses import replace
 
 from . import reference
 from .errors import QuadbakeError
-from .metrics import GRAVITY
+from .reference import GRAVITY
 from .spec import GaitSpec
 
 # (gait, highest Froude number it is used at). Walk to trot at Fr 0.35 (the reference,

@@ -79,8 +79,9 @@ class Track:
     def is_steady(self) -> bool:
         return len(self.segments) == 1 and self.segments[0].spec.is_steady
 
-    def values(self, times: np.ndarray) -> GaitSpec:
-        """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too."""
+    def values(self, times: np.ndarray, names: tuple[str, ...] | None = None) -> GaitSpec:
+        """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too; only the
+        numbers in `names` (and the legs') where given, the others left as they are."""
         def blended(read, is_phase: bool) -> np.ndarray:
             result = value_at(read(self.segments[0]), times - self.segments[0].start)
             for segment in self.segments[1:]:
@@ -97,7 +98,7 @@ class Track:
             return result
 
         numbers = {name: blended(lambda segment, n=name: getattr(segment.spec, n),
-                                 name in PHASES) for name in _NUMBERS}
+                                 name in PHASES) for name in names or _NUMBERS}
         legs = tuple(
             replace(self.segments[0].spec.legs[leg], **{
                 name: blended(lambda segment, n=name, l=leg: getattr(segment.spec.legs[l], n),
@@ -114,7 +115,7 @@ class Track:
         pad = 2.0 / max(slowest, 0.05) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
         times = -pad + np.arange(count) / GRID_RATE
-        values = self.values(times)
+        values = self.values(times, ("stride_frequency", "speed") + HARMONICS)
 
         def integral(rate: np.ndarray) -> np.ndarray:
             steps = 0.5 * (rate[1:] + rate[:-1]) / GRID_RATE

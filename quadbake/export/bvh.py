@@ -24,7 +24,8 @@ from ..skeleton import Skeleton
 
 ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
 POSITION_CHANNELS = "Xposition Yposition Zposition"
-# MOTION lines formatted at a time: bounds the text held in memory for long clips.
+# MOTION lines worked out and written at a time: bounds the memory of long clips. Continuity of
+# the Euler angles is carried from block to block.
 _BLOCK = 4096
 
 
@@ -77,19 +78,23 @@ def hierarchy(skeleton: Skeleton, translating: np.ndarray, scale: float) -> list
     return lines
 
 
-def motion_values(skeleton: Skeleton, clip: Clip, translating: np.ndarray,
-                  scale: float) -> np.ndarray:
-    """(F, channels) MOTION values: translations in metres * scale, angles in degrees."""
+def motion_blocks(skeleton: Skeleton, clip: Clip, translating: np.ndarray, scale: float):
+    """MOTION values, _BLOCK frames at a time: (frames, channels) arrays of translations in
+    metres * scale and angles in degrees, each block's angles continuous with the last's."""
     order = depth_first(skeleton)
-    # Continuity runs along the whole clip, so the angles are found for all frames at once.
-    angles = np.degrees(quat.euler_zyx_continuous(clip.local_rotations[:, order]))
-    translations = clip.local_translations[:, order] * scale
-    columns = []
-    for position, joint in enumerate(order):
-        if translating[joint]:
-            columns.append(translations[:, position])
-        columns.append(angles[:, position, ::-1])  # channel order Z, Y, X
-    return np.concatenate(columns, axis=1)
+    previous = None
+    for start in range(0, clip.frame_count, _BLOCK):
+        part = slice(start, start + _BLOCK)
+        angles = quat.euler_zyx_continuous(clip.local_rotations[part][:, order], previous)
+        previous = angles[-1]
+        degrees = np.degrees(angles)
+        translations = clip.local_translations[part][:, order] * scale
+        columns = []
+        for position, joint in enumerate(order):
+            if translating[joint]:
+                columns.append(translations[:, position])
+            columns.append(degrees[:, position, ::-1])  # channel order Z, Y, X
+        yield np.concatenate(columns, axis=1)
 
 
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "bvh",
@@ -103,8 +108,7 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = 
             out.write("\n".join(hierarchy(skeleton, translating, scale)) + "\n")
             out.write(f"MOTION\nFrames: {clip.frame_count}\n")
             out.write(f"Frame Time: {1.0 / clip.fps:.10g}\n")
-            values = motion_values(skeleton, clip, translating, scale)
-            for start in range(0, clip.frame_count, _BLOCK):
-                np.savetxt(out, values[start:start + _BLOCK], fmt="%.6f", delimiter=" ")
+            for block in motion_blocks(skeleton, clip, translating, scale):
+                np.savetxt(out, block, fmt="%.6f", delimiter=" ")
 
     write_atomically(path, write_file)

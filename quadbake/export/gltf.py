@@ -4,7 +4,8 @@ What makes the file import cleanly (DESIGN.md, "glTF"): a skinned proxy mesh at 
 untransformed; the joints under a named non-joint node; one skin listing every joint, root first,
 with exact inverse bind matrices; TRS joints; per clip one named animation keying every joint's
 translation and rotation, LINEAR, on one shared time accessor whose min/max equal the written
-float32 values; 4-byte aligned buffer views without byteStride; no extensions. A .gltf embeds its
+float32 values (where keys were reduced, one per distinct set of key frames); 4-byte aligned
+buffer views without byteStride; no extensions. A .gltf embeds its
 buffer as a data URI so that one file is one atomic write.
 
 The document is written as plain JSON and the .glb container by hand (a 12-byte header and two
@@ -33,6 +34,9 @@ _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
 _TYPES = {1: "SCALAR", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
 _DTYPES = {_FLOAT: "<f4", _UNSIGNED_BYTE: "u1", _UNSIGNED_SHORT: "<u2", _UNSIGNED_INT: "<u4"}
 _GLB_MAGIC, _GLB_VERSION, _JSON_CHUNK, _BIN_CHUNK = b"glTF", 2, b"JSON", b"BIN\0"
+# Component types a reader takes: numpy type and the divisor of normalized integers.
+_READABLE = {_FLOAT: ("<f4", 1.0), 5120: ("i1", 127.0), 5121: ("u1", 255.0),
+             5122: ("<i2", 32767.0), 5123: ("<u2", 65535.0)}
 
 
 class _Blob:
@@ -131,14 +135,25 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
     animations = []
     names: set[str] = set()
     for clip in clips:
-        times = blob.add(clip.times.astype(np.float32), _FLOAT, bounds=True)
-        translations = clip.local_translations.astype(np.float32)
-        rotations = quat.normalize(clip.local_rotations).astype(np.float32)
+        # One time accessor per set of key frames: the clip's own, or, where keys were reduced,
+        # one per distinct set (most joints that do not move share two keys).
+        time_accessors: dict[bytes, int] = {}
+
+        def times_of(frames: np.ndarray | None) -> int:
+            key = b"all" if frames is None else frames.tobytes()
+            if key not in time_accessors:
+                chosen = clip.times if frames is None else clip.times[frames]
+                time_accessors[key] = blob.add(chosen.astype(np.float32), _FLOAT, bounds=True)
+            return time_accessors[key]
+
         samplers, channels = [], []
         for joint in range(joints):
-            for path, values in (("translation", translations[:, joint]),
-                                 ("rotation", rotations[:, joint])):
-                samplers.append({"input": times, "output": blob.add(values, _FLOAT),
+            kept = clip.kept[joint] if clip.kept is not None else (None, None)
+            for path, values, frames in (
+                    ("translation", clip.local_translations[:, joint], kept[0]),
+                    ("rotation", quat.normalize(clip.local_rotations[:, joint]), kept[1])):
+                chosen = values if frames is None else values[frames]
+                samplers.append({"input": times_of(frames), "output": blob.add(chosen, _FLOAT),
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": first_joint + joint, "path": path}})
@@ -234,14 +249,17 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
 
     def accessor(index: int) -> np.ndarray:
         info = document.accessors[index]
-        if info.componentType != _FLOAT:
-            raise QuadbakeError("has animation data that is not float; expected float keys",
-                                file=str(path))
+        kind = _READABLE.get(info.componentType)
+        if kind is None or (info.componentType != _FLOAT and not info.normalized):
+            raise QuadbakeError("has animation data that is neither float nor normalized "
+                                "integers", file=str(path))
         view = document.bufferViews[info.bufferView]
         width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[info.type]
-        data = np.frombuffer(blob, dtype="<f4", count=info.count * width,
+        data = np.frombuffer(blob, dtype=kind[0], count=info.count * width,
                              offset=(view.byteOffset or 0) + (info.byteOffset or 0))
-        return data.reshape(info.count, width).astype(float) if width > 1 else data.astype(float)
+        # Normalized integers (quantized keys, as gltfpack writes) map to -1..1 or 0..1.
+        values = np.maximum(data.astype(float) / kind[1], -1.0)
+        return values.reshape(info.count, width) if width > 1 else values
 
     clips = []
     for number, animation in enumerate(document.animations):

@@ -1,0 +1,148 @@
+"""What the speed and size work must not change: parallel batches give the same files, long
+clips done in pieces equal clips done at once, and key reduction keeps its bound. (Timings are
+for `make bench`, never asserted here.)"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from quadbake import bake, cli, kinematics, quat, reduce, resources, spec
+from quadbake.export import bvh
+
+from conftest import ROOT, baked, horse, validate_gltf
+from readers import gltf_document
+
+
+def run(*args: str):
+    return CliRunner().invoke(cli.main, list(args))
+
+
+def test_two_processes_write_the_same_files_as_one(tmp_path):
+    gaits = tmp_path / "gaits"
+    gaits.mkdir()
+    for name in ("walk", "trot", "gallop", "walk_trot_canter"):
+        (gaits / f"{name}.yaml").write_text((ROOT / "gaits" / f"{name}.yaml").read_text())
+    outputs = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"out{jobs}"
+        result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,usdc,bvh",
+                     "--jobs", jobs)
+        assert result.exit_code == 0, result.stderr
+        outputs[jobs] = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert len(outputs["1"]) == 12 and outputs["1"] == outputs["2"]
+
+
+def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():
+    result = bake.bake(spec.load(resources.find_gait("trot")), horse(),
+                       bake.Settings(fps=60, seconds=10.0))
+    assert result.frames_per_stride == 40 and result.clip.frame_count == 15 * 40 + 1
+
+
+def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
+    gait = spec.load(resources.find_gait("walk_trot_canter"))
+    track, times, _ = bake.sampling(gait, bake.Settings())
+    whole = bake.pose_in_chunks(track, horse(), times)
+    monkeypatch.setattr(bake, "CHUNK_FRAMES", 37)
+    pieces = bake.pose_in_chunks(track, horse(), times)
+    assert np.allclose(pieces.local_translations, whole.local_translations, atol=1e-12)
+    assert np.allclose(pieces.local_rotations, whole.local_rotations, atol=1e-12)
+    assert np.all(np.sum(pieces.local_rotations[1:] * pieces.local_rotations[:-1], -1) > 0)
+
+
+def test_euler_angles_in_pieces_equal_angles_at_once(monkeypatch):
+    spin = quat.from_euler_zyx(np.stack([np.linspace(0, 7, 900), np.linspace(0, 4, 900),
+                                         np.linspace(0, -9, 900)], axis=-1))[:, None]
+    whole = quat.euler_zyx_continuous(spin)
+    pieces = []
+    previous = None
+    for start in range(0, 900, 128):
+        pieces.append(quat.euler_zyx_continuous(spin[start:start + 128], previous))
+        previous = pieces[-1][-1]
+    assert np.allclose(np.concatenate(pieces), whole, atol=1e-9)
+
+
+def test_bvh_blocks_join_seamlessly(tmp_path, monkeypatch):
+    from readers import bvh_joint_paths, read_bvh
+    clip = baked("gallop", fps=60, cycles=3).clip
+    monkeypatch.setattr(bvh, "_BLOCK", 25)
+    path = tmp_path / "gallop.bvh"
+    bvh.write(path, horse(), [clip])
+    names, positions = bvh_joint_paths(read_bvh(path))
+    expected = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                             clip.local_rotations)[0]
+    order = [horse().index(name) for name in names]
+    assert np.allclose(positions, expected[:, order], atol=2e-5)
+
+
+def _slerp(a, b, u):
+    """Independent of quadbake: spherical interpolation of unit quaternions (x, y, z, w)."""
+    dot = float(np.dot(a, b))
+    if dot < 0:
+        b, dot = -b, -dot
+    if dot > 0.9999995:
+        q = a + u * (b - a)
+        return q / np.linalg.norm(q)
+    theta = math.acos(dot)
+    return (math.sin((1 - u) * theta) * a + math.sin(u * theta) * b) / math.sin(theta)
+
+
+def played_from_file(path, times):
+    """Each channel of the file's first animation sampled at `times` as a LINEAR importer
+    would: (F, J, 3) translations and (F, J, 4) rotations in skin joint order."""
+    document, accessor = gltf_document(path)
+    skin = document.skins[0]
+    animation = document.animations[0]
+    translations = np.zeros((len(times), len(skin.joints), 3))
+    rotations = np.zeros((len(times), len(skin.joints), 4))
+    for channel in animation.channels:
+        sampler = animation.samplers[channel.sampler]
+        key_times = accessor(sampler.input).astype(float)
+        keys = accessor(sampler.output).astype(float)
+        joint = skin.joints.index(channel.target.node)
+        for f, t in enumerate(times):
+            k = min(max(int(np.searchsorted(key_times, t, side="right")) - 1, 0),
+                    len(key_times) - 2)
+            u = min(max((t - key_times[k]) / (key_times[k + 1] - key_times[k]), 0.0), 1.0)
+            if channel.target.path == "translation":
+                translations[f, joint] = keys[k] + u * (keys[k + 1] - keys[k])
+            else:
+                rotations[f, joint] = _slerp(keys[k], keys[k + 1], u)
+    return translations, rotations, sum(len(accessor(s.input)) for s in animation.samplers)
+
+
+def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path):
+    clip = baked("trot", fps=60, cycles=3).clip
+    full, reduced = tmp_path / "full.glb", tmp_path / "reduced.glb"
+    assert run("--gait", "trot", "--fps", "60", "--cycles", "3", "-o", str(full)).exit_code == 0
+    result = run("--gait", "trot", "--fps", "60", "--cycles", "3", "--tolerance", "1", "-o",
+                 str(reduced))
+    assert result.exit_code == 0, result.stderr
+    reports = validate_gltf(full, reduced)
+    assert all((r["errors"], r["warnings"]) == (0, 0) for r in reports), reports
+    translations, rotations, keys = played_from_file(reduced, clip.times.astype(np.float32))
+    got = kinematics.forward_kinematics(horse().parents, translations, rotations)[0]
+    want = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                         clip.local_rotations)[0]
+    error = np.linalg.norm(got - want, axis=-1).max()
+    assert error <= 1e-3 + 1e-5  # the bound, plus float32 storage
+    _, _, all_keys = played_from_file(full, clip.times[:2])
+    assert keys * 3 <= all_keys
+    assert reduced.stat().st_size < 0.7 * full.stat().st_size  # the proxy mesh stays as it was
+    document, _ = gltf_document(reduced)
+    extras = document.animations[0].extras["key_reduction"]
+    assert extras["max_error_mm"] <= 1.0 and extras["keys_after"] * 3 <= extras["keys_before"]
+    # The loop stays closed: every channel keeps its first and last key.
+    first_last = played_from_file(reduced, clip.times[[0, -1]].astype(np.float32))
+    assert np.allclose(first_last[0][:, 1:], clip.local_translations[[0, -1], 1:], atol=1e-6)
+
+
+def test_reduction_levers_reach_the_farthest_descendant():
+    lever = reduce.levers(horse())
+    assert lever[horse().index("front_hoof_l")] == 0.0
+    assert lever[horse().index("front_pastern_l")] == pytest.approx(
+        np.linalg.norm(horse().rest_translations[horse().index("front_hoof_l")]))
+    assert lever[0] > lever[horse().pelvis] - 1e-9
