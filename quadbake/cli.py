@@ -139,8 +139,8 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
 
     workers = jobs or os.cpu_count() or 1
     planned = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
-                      plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
-                      base_layer=layers)
+                         plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
+                         base_layer=layers)
     settings = bake.Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
                              root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
@@ -161,12 +161,11 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
     if len(outcomes) == 1 and not failed:
-        (path, _), = outcomes[0].job.outputs
         clips = outcomes[0].clips
         what = (f"{clips[0][0]}: {clips[0][1]} keys at {fps} fps, "
                 f"{(clips[0][1] - 1) / fps:.3f} s" if len(clips) == 1 else
                 f"{len(clips)} clips: {', '.join(name for name, _ in clips)}")
-        click.echo(f"quadbake: wrote {path} ({what})", err=True)
+        click.echo(f"quadbake: wrote {', '.join(map(str, written))} ({what})", err=True)
     elif len(outcomes) > 1:
         click.echo(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
                    f"{len(outcomes)} gaits into {output}"

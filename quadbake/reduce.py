@@ -16,7 +16,7 @@ from dataclasses import replace
 import numpy as np
 
 from . import quat
-from .clip import Clip, frozen
+from .clip import Clip
 from .kinematics import forward_kinematics
 from .skeleton import Rig, rest_model_transforms
 

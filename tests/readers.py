@@ -3,7 +3,6 @@ from the formats' own definitions, not from quadbake's writers."""
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
 from pathlib import Path

@@ -88,6 +88,11 @@ def test_a_failing_preset_is_named_and_the_others_still_written(tmp_path):
 def test_one_gait_into_a_folder_and_format_overrides_the_suffix(tmp_path):
     assert run("--gait", "amble", "-o", f"{tmp_path}/", "--format", "usda").exit_code == 0
     assert (tmp_path / "amble.usda").read_text().startswith("#usda 1.0")
+    several = run("--gait", "walk", "-o", f"{tmp_path}/many/", "--format", "glb,usdz,bvh")
+    assert several.exit_code == 0, several.stderr
+    assert {p.name for p in (tmp_path / "many").iterdir()} == {"walk.glb", "walk.usdz",
+                                                                "walk.bvh"}
+    assert several.stderr.count("walk.") == 3
     odd = tmp_path / "horse.anim"
     assert run("--gait", "amble", "-o", str(odd), "--format", "glb").exit_code == 0
     assert odd.read_bytes()[:4] == b"glTF"

@@ -5,11 +5,10 @@ from __future__ import annotations
 import json
 import sys
 
-import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from quadbake import cli, export, metrics, reference, skeleton, speed
+from quadbake import cli, export, metrics, skeleton, speed
 from quadbake.export import gltf
 
 from conftest import REFERENCE, baked, horse
