@@ -35,10 +35,6 @@ class LoopTiming:
         """(F,) seconds: k / fps, strictly increasing, both ends included."""
         return np.arange(self.key_count) / self.fps
 
-    def stride_phase(self) -> np.ndarray:
-        """(F,) strides since the start, k / frames_per_stride: exact at every stride boundary."""
-        return np.arange(self.key_count) / self.frames_per_stride
-
 
 def loop_timing(stride_frequency: float, fps: int, cycles: int) -> LoopTiming:
     """Round the stride to whole frames (at least 2) at this fps."""
