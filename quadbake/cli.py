@@ -126,8 +126,10 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
         click.echo("gaits: " + " ".join(resources.names(resources.gaits_folder())))
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
         return
-    if report is not None and report.suffix.lower() != ".json":
-        raise click.UsageError(f"--report {report}: expected a .json file")
+    if report is not None:
+        if report.suffix.lower() != ".json":
+            raise click.UsageError(f"--report {report}: expected a .json file")
+        files.check_folder(report)  # before any bake, not after
     if measure_paths:
         _write_report(report, batch.measure_files(list(measure_paths), plot_to))
         return
@@ -181,5 +183,4 @@ def _write_report(path: Path | None, clips: list[dict]) -> None:
     if path is None:
         click.echo(text, nl=False)
         return
-    files.check_folder(path)
     write_bytes(path, text.encode("utf-8"))

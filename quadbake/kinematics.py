@@ -149,6 +149,7 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     # The frame each leg's IK root hangs from, and where the root is.
     parent_rotations = np.empty((frames, len(legs), 4))
     root_positions = np.empty((frames, len(legs), 3))
+    asked_upper, asked_lower = _segments(skeleton, carpus_flex)  # with the knee as asked
     carpus_flex = carpus_flex.copy()
     local: dict[int, np.ndarray] = {}
     for leg_index, leg in enumerate(legs):
@@ -166,7 +167,7 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         top = body_positions[:, scapula]
         reach = in_plane(quat.rotate(quat.conjugate(frame), fetlock_targets[:, leg_index] - top))
         blade = in_plane(offsets[leg.joint("humerus")])
-        upper, lower = (segment[:, leg_index] for segment in _segments(skeleton, carpus_flex))
+        upper, lower = asked_upper[:, leg_index], asked_lower[:, leg_index]
         working = np.abs(upper + lower)
         longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
         # Soft bounds: a hard clamp would put a kink in the blade's motion where it engages.

@@ -12,7 +12,7 @@ from .clip import Clip
 from .errors import QuadbakeError
 from .files import write_atomically
 from .metrics import SHORT_NAMES, hoof_events
-from .skeleton import Rig
+from .skeleton import LEG_NAMES, Rig
 
 # Top to bottom, as footfall diagrams are drawn: fores above hinds, left above right.
 ROWS = ("front_left", "front_right", "hind_left", "hind_right")
@@ -55,7 +55,7 @@ def write(path: Path, clip: Clip, rig: Rig) -> None:
     loops = int(np.ceil(span / events.period)) + 1
     times = np.concatenate([clip.times[:-1] + k * events.period for k in range(loops)])
     keep = times <= span + 1e-9
-    for index, name in enumerate(("front_left", "front_right", "hind_left", "hind_right")):
+    for index, name in enumerate(LEG_NAMES):  # the columns of events.heights
         curve = np.tile(events.heights[:-1, index], loops)[keep]
         heights.plot(times[keep] / stride, curve * 100.0, color=COLOURS[name],
                      label=SHORT_NAMES[name])
