@@ -50,7 +50,9 @@ class Clip:
     hemisphere-continuous along F. Joint order and names are the skeleton's.
     metadata: plain values for the file (speed, stride frequency, root motion mode).
     kept: where keys were reduced (reduce.py), per joint the frame indices of the translation
-    keys and of the rotation keys to write; None writes every key.
+    keys and of the rotation keys to write, the arrays holding the key values at those frames
+    (fitted, so not always the baked samples; the frames between hold the samples); None writes
+    every key.
     """
 
     name: str

@@ -130,14 +130,17 @@ def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path):
     error = np.linalg.norm(got - want, axis=-1).max()
     assert error <= 1e-3 + 1e-5  # the bound, plus float32 storage
     _, _, all_keys = played_from_file(full, clip.times[:2])
-    assert keys * 3 <= all_keys
+    assert keys * 3.5 <= all_keys  # 3.94x on these 3 strides; the benchmark's 10 s trot: 4x
     assert reduced.stat().st_size < 0.7 * full.stat().st_size  # the proxy mesh stays as it was
     document, _ = gltf_document(reduced)
     extras = document.animations[0].extras["key_reduction"]
-    assert extras["max_error_mm"] <= 1.0 and extras["keys_after"] * 3 <= extras["keys_before"]
-    # The loop stays closed: every channel keeps its first and last key.
+    assert extras["max_error_mm"] <= 1.0 and extras["keys_after"] == keys
+    # The loop stays closed: every channel's first and last keys hold the baked samples (fitted
+    # keys elsewhere need not).
     first_last = played_from_file(reduced, clip.times[[0, -1]].astype(np.float32))
-    assert np.allclose(first_last[0][:, 1:], clip.local_translations[[0, -1], 1:], atol=1e-6)
+    assert np.allclose(first_last[0], clip.local_translations[[0, -1]], atol=1e-5)
+    assert np.allclose(np.abs(np.sum(first_last[1] * clip.local_rotations[[0, -1]], axis=-1)),
+                       1.0, atol=1e-6)
 
 
 def test_reduction_levers_reach_the_farthest_descendant():
@@ -146,3 +149,20 @@ def test_reduction_levers_reach_the_farthest_descendant():
     assert lever[horse().index("front_pastern_l")] == pytest.approx(
         np.linalg.norm(horse().rest_translations[horse().index("front_hoof_l")]))
     assert lever[0] > lever[horse().pelvis] - 1e-9
+
+
+def test_fitted_keys_follow_a_curve_closer_than_its_samples():
+    frames = np.arange(121)
+    angle = 2 * np.pi * frames / 40  # three periods of a swing of 0.5 rad
+    translations = np.stack([np.sin(angle), np.cos(angle), 0 * angle], axis=-1)
+    rotations = quat.about_x(0.5 * np.sin(angle))
+    kept = frames % 5 == 0
+    for values, rotation, fitted in (
+            (translations, False, reduce._fitted_translations(translations, kept)),
+            (rotations, True, reduce._fitted_rotations(rotations, kept))):
+        def error(keys):
+            played = reduce._played(keys, kept, rotation)
+            return (quat.angle_between(played, values) if rotation
+                    else np.linalg.norm(played - values, axis=-1)).max()
+        assert error(fitted) < 0.85 * error(values)  # 0.81x and 0.73x measured
+        assert np.allclose(fitted[[0, -1]], values[[0, -1]])  # the ends hold
