@@ -1,7 +1,7 @@
 """Key reduction: as few keys as keep every joint's world position within a tolerance when an
 importer interpolates them linearly (slerp for rotations).
 
-Three steps, each cheap and each measured rather than trusted:
+Three steps, the last measuring the result rather than trusting the first two:
 
 1. Select. Each joint channel alone keeps the keys that bound its own world motion error by
    SELECT_SHARE times the tolerance (Douglas-Peucker over time). A rotation error of angle a
@@ -30,9 +30,9 @@ from .clip import Clip, frozen
 from .kinematics import forward_kinematics
 from .skeleton import Rig, rest_model_transforms
 
-# Each channel is selected alone within this many tolerances: the fit brings its error to about
-# half, and the repair pays where a chain's errors add up. Measured on the 10 s, 60 fps trot at
-# 1 mm: 1.0 gives 3.99x fewer keys, 1.5 gives 4.09x, 2.0 gives 4.06x.
+# Each channel is selected alone within this many tolerances: the fit brings its error down,
+# and the repair pays where a chain's errors add up. Measured on the 10 s, 60 fps trot at 1 mm:
+# 1.0 gives 3.99x fewer keys, 1.5 gives 4.10x, 2.0 gives 4.08x.
 SELECT_SHARE = 1.5
 
 
@@ -73,61 +73,98 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
 
 def _select(clip: Clip, rig: Rig, share: float) -> tuple[np.ndarray, np.ndarray]:
     """Key masks (F, J) of translations and rotations, each channel within `share` (m)."""
-    frames = clip.frame_count
+    translations, rotations = clip.local_translations, clip.local_rotations
     lever = np.maximum(levers(rig), 1e-3)
-    kept_translations = np.zeros((frames, rig.joint_count), dtype=bool)
-    kept_rotations = np.zeros((frames, rig.joint_count), dtype=bool)
-    for joint in range(rig.joint_count):
-        translations = clip.local_translations[:, joint]
-        rotations = clip.local_rotations[:, joint]
 
-        def translation_error(first, last, values=translations):
-            u = ((np.arange(first + 1, last) - first) / (last - first))[:, None]
-            between = values[first] + u * (values[last] - values[first])
-            return np.linalg.norm(between - values[first + 1:last], axis=-1)
+    def translation_error(channel, first, last, frame):
+        along = ((frame - first) / (last - first))[:, None]
+        start, end = translations[first, channel], translations[last, channel]
+        return np.linalg.norm(start + along * (end - start) - translations[frame, channel],
+                              axis=-1)
 
-        def rotation_error(first, last, values=rotations, arm=lever[joint]):
-            u = (np.arange(first + 1, last) - first) / (last - first)
-            between = quat.slerp(values[first], values[last], u)
-            return quat.angle_between(between, values[first + 1:last]) * arm
+    def rotation_error(channel, first, last, frame):
+        between = quat.slerp(rotations[first, channel], rotations[last, channel],
+                             (frame - first) / (last - first))
+        return quat.angle_between(between, rotations[frame, channel]) * lever[channel]
 
-        kept_translations[_douglas_peucker(translation_error, frames, share), joint] = True
-        kept_rotations[_douglas_peucker(rotation_error, frames, share), joint] = True
-    return kept_translations, kept_rotations
+    shape = (clip.frame_count, rig.joint_count)
+    return (_douglas_peucker(translation_error, shape, share),
+            _douglas_peucker(rotation_error, shape, share))
 
 
-def _douglas_peucker(error_between, frames: int, tolerance: float) -> list[int]:
-    """The frames to keep: split each span at its worst frame until every frame of it is within
-    tolerance. error_between(a, b) -> errors (b - a - 1,) of the frames strictly inside a..b
-    when only a and b are kept."""
-    keep = [0, frames - 1]
-    spans = [(0, frames - 1)]
-    while spans:
-        first, last = spans.pop()
-        if last - first < 2:
-            continue
-        errors = error_between(first, last)
-        worst = int(np.argmax(errors))
-        if errors[worst] > tolerance:
-            middle = first + 1 + worst
-            keep.append(middle)
-            spans += [(first, middle), (middle, last)]
-    return keep
+# Frames measured at once in a round of _douglas_peucker: bounds its memory on long clips.
+MEASURED_AT_ONCE = 1 << 16
+# A span longer than this (frames) is halved rather than split at its worst frame. Along the
+# sloping chord of a long span over many strides, the worst frame is the stride peak nearest one
+# end, so splitting there takes a round per stride; halving takes a round per doubling. The
+# 100 s, 60 fps trot at 1 mm: 16.7 s to reduce without, 4.6 s with; the 10 s trot: 12320 keys
+# with, 12345 without.
+HALVED_ABOVE = 256
 
 
-def _spans(kept: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """For a key mask (F,): the key frames (K,), and for every frame the span it lies in (F,)
-    (keys s and s + 1) and how far along it (F,), 0 at key s and 1 at key s + 1."""
+def _douglas_peucker(error_at, shape: tuple[int, int], tolerance: float) -> np.ndarray:
+    """(F, C) mask of the frames each channel keeps: split each span at its worst frame until
+    every frame of it is within tolerance. The spans of every channel are measured together, a
+    round at a time: error_at(channel, first, last, frame) -> errors, all (N,), at frames
+    inside spans when only the spans' ends are kept."""
+    frames, channels = shape
+    keep = np.zeros(shape, dtype=bool)
+    keep[[0, -1]] = True
+    channel = np.arange(channels)
+    first, last = np.zeros(channels, dtype=int), np.full(channels, frames - 1)
+    while True:
+        inside = last - first - 1
+        open_spans = inside > 0
+        channel, first, last = channel[open_spans], first[open_spans], last[open_spans]
+        inside = inside[open_spans]
+        if len(first) == 0:
+            return keep
+        splits = []
+        for group in np.array_split(np.arange(len(first)), 1 + inside.sum() // MEASURED_AT_ONCE):
+            split, middle = _worst_frames(error_at, channel[group], first[group], last[group],
+                                          inside[group], tolerance)
+            splits.append((group[split], middle))
+        span, middle = (np.concatenate(parts) for parts in zip(*splits))
+        keep[middle, channel[span]] = True
+        channel = np.concatenate([channel[span], channel[span]])
+        first, last = (np.concatenate([first[span], middle]),
+                       np.concatenate([middle, last[span]]))
+
+
+def _worst_frames(error_at, channel, first, last, inside,
+                  tolerance) -> tuple[np.ndarray, np.ndarray]:
+    """The spans (indices into these) whose worst frame is beyond tolerance, and where to split
+    each: at that frame (the earliest, where several are as bad), or at the middle of a span
+    longer than HALVED_ABOVE."""
+    span = np.repeat(np.arange(len(first)), inside)
+    start = np.cumsum(inside) - inside
+    frame = first[span] + 1 + np.arange(len(span)) - start[span]
+    errors = error_at(channel[span], first[span], last[span], frame)
+    worst = np.maximum.reduceat(errors, start)
+    at_worst = np.flatnonzero(errors == worst[span])
+    _, earliest = np.unique(span[at_worst], return_index=True)
+    split = np.flatnonzero(worst > tolerance)
+    middle = np.where(last - first > HALVED_ABOVE, (first + last) // 2, frame[at_worst[earliest]])
+    return split, middle[split]
+
+
+def _spans(kept: np.ndarray, frames: np.ndarray | None = None
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For a key mask (F,): the key frames (K,), and for each of `frames` (every frame by
+    default) the span it lies in (keys s and s + 1) and how far along it, 0 at key s and 1 at
+    key s + 1."""
     keys = np.flatnonzero(kept)
-    frames = np.arange(len(kept))
+    frames = np.arange(len(kept)) if frames is None else frames
     span = np.clip(np.searchsorted(keys, frames, side="right") - 1, 0, len(keys) - 2)
     along = (frames - keys[span]) / (keys[span + 1] - keys[span])
     return keys, span, along
 
 
-def _played(values: np.ndarray, kept: np.ndarray, rotation: bool) -> np.ndarray:
-    """Every frame (F, C) of a channel interpolated from its values at the kept frames."""
-    keys, span, along = _spans(kept)
+def _played(values: np.ndarray, kept: np.ndarray, rotation: bool,
+            frames: np.ndarray | None = None) -> np.ndarray:
+    """A channel at `frames` (every frame by default), (N, C), interpolated from its values at
+    the kept frames."""
+    keys, span, along = _spans(kept, frames)
     first, last = values[keys[span]], values[keys[span + 1]]
     if rotation:
         return quat.slerp(first, last, along)
@@ -207,24 +244,44 @@ def _rotation_vectors(q: np.ndarray) -> np.ndarray:
     return q[..., :3] * (angle / np.maximum(length, 1e-300))[..., None]
 
 
+# Frames the repair plays back and measures at once: bounds its memory on long clips.
+REPAIRED_AT_ONCE = 1 << 15
+
+
 def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
             rotations: np.ndarray, kept_translations: np.ndarray,
             kept_rotations: np.ndarray) -> float:
     """Make channels exact at frames where some joint is off by more than `tolerance` (m), in
     place, until none is; returns the largest error (m) left. Per pass, only the frames where
-    the error peaks are repaired: a key there also pulls in the frames around it."""
+    the error peaks are repaired (a key there also pulls in the frames around it), and only the
+    frames between the new keys' neighbours are measured again."""
     parents = rig.parents
     above = np.eye(rig.joint_count, dtype=bool)  # above[k, a]: a is k or one of its ancestors
     for joint, parent in enumerate(parents):
         if parent >= 0:
             above[joint] |= above[parent]
     lever = np.maximum(levers(rig), 1e-3)
-    want = forward_kinematics(parents, clip.local_translations, clip.local_rotations)[0]
+    channels = ((translations, kept_translations, clip.local_translations, False),
+                (rotations, kept_rotations, clip.local_rotations, True))
+
+    def played_at(frames):
+        return [np.stack([_played(values[:, joint], kept[:, joint], rotation, frames)
+                          for joint in range(rig.joint_count)], axis=1)
+                for values, kept, _, rotation in channels]
+
+    def baked_at(frames):
+        return forward_kinematics(parents, clip.local_translations[frames],
+                                  clip.local_rotations[frames])[0]
+
+    errors = np.empty((clip.frame_count, rig.joint_count))  # (F, J) m
+
+    def measure(frames):
+        for part in np.array_split(frames, 1 + len(frames) // REPAIRED_AT_ONCE):
+            got = forward_kinematics(parents, *played_at(part))[0]
+            errors[part] = np.linalg.norm(got - baked_at(part), axis=-1)
+
+    measure(np.arange(clip.frame_count))
     while True:
-        played_translations, played_rotations = played_back(
-            clip, translations, rotations, kept_translations, kept_rotations)
-        got = forward_kinematics(parents, played_translations, played_rotations)[0]
-        errors = np.linalg.norm(got - want, axis=-1)  # (F, J) m
         worst = errors.max(axis=1)
         padded = np.concatenate([[0.0], worst, [0.0]])
         peaks = np.flatnonzero((worst > tolerance) & (worst >= padded[:-2])
@@ -234,42 +291,38 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
         joint = errors[peaks].argmax(axis=1)
         # What each channel moves that joint at that frame: a translation error by itself, a
         # rotation error by its angle times the distance from the turning joint.
-        moved_by_translation = (np.linalg.norm(played_translations[peaks]
+        played_translations, played_rotations = played_at(peaks)
+        at_peaks = baked_at(peaks)
+        moved_by_translation = (np.linalg.norm(played_translations
                                                - clip.local_translations[peaks], axis=-1)
                                 * above[joint])
-        distance = np.linalg.norm(want[peaks, joint][:, None] - want[peaks], axis=-1)
-        moved_by_rotation = (quat.angle_between(played_rotations[peaks],
-                                                clip.local_rotations[peaks])
+        distance = np.linalg.norm(at_peaks[np.arange(len(peaks)), joint][:, None] - at_peaks,
+                                  axis=-1)
+        moved_by_rotation = (quat.angle_between(played_rotations, clip.local_rotations[peaks])
                              * np.minimum(distance, lever) * above[joint])
         by_rotation = moved_by_rotation.max(axis=1) >= moved_by_translation.max(axis=1)
-        for chosen, values, kept, exact, moved in (
-                (by_rotation, rotations, kept_rotations, clip.local_rotations, moved_by_rotation),
-                (~by_rotation, translations, kept_translations, clip.local_translations,
-                 moved_by_translation)):
-            frames = peaks[chosen]
-            channels = moved[chosen].argmax(axis=1)
-            values[frames, channels] = exact[frames, channels]
-            kept[frames, channels] = True
+        changed = np.zeros(clip.frame_count + 1, dtype=int)  # +1 / -1 where a window opens / ends
+        for (values, kept, exact, _), chosen, moved in zip(
+                channels, (~by_rotation, by_rotation), (moved_by_translation, moved_by_rotation)):
+            frames, channel = peaks[chosen], moved[chosen].argmax(axis=1)
+            values[frames, channel] = exact[frames, channel]
+            kept[frames, channel] = True
+            for one in np.unique(channel):
+                keys = np.flatnonzero(kept[:, one])
+                at = np.searchsorted(keys, frames[channel == one])
+                np.add.at(changed, keys[np.maximum(at - 1, 0)], 1)
+                np.add.at(changed, keys[np.minimum(at + 1, len(keys) - 1)] + 1, -1)
+        measure(np.flatnonzero(np.cumsum(changed)[:-1] > 0))
 
 
-def played_back(clip: Clip, translations: np.ndarray | None = None,
-                rotations: np.ndarray | None = None, kept_translations: np.ndarray | None = None,
-                kept_rotations: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Local translations (F, J, 3) and rotations (F, J, 4) at every frame, interpolated from the
-    key values at the kept frames as an importer's LINEAR would: of a reduced clip by default,
-    or of the values and (F, J) key masks given."""
-    if translations is None:
-        translations, rotations = clip.local_translations, clip.local_rotations
-        kept_translations = np.zeros(translations.shape[:2], dtype=bool)
-        kept_rotations = np.zeros(translations.shape[:2], dtype=bool)
-        for joint, (translation_frames, rotation_frames) in enumerate(clip.kept):
-            kept_translations[translation_frames, joint] = True
-            kept_rotations[rotation_frames, joint] = True
-    played_translations = np.empty(translations.shape)
-    played_rotations = np.empty(rotations.shape)
-    for joint in range(translations.shape[1]):
-        played_translations[:, joint] = _played(translations[:, joint],
-                                                kept_translations[:, joint], rotation=False)
-        played_rotations[:, joint] = _played(rotations[:, joint], kept_rotations[:, joint],
-                                             rotation=True)
-    return played_translations, played_rotations
+def played_back(clip: Clip) -> tuple[np.ndarray, np.ndarray]:
+    """Local translations (F, J, 3) and rotations (F, J, 4) of a reduced clip at every frame,
+    interpolated from its keys as an importer's LINEAR would (slerp for rotations)."""
+    played = []
+    for values, path in ((clip.local_translations, 0), (clip.local_rotations, 1)):
+        kept = np.zeros(values.shape[:2], dtype=bool)
+        for joint, frames in enumerate(clip.kept):
+            kept[frames[path], joint] = True
+        played.append(np.stack([_played(values[:, joint], kept[:, joint], rotation=path == 1)
+                                for joint in range(values.shape[1])], axis=1))
+    return played[0], played[1]

@@ -2,7 +2,8 @@
 table) and BENCHMARKS.json at the top of the checkout.
 
 The machine is shared and noisy: every figure is the median of several runs, and figures are
-only to be compared within one run of this script. Not a test: nothing here asserts. BENCH_REPEATS (default 7) sets the runs per figure.
+only to be compared within one run of this script. Not a test: nothing here asserts.
+BENCH_REPEATS (default 7) sets the runs per figure.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -43,6 +45,18 @@ def run(command: list[str]) -> tuple[float, int]:
     if os.waitstatus_to_exitcode(status) != 0:
         raise SystemExit(f"benchmark command failed: {' '.join(command)}\n{stderr}")
     return seconds, usage.ru_maxrss * 1024
+
+
+def paired_runs(commands: list[list[str]], repeats: int) -> tuple[list[float], float]:
+    """Median seconds of each command, run in turn `repeats` times so that a drift of the
+    machine falls on all alike, and the median over the turns of the first's time over the
+    last's."""
+    for command in commands:
+        run(command)  # warm
+    turns = [[run(command)[0] for command in commands] for _ in range(repeats)]
+    medians = [statistics.median(turn[index] for turn in turns)
+               for index in range(len(commands))]
+    return medians, statistics.median(turn[0] / turn[-1] for turn in turns)
 
 
 def median_run(command: list[str], repeats: int) -> tuple[float, int]:
@@ -85,7 +99,7 @@ def key_reduction(out: Path) -> dict:
     """File sizes and keys of a 10 s, 60 fps trot: every key, --tolerance 1 (mm), and gltfpack's
     animation output (-noq: float keys, so its error can be measured the same way)."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import bake, resources, skeleton, spec
+    from quadbake import bake, reduce, resources, skeleton, spec
     from quadbake.export import gltf
     from quadbake.kinematics import forward_kinematics
     full, reduced = out / "trot_full.glb", out / "trot_reduced.glb"
@@ -110,18 +124,26 @@ def key_reduction(out: Path) -> dict:
                        check=True, capture_output=True, env=ENVIRONMENT)
         packed_rig, (packed_clip,) = gltf.read(packed)
         order = [packed_rig.index(name) for name in rig.joint_names]
+        # Its keys (one every `step` of our frames) played back at every one of our frames, as
+        # a LINEAR importer would, in our joint order.
         step = int(round(clip.fps / packed_clip.fps))
-        frames = min(packed_clip.frame_count, (clip.frame_count - 1) // step + 1)
-        got = forward_kinematics(packed_rig.parents, packed_clip.local_translations[:frames],
-                                 packed_clip.local_rotations[:frames])[0][:, order]
-        want = forward_kinematics(rig.parents, clip.local_translations[::step][:frames],
-                                  clip.local_rotations[::step][:frames])[0]
+        keyed = np.arange(min(packed_clip.frame_count, (clip.frame_count - 1) // step + 1)) * step
+        translations = np.zeros((keyed[-1] + 1, rig.joint_count, 3))
+        rotations = np.zeros((keyed[-1] + 1, rig.joint_count, 4))
+        translations[keyed] = packed_clip.local_translations[:len(keyed)][:, order]
+        rotations[keyed] = packed_clip.local_rotations[:len(keyed)][:, order]
+        spread = replace(clip, times=clip.times[:len(translations)],
+                         local_translations=translations, local_rotations=rotations,
+                         kept=tuple((keyed, keyed) for _ in range(rig.joint_count)))
+        got = forward_kinematics(rig.parents, *reduce.played_back(spread))[0]
+        want = forward_kinematics(rig.parents, clip.local_translations[:len(translations)],
+                                  clip.local_rotations[:len(translations)])[0]
         packed_document = json.loads(_glb_json(packed))
         keys = sum(packed_document["accessors"][sampler["input"]]["count"]
                    for sampler in packed_document["animations"][0]["samplers"])
         result["gltfpack_noq"] = {"bytes": packed.stat().st_size, "keys": keys,
                                   "resampled_fps": packed_clip.fps,
-                                  "max_error_mm_at_its_keys": float(
+                                  "max_error_mm": float(
                                       np.linalg.norm(got - want, axis=-1).max() * 1000.0)}
     return result
 
@@ -130,6 +152,34 @@ def _glb_json(path: Path) -> bytes:
     data = path.read_bytes()
     length = int.from_bytes(data[12:16], "little")
     return data[20:20 + length]
+
+
+def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
+    """Median seconds inside one process to load, bake and write a trot of `clip_seconds` at
+    60 fps: the bake's work, without the interpreter's start and the imports."""
+    sys.path.insert(0, str(ROOT))
+    from quadbake import bake, export, resources, skeleton, spec
+    measured = []
+    with tempfile.TemporaryDirectory() as folder:
+        for _ in range(repeats):
+            started = time.perf_counter()
+            rig = skeleton.load(resources.find_skeleton("horse"))
+            result = bake.bake(spec.load(resources.find_gait("trot")), rig,
+                               bake.Settings(fps=60, seconds=float(clip_seconds)))
+            export.write(Path(folder) / f"trot.{suffix}", rig, [result.clip])
+            measured.append(time.perf_counter() - started)
+            del result
+    return statistics.median(measured)
+
+
+def two_core_ceiling(repeats: int) -> float:
+    """How much faster two CPU-bound processes finish than the same work in one, on this
+    machine: the most any --jobs 2 can give (virtual cores share more than they say)."""
+    loop = [PYTHON, "-c", "x = 0\nfor i in range(6_000_000): x += i"]
+    both = [sys.executable, "-c", "import subprocess, sys; processes = [subprocess.Popen("
+            f"{loop!r}) for _ in range(2)]; [process.wait() for process in processes]"]
+    _, ratio = paired_runs([loop, both], repeats)
+    return 2 * ratio
 
 
 def main() -> None:
@@ -154,17 +204,19 @@ def main() -> None:
                                   "size_bytes": (out / f"trot.{suffix}").stat().st_size}
         results["end_to_end_10s_60fps"] = end_to_end
 
-        batch = {}
-        for jobs in (1, 2):
-            seconds, _ = median_run([QUADBAKE, "--gait", str(GAITS), "-o", f"{out}/batch{jobs}/",
-                                     "--format", "glb,usdc,bvh", "--fps", "60", "--seconds",
-                                     "10", "--jobs", str(jobs)], max(3, repeats // 2))
-            batch[f"jobs_{jobs}"] = seconds
-        same = all((out / "batch1" / name).read_bytes() == (out / "batch2" / name).read_bytes()
-                   for name in os.listdir(out / "batch1"))
-        batch["speedup"] = batch["jobs_1"] / batch["jobs_2"]
-        batch["files"] = len(os.listdir(out / "batch1"))
-        batch["identical"] = same
+        batch = {"two_core_ceiling": two_core_ceiling(repeats)}
+        for clip_seconds in (10, 60):
+            one, two = out / f"batch{clip_seconds}_1", out / f"batch{clip_seconds}_2"
+            (jobs_1, jobs_2), speedup = paired_runs([
+                [QUADBAKE, "--gait", str(GAITS), "-o", f"{folder}/", "--format",
+                 "glb,usdc,bvh", "--fps", "60", "--seconds", str(clip_seconds), "--jobs", jobs]
+                for folder, jobs in ((one, "1"), (two, "2"))],
+                repeats if clip_seconds <= 10 else max(3, repeats // 2))
+            row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup}
+            row["files"] = len(os.listdir(one))
+            row["identical"] = all((one / name).read_bytes() == (two / name).read_bytes()
+                                   for name in os.listdir(one))
+            batch[f"{clip_seconds}s"] = row
         results["batch_every_preset"] = batch
 
         scaling = {}
@@ -185,16 +237,18 @@ def main() -> None:
             for length in ("10", "100", "1000", "3600"):
                 row = scaling[length][suffix]
                 row["per_clip_second_ms"] = (row["seconds"] - one) / (int(length) - 1) * 1000
-            ten = scaling["10"][suffix]["seconds"] - one
-            hour = scaling["3600"][suffix]["seconds"] - one
-            scaling[f"{suffix}_3600_over_360x10"] = hour / (360 * ten) if ten > 0 else None
-            scaling[f"{suffix}_3600_over_36x100"] = hour / (36 * (
-                scaling["100"][suffix]["seconds"] - one))
         results["scaling_60fps"] = scaling
         results["key_reduction_10s_trot_60fps"] = key_reduction(out)
     # Last: this process grows with what it imports, and every process it starts afterwards would
     # count that in its peak resident set.
     results["stages_s"] = in_process_stages(repeats)
+    # Linear growth, as the bake's own work (in one process, no start-up): 3600 s against 360
+    # times 10 s.
+    work = {}
+    for suffix in ("glb", "bvh"):
+        ten, hour = in_process_work(10, suffix, repeats), in_process_work(3600, suffix, 1)
+        work[suffix] = {"10s": ten, "3600s": hour, "3600_over_360x10": hour / (360 * ten)}
+    results["work_in_process_60fps"] = work
     (ROOT / "BENCHMARKS.json").write_text(json.dumps(results, indent=2) + "\n")
     (ROOT / "BENCHMARKS.md").write_text(markdown(results))
     print(markdown(results))
@@ -208,7 +262,8 @@ def markdown(results: dict) -> str:
              "## Start-up and a 10 s, 60 fps trot, end to end", "",
              "| what | seconds | ratio to its floor | peak RSS (MB) | file (bytes) |",
              "|---|---|---|---|---|",
-             f"| floor: `import numpy, pygltflib, click, yaml` | {results['floor_s']:.3f} | 1 | | |",
+             "| floor: `import numpy, pygltflib, click, yaml` | "
+             f"{results['floor_s']:.3f} | 1 | | |",
              f"| USD floor: the same and `from pxr import Usd, UsdSkel` | "
              f"{results['usd_floor_s']:.3f} | 1 | | |"]
     for suffix, row in results["end_to_end_10s_60fps"].items():
@@ -219,11 +274,15 @@ def markdown(results: dict) -> str:
               "| stage | milliseconds |", "|---|---|"]
     lines += [f"| {name} | {seconds * 1000:.1f} |" for name, seconds in results["stages_s"].items()]
     batch = results["batch_every_preset"]
-    lines += ["", "## Batch: every preset x glb, usdc, bvh, 10 s at 60 fps, one call", "",
-              "| jobs | seconds |", "|---|---|",
-              f"| 1 | {batch['jobs_1']:.2f} |", f"| 2 | {batch['jobs_2']:.2f} |", "",
-              f"Speed-up {batch['speedup']:.2f}x; {batch['files']} files, byte-identical "
-              f"between the two: {batch['identical']}.", "",
+    lines += ["", "## Batch: every preset x glb, usdc, bvh at 60 fps, one call", "",
+              "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | files | byte-identical |",
+              "|---|---|---|---|---|---|"]
+    for length in ("10s", "60s"):
+        row = batch[length]
+        lines.append(f"| {length[:-1]} | {row['jobs_1']:.2f} | {row['jobs_2']:.2f} | "
+                     f"{row['speedup']:.2f}x | {row['files']} | {row['identical']} |")
+    lines += ["", f"This machine's ceiling: two CPU-bound processes at once finish "
+              f"{batch['two_core_ceiling']:.2f}x faster than one doing both.", "",
               "## Scaling: trot at 60 fps", "",
               "| clip (s) | glb (s) | glb peak RSS (MB) | glb ms per clip s | bvh (s) | "
               "bvh peak RSS (MB) | bvh ms per clip s |",
@@ -235,12 +294,14 @@ def markdown(results: dict) -> str:
             f"{row[suffix]['seconds']:.2f} | {row[suffix]['peak_rss_mb']:.0f} | "
             + (f"{row[suffix]['per_clip_second_ms']:.2f}" if "per_clip_second_ms" in row[suffix]
                else "") for suffix in ("glb", "bvh")]) + " |")
-    scaling = results["scaling_60fps"]
-    lines += ["", "Work beyond a 1 s clip's cost (start-up and every fixed cost), 3600 s over "
-              f"360 x 10 s: glb {_ratio(scaling['glb_3600_over_360x10'])}, bvh "
-              f"{_ratio(scaling['bvh_3600_over_360x10'])}; 3600 s over 36 x 100 s (a steadier "
-              f"base): glb {_ratio(scaling['glb_3600_over_36x100'])}, bvh "
-              f"{_ratio(scaling['bvh_3600_over_36x100'])}.", ""]
+    work = results["work_in_process_60fps"]
+    lines += ["", "The bake's own work inside one process (load, bake, write; no start-up or "
+              "imports), which a 10 s clip's end-to-end time is too small to show:", "",
+              "| format | 10 s clip (s) | 3600 s clip (s) | 3600 s over 360 x 10 s |",
+              "|---|---|---|---|"]
+    lines += [f"| {suffix} | {row['10s']:.3f} | {row['3600s']:.2f} | "
+              f"{row['3600_over_360x10']:.2f} |" for suffix, row in work.items()]
+    lines.append("")
     reduction = results["key_reduction_10s_trot_60fps"]
     lines += ["## Key reduction: 10 s trot at 60 fps, glb", "",
               "| file | bytes | keys | max world error (mm) | seconds |", "|---|---|---|---|---|",
@@ -254,14 +315,12 @@ def markdown(results: dict) -> str:
         packed = reduction["gltfpack_noq"]
         lines.append(f"| gltfpack -noq (resamples at {packed['resampled_fps']} fps) | "
                      f"{packed['bytes']} | {packed['keys']} | "
-                     f"{packed['max_error_mm_at_its_keys']:.3f} (at its own keys) | |")
-    lines += ["", f"`--tolerance 1`: {reduction['tolerance_1mm']['fewer_keys']:.2f}x fewer keys.",
-              ""]
+                     f"{packed['max_error_mm']:.3f} | |")
+    lines += ["", f"`--tolerance 1`: {reduction['tolerance_1mm']['fewer_keys']:.2f}x fewer keys. "
+              "Errors are the largest distance of any joint from the baked one over every "
+              "60 fps frame, keys played back linearly (ours as the file reports it, which the "
+              "tests check against the file).", ""]
     return "\n".join(lines)
-
-
-def _ratio(value) -> str:
-    return "n/a" if value is None else f"{value:.2f}"
 
 
 if __name__ == "__main__":
