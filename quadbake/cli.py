@@ -84,8 +84,10 @@ def _fail(message: str) -> None:
 @click.option("--layers", is_flag=True,
               help="Also write the procedural base alone, as a second animation <name>_base "
                    "(glTF).")
-@click.option("--tolerance", "tolerance_mm", type=click.FloatRange(0.0, 1000.0, min_open=True),
-              metavar="MM", help="glTF: drop the keys that linear interpolation reproduces, "
+# Below a micrometre the glTF's float32 keys could not hold the bound (they resolve about
+# 0.5 um at 10 m from the origin).
+@click.option("--tolerance", "tolerance_mm", type=click.FloatRange(0.001, 1000.0),
+              metavar="MM", help="glTF: keep only the keys linear interpolation needs to hold "
                                  "every joint's world position within MM millimetres.")
 @click.option("--jobs", type=click.IntRange(1, 256), metavar="N",
               help="Processes for a batch of gaits (default: the machine's cores).")

@@ -305,6 +305,9 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
         for (values, kept, exact, _), chosen, moved in zip(
                 channels, (~by_rotation, by_rotation), (moved_by_translation, moved_by_rotation)):
             frames, channel = peaks[chosen], moved[chosen].argmax(axis=1)
+            inexact = ~kept[frames, channel] | np.any(values[frames, channel]
+                                                      != exact[frames, channel], axis=-1)
+            frames, channel = frames[inexact], channel[inexact]
             values[frames, channel] = exact[frames, channel]
             kept[frames, channel] = True
             for one in np.unique(channel):
@@ -312,6 +315,8 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
                 at = np.searchsorted(keys, frames[channel == one])
                 np.add.at(changed, keys[np.maximum(at - 1, 0)], 1)
                 np.add.at(changed, keys[np.minimum(at + 1, len(keys) - 1)] + 1, -1)
+        if not changed.any():  # every channel blamed is exact already: float rounding
+            return float(worst.max())
         measure(np.flatnonzero(np.cumsum(changed)[:-1] > 0))
 
 

@@ -117,6 +117,13 @@ def key_reduction(out: Path) -> dict:
                                 "max_error_mm": extras["max_error_mm"],
                                 "seconds": seconds_reduced,
                                 "fewer_keys": extras["keys_before"] / extras["keys_after"]}}
+    longer = out / "trot_100s_reduced.glb"
+    seconds_longer, _ = median_run([QUADBAKE, "--gait", "trot", "--fps", "60", "--seconds", "100",
+                                    "--tolerance", "1", "-o", str(longer)], 1)
+    extras = json.loads(_glb_json(longer))["animations"][0]["extras"]["key_reduction"]
+    result["tolerance_1mm_100s"] = {"seconds": seconds_longer,
+                                    "max_error_mm": extras["max_error_mm"],
+                                    "fewer_keys": extras["keys_before"] / extras["keys_after"]}
     packer = ROOT / "tests" / "tools" / "node_modules" / "gltfpack" / "cli.js"
     if packer.is_file():
         packed = out / "trot_gltfpack.glb"
@@ -174,9 +181,10 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
 
 def two_core_ceiling(repeats: int) -> float:
     """How much faster two CPU-bound processes finish than the same work in one, on this
-    machine: the most any --jobs 2 can give (virtual cores share more than they say)."""
+    machine: the most any --jobs 2 can give (two virtual cores of a shared machine seldom give
+    twice one's speed)."""
     loop = [PYTHON, "-c", "x = 0\nfor i in range(6_000_000): x += i"]
-    both = [sys.executable, "-c", "import subprocess, sys; processes = [subprocess.Popen("
+    both = [PYTHON, "-c", "import subprocess; processes = [subprocess.Popen("
             f"{loop!r}) for _ in range(2)]; [process.wait() for process in processes]"]
     _, ratio = paired_runs([loop, both], repeats)
     return 2 * ratio
@@ -319,7 +327,11 @@ def markdown(results: dict) -> str:
     lines += ["", f"`--tolerance 1`: {reduction['tolerance_1mm']['fewer_keys']:.2f}x fewer keys. "
               "Errors are the largest distance of any joint from the baked one over every "
               "60 fps frame, keys played back linearly (ours as the file reports it, which the "
-              "tests check against the file).", ""]
+              "tests check against the file).", "",
+              f"A 100 s trot with `--tolerance 1`: "
+              f"{reduction['tolerance_1mm_100s']['seconds']:.1f} s end to end, "
+              f"{reduction['tolerance_1mm_100s']['fewer_keys']:.2f}x fewer keys, "
+              f"{reduction['tolerance_1mm_100s']['max_error_mm']:.3f} mm.", ""]
     return "\n".join(lines)
 
 

@@ -95,12 +95,15 @@ def bad_inputs(tmp_path: Path):
                              "no bundled skeleton"),
         "report not json": (["--gait", "trot", "--report", str(tmp_path / "r.txt"), "-o", out],
                             "expected a .json file"),
+        "tolerance below float32": (["--gait", "trot", "--tolerance", "0.0001", "-o", out],
+                                    "--tolerance"),
     }
 
 
 CASES = ["missing gait file", "unknown preset", "yaml syntax", "misspelt key", "out of range",
          "bad option", "bad value", "unknown format", "missing output", "missing folder",
-         "folder output is a file", "unknown skeleton", "report not json"]
+         "folder output is a file", "unknown skeleton", "report not json",
+         "tolerance below float32"]
 
 
 @pytest.mark.parametrize("case", CASES)
