@@ -21,8 +21,9 @@ test: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 
 setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 
-# Measures start-up, stages, batches, long clips and file sizes; writes BENCHMARKS.md and .json.
-bench: $(BIN)/quadbake
+# Measures start-up, stages, batches, long clips and file sizes (beside npm's gltfpack, which
+# the tools' npm install brings); writes BENCHMARKS.md and .json.
+bench: $(BIN)/quadbake $(VALIDATOR)
 	$(BIN)/python tests/benchmark.py
 
 # Regenerates the README's preset table from the presets themselves (a test checks it).
