@@ -265,8 +265,7 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
                 (rotations, kept_rotations, clip.local_rotations, True))
 
     def played_at(frames):
-        return [np.stack([_played(values[:, joint], kept[:, joint], rotation, frames)
-                          for joint in range(rig.joint_count)], axis=1)
+        return [_played_joints(values, kept, rotation, frames)
                 for values, kept, _, rotation in channels]
 
     def baked_at(frames):
@@ -320,6 +319,14 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
         measure(np.flatnonzero(np.cumsum(changed)[:-1] > 0))
 
 
+def _played_joints(values: np.ndarray, kept: np.ndarray, rotation: bool,
+                   frames: np.ndarray | None = None) -> np.ndarray:
+    """Every joint's channel at `frames` (every frame by default), (N, J, C), interpolated from
+    its values (F, J, C) at the frames its column of `kept` (F, J) marks."""
+    return np.stack([_played(values[:, joint], kept[:, joint], rotation, frames)
+                     for joint in range(values.shape[1])], axis=1)
+
+
 def played_back(clip: Clip) -> tuple[np.ndarray, np.ndarray]:
     """Local translations (F, J, 3) and rotations (F, J, 4) of a reduced clip at every frame,
     interpolated from its keys as an importer's LINEAR would (slerp for rotations)."""
@@ -328,6 +335,5 @@ def played_back(clip: Clip) -> tuple[np.ndarray, np.ndarray]:
         kept = np.zeros(values.shape[:2], dtype=bool)
         for joint, frames in enumerate(clip.kept):
             kept[frames[path], joint] = True
-        played.append(np.stack([_played(values[:, joint], kept[:, joint], rotation=path == 1)
-                                for joint in range(values.shape[1])], axis=1))
+        played.append(_played_joints(values, kept, rotation=path == 1))
     return played[0], played[1]
