@@ -88,3 +88,23 @@ def test_blender_plays_the_walk_trot_canter_sequence(tmp_path):
         heads = seen["heads"][str(key)]
         for joint, name in enumerate(horse().joint_names):
             assert np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint])) < 1e-3
+
+
+def test_blender_plays_a_reduced_clip_within_the_tolerance(tmp_path):
+    """Fitted keys at uneven times, as Blender's importer turns them into curves: every bone at
+    every frame within the 1 mm asked of the baked pose (plus Blender's float32 maths)."""
+    from quadbake import reduce
+    clip = baked("trot", fps=60, cycles=2).clip
+    reduced = reduce.reduce_keys(clip, horse(), 1e-3)
+    assert (reduced.metadata["key_reduction"]["keys_after"] * 3
+            < reduced.metadata["key_reduction"]["keys_before"])
+    path = tmp_path / "trot_reduced.glb"
+    export.write(path, horse(), [reduced])
+    frames = list(range(clip.frame_count))
+    seen = blender_import(path, clip.fps, frames)
+    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                                clip.local_rotations)
+    worst = max(np.linalg.norm(np.array(seen["heads"][str(frame)][name])
+                               - to_blender(expected[frame, joint]))
+                for frame in frames for joint, name in enumerate(horse().joint_names))
+    assert worst < 1e-3 + 1e-5, worst
