@@ -245,7 +245,7 @@ def _rotation_vectors(q: np.ndarray) -> np.ndarray:
 
 
 # Frames the repair plays back and measures at once: bounds its memory on long clips.
-REPAIRED_AT_ONCE = 1 << 15
+REPAIRED_AT_ONCE = 1 << 13
 
 
 def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
@@ -279,17 +279,11 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
             got = forward_kinematics(parents, *played_at(part))[0]
             errors[part] = np.linalg.norm(got - baked_at(part), axis=-1)
 
-    measure(np.arange(clip.frame_count))
-    while True:
-        worst = errors.max(axis=1)
-        padded = np.concatenate([[0.0], worst, [0.0]])
-        peaks = np.flatnonzero((worst > tolerance) & (worst >= padded[:-2])
-                               & (worst >= padded[2:]))
-        if len(peaks) == 0:
-            return float(worst.max())
+    def blame(peaks):
+        """At each peak frame, whether a rotation is to blame and whose: the channel that moves
+        the worst joint there most (a translation error by itself, a rotation error by its
+        angle times the distance from the turning joint)."""
         joint = errors[peaks].argmax(axis=1)
-        # What each channel moves that joint at that frame: a translation error by itself, a
-        # rotation error by its angle times the distance from the turning joint.
         played_translations, played_rotations = played_at(peaks)
         at_peaks = baked_at(peaks)
         moved_by_translation = (np.linalg.norm(played_translations
@@ -300,10 +294,22 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
         moved_by_rotation = (quat.angle_between(played_rotations, clip.local_rotations[peaks])
                              * np.minimum(distance, lever) * above[joint])
         by_rotation = moved_by_rotation.max(axis=1) >= moved_by_translation.max(axis=1)
+        return by_rotation, np.where(by_rotation, moved_by_rotation.argmax(axis=1),
+                                     moved_by_translation.argmax(axis=1))
+
+    measure(np.arange(clip.frame_count))
+    while True:
+        worst = errors.max(axis=1)
+        padded = np.concatenate([[0.0], worst, [0.0]])
+        peaks = np.flatnonzero((worst > tolerance) & (worst >= padded[:-2])
+                               & (worst >= padded[2:]))
+        if len(peaks) == 0:
+            return float(worst.max())
+        by_rotation, blamed = (np.concatenate(parts) for parts in zip(*(
+            blame(part) for part in np.array_split(peaks, 1 + len(peaks) // REPAIRED_AT_ONCE))))
         changed = np.zeros(clip.frame_count + 1, dtype=int)  # +1 / -1 where a window opens / ends
-        for (values, kept, exact, _), chosen, moved in zip(
-                channels, (~by_rotation, by_rotation), (moved_by_translation, moved_by_rotation)):
-            frames, channel = peaks[chosen], moved[chosen].argmax(axis=1)
+        for (values, kept, exact, _), chosen in zip(channels, (~by_rotation, by_rotation)):
+            frames, channel = peaks[chosen], blamed[chosen]
             inexact = ~kept[frames, channel] | np.any(values[frames, channel]
                                                       != exact[frames, channel], axis=-1)
             frames, channel = frames[inexact], channel[inexact]
