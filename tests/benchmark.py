@@ -182,8 +182,9 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
 def two_core_ceiling(repeats: int) -> float:
     """How much faster two CPU-bound processes finish than the same work in one, on this
     machine: the most any --jobs 2 can give (two virtual cores of a shared machine seldom give
-    twice one's speed)."""
-    loop = [PYTHON, "-c", "x = 0\nfor i in range(6_000_000): x += i"]
+    twice one's speed). Each loop runs about a second, so the extra interpreter that starts the
+    pair costs the pair little."""
+    loop = [PYTHON, "-c", "x = 0\nfor i in range(20_000_000): x += i"]
     both = [PYTHON, "-c", "import subprocess; processes = [subprocess.Popen("
             f"{loop!r}) for _ in range(2)]; [process.wait() for process in processes]"]
     _, ratio = paired_runs([loop, both], repeats)
