@@ -54,12 +54,13 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
     saved and the largest world error (m -> mm) measured by playing it back."""
     translations = np.array(clip.local_translations)
     rotations = np.array(clip.local_rotations)
-    kept_translations, kept_rotations = _select(clip, rig, SELECT_SHARE * tolerance)
+    lever = np.maximum(levers(rig), 1e-3)  # (J,) m, never 0, so a tip's rotation still counts
+    kept_translations, kept_rotations = _select(clip, lever, SELECT_SHARE * tolerance)
     for joint in range(rig.joint_count):
         translations[:, joint] = _fitted_translations(translations[:, joint],
                                                       kept_translations[:, joint])
         rotations[:, joint] = _fitted_rotations(rotations[:, joint], kept_rotations[:, joint])
-    error = _repair(clip, rig, tolerance, translations, rotations, kept_translations,
+    error = _repair(clip, rig, lever, tolerance, translations, rotations, kept_translations,
                     kept_rotations)
     kept = tuple((np.flatnonzero(kept_translations[:, joint]),
                   np.flatnonzero(kept_rotations[:, joint])) for joint in range(rig.joint_count))
@@ -71,10 +72,9 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
                    local_rotations=frozen(rotations), kept=kept, metadata=metadata)
 
 
-def _select(clip: Clip, rig: Rig, share: float) -> tuple[np.ndarray, np.ndarray]:
+def _select(clip: Clip, lever: np.ndarray, share: float) -> tuple[np.ndarray, np.ndarray]:
     """Key masks (F, J) of translations and rotations, each channel within `share` (m)."""
     translations, rotations = clip.local_translations, clip.local_rotations
-    lever = np.maximum(levers(rig), 1e-3)
 
     def translation_error(channel, first, last, frame):
         along = ((frame - first) / (last - first))[:, None]
@@ -87,7 +87,7 @@ def _select(clip: Clip, rig: Rig, share: float) -> tuple[np.ndarray, np.ndarray]
                              (frame - first) / (last - first))
         return quat.angle_between(between, rotations[frame, channel]) * lever[channel]
 
-    shape = (clip.frame_count, rig.joint_count)
+    shape = (clip.frame_count, len(lever))
     return (_douglas_peucker(translation_error, shape, share),
             _douglas_peucker(rotation_error, shape, share))
 
@@ -248,8 +248,8 @@ def _rotation_vectors(q: np.ndarray) -> np.ndarray:
 REPAIRED_AT_ONCE = 1 << 13
 
 
-def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
-            rotations: np.ndarray, kept_translations: np.ndarray,
+def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
+            translations: np.ndarray, rotations: np.ndarray, kept_translations: np.ndarray,
             kept_rotations: np.ndarray) -> float:
     """Make channels exact at frames where some joint is off by more than `tolerance` (m), in
     place, until none is; returns the largest error (m) left. Per pass, only the frames where
@@ -260,7 +260,6 @@ def _repair(clip: Clip, rig: Rig, tolerance: float, translations: np.ndarray,
     for joint, parent in enumerate(parents):
         if parent >= 0:
             above[joint] |= above[parent]
-    lever = np.maximum(levers(rig), 1e-3)
     channels = ((translations, kept_translations, clip.local_translations, False),
                 (rotations, kept_rotations, clip.local_rotations, True))
 

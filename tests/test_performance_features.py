@@ -138,7 +138,8 @@ def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path):
     # The loop stays closed: every channel's first and last keys hold the baked samples (fitted
     # keys elsewhere need not).
     first_last = played_from_file(reduced, clip.times[[0, -1]].astype(np.float32))
-    assert np.allclose(first_last[0], clip.local_translations[[0, -1]], atol=1e-5)
+    assert np.allclose(first_last[0][:, 1:], clip.local_translations[[0, -1], 1:], atol=1e-6)
+    assert np.allclose(first_last[0][:, 0], clip.local_translations[[0, -1], 0], atol=1e-5)
     assert np.allclose(np.abs(np.sum(first_last[1] * clip.local_rotations[[0, -1]], axis=-1)),
                        1.0, atol=1e-6)
 
