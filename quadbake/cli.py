@@ -52,6 +52,23 @@ class _OneLineErrors(click.Command):
         sys.exit(0)
 
 
+def run() -> None:
+    """The `quadbake` command: `main`, then the end of the process without the interpreter's
+    clean-up, which frees every object one by one (20-40 ms, usd-core's the most) when every
+    file is already written, closed and renamed into place."""
+    try:
+        main()
+        status = 0
+    except SystemExit as done:
+        status = done.code if isinstance(done.code, int) else 0 if done.code is None else 1
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except OSError:  # the reader went away (`quadbake ... | head`)
+        status = status or 1
+    os._exit(status)
+
+
 def _fail(message: str) -> None:
     click.echo(f"quadbake: error: {' '.join(message.split())}", err=True)
     sys.exit(2)

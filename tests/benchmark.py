@@ -191,6 +191,16 @@ def two_core_ceiling(repeats: int) -> float:
     return 2 * ratio
 
 
+def amdahl_bounds(jobs_1: float, start_up: float, usd_import: float, ceiling: float) -> dict:
+    """The most --jobs 2 can speed up a batch that takes `jobs_1` seconds on one process, on a
+    machine whose two cores give `ceiling`: the start-up stays serial, the rest splits; and
+    the same when each of the two workers imports usd-core (`usd_import` s) for itself."""
+    shared = jobs_1 - start_up
+    return {"bound_any": jobs_1 / (start_up + shared / ceiling),
+            "bound_usd_core_per_worker": jobs_1 / (start_up + usd_import
+                                                   + (shared - usd_import) / ceiling)}
+
+
 def main() -> None:
     repeats = int(os.environ.get("BENCH_REPEATS", "7"))
     results: dict = {"machine": {"python": platform.python_version(), "cores": os.cpu_count(),
@@ -213,7 +223,9 @@ def main() -> None:
                                   "size_bytes": (out / f"trot.{suffix}").stat().st_size}
         results["end_to_end_10s_60fps"] = end_to_end
 
-        batch = {"two_core_ceiling": two_core_ceiling(repeats)}
+        # What a batch's parent does before any job can start: start Python and import the CLI.
+        start_up, _ = median_run([QUADBAKE, "--version"], repeats)
+        batch = {"two_core_ceiling": two_core_ceiling(repeats), "start_up_s": start_up}
         for clip_seconds in (10, 60):
             one, two = out / f"batch{clip_seconds}_1", out / f"batch{clip_seconds}_2"
             (jobs_1, jobs_2), speedup = paired_runs([
@@ -221,7 +233,9 @@ def main() -> None:
                  "glb,usdc,bvh", "--fps", "60", "--seconds", str(clip_seconds), "--jobs", jobs]
                 for folder, jobs in ((one, "1"), (two, "2"))],
                 repeats if clip_seconds <= 10 else max(3, repeats // 2))
-            row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup}
+            row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup,
+                   **amdahl_bounds(jobs_1, start_up, usd_floor - floor,
+                                   batch["two_core_ceiling"])}
             row["files"] = len(os.listdir(one))
             row["identical"] = all((one / name).read_bytes() == (two / name).read_bytes()
                                    for name in os.listdir(one))
@@ -284,14 +298,21 @@ def markdown(results: dict) -> str:
     lines += [f"| {name} | {seconds * 1000:.1f} |" for name, seconds in results["stages_s"].items()]
     batch = results["batch_every_preset"]
     lines += ["", "## Batch: every preset x glb, usdc, bvh at 60 fps, one call", "",
-              "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | files | byte-identical |",
-              "|---|---|---|---|---|---|"]
+              "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | most possible | "
+              "most with usd-core in each worker | files | byte-identical |",
+              "|---|---|---|---|---|---|---|---|"]
     for length in ("10s", "60s"):
         row = batch[length]
         lines.append(f"| {length[:-1]} | {row['jobs_1']:.2f} | {row['jobs_2']:.2f} | "
-                     f"{row['speedup']:.2f}x | {row['files']} | {row['identical']} |")
+                     f"{row['speedup']:.2f}x | {row['bound_any']:.2f}x | "
+                     f"{row['bound_usd_core_per_worker']:.2f}x | {row['files']} | "
+                     f"{row['identical']} |")
     lines += ["", f"This machine's ceiling: two CPU-bound processes at once finish "
-              f"{batch['two_core_ceiling']:.2f}x faster than one doing both.", "",
+              f"{batch['two_core_ceiling']:.2f}x faster than one doing both. \"Most possible\" "
+              f"is Amdahl's bound from this run's figures: the parent's start-up "
+              f"(`quadbake --version`, {batch['start_up_s']:.3f} s) stays serial and the rest "
+              "of the --jobs 1 time splits at the ceiling; the last column adds to the serial part "
+              "usd-core's import (USD floor minus floor), which both workers pay at once.", "",
               "## Scaling: trot at 60 fps", "",
               "| clip (s) | glb (s) | glb peak RSS (MB) | glb ms per clip s | bvh (s) | "
               "bvh peak RSS (MB) | bvh ms per clip s |",

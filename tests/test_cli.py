@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from quadbake import cli
+from quadbake import cli, spec
 
 from conftest import ROOT
 
@@ -156,6 +156,9 @@ def test_the_installed_entry_point_bakes_and_fails_cleanly(tmp_path):
                          cwd=tmp_path)
     assert failed.returncode == 2 and len(failed.stderr.splitlines()) == 1
     assert "Traceback" not in failed.stderr
+    # The command ends without the interpreter's clean-up: what it printed must still arrive.
+    printed = entry_point("--print-spec-reference", cwd=tmp_path)
+    assert printed.returncode == 0 and printed.stdout == spec.reference_text()
     module = subprocess.run([sys.executable, "-m", "quadbake", "--list-presets"],
                             capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert module.returncode == 0 and "amble" in module.stdout and "horse" in module.stdout

@@ -17,7 +17,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, UsdUtils, Vt
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt
 
 from .. import quat
 from ..clip import Clip
@@ -115,6 +115,7 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = 
         return
 
     def package(temporary: Path) -> None:
+        from pxr import UsdUtils  # only the packager: 20 ms more start-up for every USD bake
         with tempfile.TemporaryDirectory() as folder:
             layer = Path(folder) / f"{path.stem}.usdc"
             _export(stage, layer, "usdc")
