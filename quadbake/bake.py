@@ -93,8 +93,8 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
 
-    body_layer, leg_layer = layers.split(track.user_layer if with_layer else (), skeleton)
-    layers.compose(body_layer, skeleton, times, translations, rotations)
+    body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton)
+    layers.compose(body_layer, skeleton, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
     rest_positions, _ = rest_model_transforms(skeleton)
     cycle = gait.leg_cycle(track.events, track.travel, times)
@@ -107,7 +107,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         coffin_flex=gait.coffin_flex(values, cycle))
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
-    layers.compose(leg_layer, skeleton, times, translations, rotations)
+    layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
 
 

@@ -15,36 +15,35 @@ from . import quat
 from .errors import QuadbakeError
 from .skeleton import Skeleton
 from .spec import LayerEntry
-from .timeline import value_at
 
 
-def split(layer: tuple[LayerEntry, ...], skeleton: Skeleton) -> tuple[list, list]:
-    """(before IK, after IK) lists of (joint index, entry); an unknown joint is an error naming
-    the spec line."""
+def split(layer: list[tuple[LayerEntry, np.ndarray]], skeleton: Skeleton) -> tuple[list, list]:
+    """(before IK, after IK) lists of (joint index, entry, weight (F,)) from (entry, weight)
+    pairs; an unknown joint is an error naming the spec line."""
     leg_joints = {joint for leg in skeleton.legs for joint in leg.joints}
     before, after = [], []
-    for index, entry in enumerate(layer):
+    for entry, weight in layer:
         if entry.joint not in skeleton.joint_names:
             close = difflib.get_close_matches(entry.joint, skeleton.joint_names, n=1)
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise QuadbakeError(f"{entry.joint!r} is not a joint of skeleton "
                                 f"{skeleton.name!r}{hint}", file=entry.where[0],
-                                line=entry.where[1], key=f"user_layer[{index}].joint")
+                                line=entry.where[1], key=f"{entry.key}.joint")
         joint = skeleton.index(entry.joint)
-        (after if joint in leg_joints else before).append((joint, entry))
+        (after if joint in leg_joints else before).append((joint, entry, weight))
     return before, after
 
 
-def compose(entries: list, skeleton: Skeleton, times: np.ndarray, translations: np.ndarray,
+def compose(entries: list, skeleton: Skeleton, translations: np.ndarray,
             rotations: np.ndarray) -> None:
-    """Compose layer entries into local translations (F, J, 3) and rotations (F, J, 4), in place.
+    """Compose layer entries, (joint, entry, weight (F,) 0..1), into local translations
+    (F, J, 3) and rotations (F, J, 4), in place.
 
     add: the entry's rotation turns the joint further in its own frame, its translation moves it;
     replace: the joint takes the entry's rotation on its rest rotation and its offset from rest.
-    Either way by its weight at each time (0: the base, 1: the layer in full).
+    Either way by its weight at each frame (0: the base, 1: the layer in full).
     """
-    for joint, entry in entries:
-        weight = np.clip(value_at(entry.weight, times), 0.0, 1.0)
+    for joint, entry, weight in entries:
         turn = quat.from_euler_xyz(np.array(entry.rotate))
         move = np.array(entry.translate)
         if entry.mode == "add":

@@ -132,7 +132,8 @@ class LayerEntry:
 
     rotate: (x, y, z) rad, a local rotation about X, then Y, then Z; translate: (x, y, z) m, in
     the parent's space; mode "add" (on top of the procedural pose) or "replace" (instead of it);
-    weight 0..1, constant or keyed. `where` names the spec line for errors found at bake time.
+    weight 0..1, constant or keyed. `where` (file, line) and `key` (user_layer[i]) name the
+    entry for errors found at bake time.
     """
 
     joint: str
@@ -141,6 +142,7 @@ class LayerEntry:
     mode: str
     weight: Number
     where: tuple[str, int]
+    key: str
 
 
 @dataclass(frozen=True)
@@ -359,7 +361,7 @@ def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
         layer.append(LayerEntry(values["joint"], tuple(math.radians(v) for v in
                                                        values["rotate_deg"]),
                                 values["translate_m"], mode, values["weight"],
-                                (reader.file, item.line)))
+                                (reader.file, item.line), key))
     return tuple(layer)
 
 

@@ -69,6 +69,9 @@ class LegEvents:
 
 @dataclass(frozen=True)
 class Track:
+    """One gait or a sequence. `user_layer`: a sequence's own layer, over the whole track (a
+    gait's layer is its segment's)."""
+
     name: str
     source: str
     segments: tuple[Segment, ...]
@@ -79,17 +82,42 @@ class Track:
     def is_steady(self) -> bool:
         return len(self.segments) == 1 and self.segments[0].spec.is_steady
 
+    def _arrivals(self, times: np.ndarray) -> list[np.ndarray]:
+        """Per segment, (F,) 0..1: how far the track has changed over to it at `times`
+        (smoothstep over its blend; the first segment: 1)."""
+        arrivals = [np.ones(np.shape(times))]
+        for segment in self.segments[1:]:
+            if segment.blend > 0:
+                x = np.clip((times - segment.start) / segment.blend, 0.0, 1.0)
+                arrivals.append(x * x * (3.0 - 2.0 * x))
+            else:
+                arrivals.append((times >= segment.start).astype(float))
+        return arrivals
+
+    def layer(self, times: np.ndarray) -> list[tuple[LayerEntry, np.ndarray]]:
+        """Every entry of the animator's layer with its weight (F,) 0..1 at `times`: each
+        gait's entries while that gait plays, in and out with the blends as its values are
+        (keyed weights count from the gait's start, as its values do), then the sequence's
+        own over the whole track."""
+        # A segment's share of a blended value: its arrival, less what each later one took.
+        layer, left = [], np.ones(np.shape(times))
+        for segment, arrival in reversed(list(zip(self.segments, self._arrivals(times)))):
+            share = arrival * left
+            left = left * (1.0 - arrival)
+            layer[:0] = [(entry, share * np.clip(value_at(entry.weight, times - segment.start),
+                                                 0.0, 1.0))
+                         for entry in segment.spec.user_layer]
+        return layer + [(entry, np.clip(value_at(entry.weight, times), 0.0, 1.0))
+                        for entry in self.user_layer]
+
     def values(self, times: np.ndarray, names: tuple[str, ...] | None = None) -> GaitSpec:
         """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too; only the
         numbers in `names` (and the legs') where given, the others left as they are."""
+        arrivals = self._arrivals(times)
+
         def blended(read, is_phase: bool) -> np.ndarray:
             result = value_at(read(self.segments[0]), times - self.segments[0].start)
-            for segment in self.segments[1:]:
-                if segment.blend > 0:
-                    x = np.clip((times - segment.start) / segment.blend, 0.0, 1.0)
-                    weight = x * x * (3.0 - 2.0 * x)
-                else:
-                    weight = (times >= segment.start).astype(float)
+            for segment, weight in zip(self.segments[1:], arrivals[1:]):
                 value = value_at(read(segment), times - segment.start)
                 step = value - result
                 if is_phase:
@@ -182,8 +210,7 @@ def track_of(gait: GaitSpec | Sequence, seconds: float | None = None) -> Track:
     last_key = max((max(value.times) for value in _all_values(gait) if isinstance(value, Keys)),
                    default=0.0)
     duration = seconds or max(1.0, last_key)
-    return Track(gait.name, gait.source, (Segment(gait, 0.0, duration, 0.0),), duration,
-                 gait.user_layer)
+    return Track(gait.name, gait.source, (Segment(gait, 0.0, duration, 0.0),), duration, ())
 
 
 def _all_values(gait: GaitSpec) -> list:

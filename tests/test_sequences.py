@@ -144,6 +144,47 @@ def test_the_layer_changes_only_its_joints_by_the_amount_asked(write_yaml):
     assert np.abs(layered_hooves - base_hooves).max() < 1e-6
 
 
+def test_each_gait_of_a_sequence_keeps_its_own_layer(write_yaml):
+    """A gait's layer plays while that gait does, in and out with the blends (keyed weights
+    from the gait's own start); the sequence's layer lies over the whole clip."""
+    write_yaml(resources.find_gait("walk").read_text()
+               + "user_layer:\n  - joint: head\n    rotate_deg: [-15, 0, 0]\n", "low.yaml")
+    write_yaml(resources.find_gait("trot").read_text()
+               + "user_layer:\n  - joint: tail_1\n    rotate_deg: [20, 0, 0]\n"
+                 "    weight: {0: 0, 2: 0, 3: 1}\n", "tail_up.yaml")
+    path = write_yaml("sequence:\n  - gait: low.yaml\n    seconds: 3\n"
+                      "  - gait: tail_up.yaml\n    seconds: 5\n    blend: 1\n"
+                      "user_layer:\n  - joint: pelvis\n    translate_m: [0, -0.05, 0]\n",
+                      "sequence.yaml")
+    result = bake.bake(spec.load(path), horse(), bake.Settings(fps=30, base_layer=True))
+    clip, base, seconds = result.clip, result.base, result.clip.times
+
+    def turned(joint: str) -> np.ndarray:
+        index = horse().index(joint)
+        return np.degrees(quat.angle_between(clip.local_rotations[:, index],
+                                             base.local_rotations[:, index]))
+
+    head, tail = turned("head"), turned("tail_1")
+    assert np.allclose(head[seconds <= 3], 15.0, atol=1e-6)  # the walk, before its blend out
+    assert np.all(head[seconds >= 4] < 1e-6)  # the trot, after the blend
+    assert np.all(np.diff(head[(seconds >= 3) & (seconds <= 4)]) < 0)  # fading out
+    assert np.all(tail[seconds <= 5] < 1e-6)  # its weight holds 0 until 2 s into the trot
+    assert np.allclose(tail[seconds >= 6], 20.0, atol=1e-6)
+    pelvis = horse().index("pelvis")
+    assert np.allclose(clip.local_translations[:, pelvis, 1]
+                       - base.local_translations[:, pelvis, 1], -0.05)
+
+
+def test_an_unknown_joint_in_a_sequenced_gaits_layer_names_that_gait(write_yaml):
+    text = resources.find_gait("walk").read_text() + "user_layer:\n  - joint: heed\n"
+    gait = write_yaml(text, "low.yaml")
+    path = write_yaml("sequence:\n  - gait: low.yaml\n    seconds: 3\n", "sequence.yaml")
+    with pytest.raises(QuadbakeError) as caught:
+        bake.bake(spec.load(path), horse(), bake.Settings())
+    assert caught.value.one_line().startswith(
+        f"{gait}:{len(text.splitlines())}: user_layer[0].joint: 'heed' is not a joint")
+
+
 def test_a_replacing_layer_takes_the_joint_over(write_yaml):
     text = resources.find_gait("trot").read_text() + (
         "user_layer:\n  - joint: tail_1\n    rotate_deg: [40, 0, 0]\n    mode: replace\n")
