@@ -7,11 +7,16 @@ import os
 import sys
 from pathlib import Path
 
-import click
+# Before numpy's first import: its OpenBLAS would start a thread per core that spins for about
+# 0.1 s (here 18 ms of start-up and 80 ms of another core's time, in every process of a batch
+# too), and no bake multiplies matrices large enough to share out. A user's own setting stands.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from . import __version__, bake, batch, export, files, resources, spec
-from .errors import QuadbakeError
-from .files import write_bytes
+import click  # noqa: E402
+
+from . import __version__, bake, batch, export, files, resources, spec  # noqa: E402
+from .errors import QuadbakeError  # noqa: E402
+from .files import write_bytes  # noqa: E402
 
 EXAMPLES = """
 \b

@@ -3,6 +3,7 @@ byte-identical from bake to bake, and whole folders bake in one call."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -123,3 +124,25 @@ def test_only_usd_bakes_import_usd_core(tmp_path, suffix, wants_pxr):
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           timeout=120)
     assert done.stdout.strip() == str(wants_pxr), done.stderr
+
+
+
+def _threads_after(code: str, blas_threads: str | None) -> int:
+    """Threads of a Python process once `code` ran, OPENBLAS_NUM_THREADS set as given."""
+    environment = {key: value for key, value in os.environ.items()
+                   if key != "OPENBLAS_NUM_THREADS"}
+    if blas_threads is not None:
+        environment["OPENBLAS_NUM_THREADS"] = blas_threads
+    done = subprocess.run([sys.executable, "-c", f"{code}; import os; "
+                           "print(len(os.listdir('/proc/self/task')))"], capture_output=True,
+                          text=True, timeout=120, env=environment)
+    assert done.returncode == 0, done.stderr
+    return int(done.stdout)
+
+
+def test_the_command_starts_no_blas_threads_unless_the_user_asks():
+    """numpy's OpenBLAS starts a spinning thread per core (on 2 cores, 2 threads in all); the
+    command's start-up leaves only its own, and a user's OPENBLAS_NUM_THREADS stands."""
+    assert _threads_after("import quadbake.cli", None) == 1
+    assert (_threads_after("import quadbake.cli", "2")
+            == _threads_after("import numpy", "2") == min(2, os.cpu_count()))
