@@ -94,21 +94,25 @@ class Track:
                 arrivals.append((times >= segment.start).astype(float))
         return arrivals
 
+    def _shares(self, times: np.ndarray) -> list[np.ndarray]:
+        """Per segment, (F,) 0..1: its share of a blended value at `times`, its arrival less
+        what each later segment's arrival took (the shares sum to 1)."""
+        shares, left = [], np.ones(np.shape(times))
+        for arrival in reversed(self._arrivals(times)):
+            shares.append(arrival * left)
+            left = left * (1.0 - arrival)
+        return shares[::-1]
+
     def layer(self, times: np.ndarray) -> list[tuple[LayerEntry, np.ndarray]]:
         """Every entry of the animator's layer with its weight (F,) 0..1 at `times`: each
-        gait's entries while that gait plays, in and out with the blends as its values are
-        (keyed weights count from the gait's start, as its values do), then the sequence's
-        own over the whole track."""
-        # A segment's share of a blended value: its arrival, less what each later one took.
-        layer, left = [], np.ones(np.shape(times))
-        for segment, arrival in reversed(list(zip(self.segments, self._arrivals(times)))):
-            share = arrival * left
-            left = left * (1.0 - arrival)
-            layer[:0] = [(entry, share * np.clip(value_at(entry.weight, times - segment.start),
-                                                 0.0, 1.0))
-                         for entry in segment.spec.user_layer]
-        return layer + [(entry, np.clip(value_at(entry.weight, times), 0.0, 1.0))
-                        for entry in self.user_layer]
+        gait's entries by that gait's share (keyed weights count from the gait's start, as its
+        values do), then the sequence's own over the whole track."""
+        from_gaits = [(entry, share * np.clip(value_at(entry.weight, times - segment.start),
+                                              0.0, 1.0))
+                      for segment, share in zip(self.segments, self._shares(times))
+                      for entry in segment.spec.user_layer]
+        return from_gaits + [(entry, np.clip(value_at(entry.weight, times), 0.0, 1.0))
+                             for entry in self.user_layer]
 
     def values(self, times: np.ndarray, names: tuple[str, ...] | None = None) -> GaitSpec:
         """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too; only the
