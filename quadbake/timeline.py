@@ -107,12 +107,12 @@ class Track:
         """Every entry of the animator's layer with its weight (F,) 0..1 at `times`: each
         gait's entries by that gait's share (keyed weights count from the gait's start, as its
         values do), then the sequence's own over the whole track."""
-        from_gaits = [(entry, share * np.clip(value_at(entry.weight, times - segment.start),
-                                              0.0, 1.0))
-                      for segment, share in zip(self.segments, self._shares(times))
-                      for entry in segment.spec.user_layer]
-        return from_gaits + [(entry, np.clip(value_at(entry.weight, times), 0.0, 1.0))
-                             for entry in self.user_layer]
+        # (entries, their share (F,), the time their keys count from)
+        placed = [(segment.spec.user_layer, share, segment.start)
+                  for segment, share in zip(self.segments, self._shares(times))]
+        placed.append((self.user_layer, np.ones(np.shape(times)), 0.0))
+        return [(entry, share * np.clip(value_at(entry.weight, times - start), 0.0, 1.0))
+                for entries, share, start in placed for entry in entries]
 
     def values(self, times: np.ndarray, names: tuple[str, ...] | None = None) -> GaitSpec:
         """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too; only the

@@ -126,7 +126,6 @@ def test_only_usd_bakes_import_usd_core(tmp_path, suffix, wants_pxr):
     assert done.stdout.strip() == str(wants_pxr), done.stderr
 
 
-
 def _threads_after(code: str, blas_threads: str | None) -> int:
     """Threads of a Python process once `code` ran, OPENBLAS_NUM_THREADS set as given."""
     environment = {key: value for key, value in os.environ.items()
