@@ -10,6 +10,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from . import bake, export, resources, skeleton, spec, speed
+from .clip import Clip
 from .errors import QuadbakeError
 from .files import check_folder
 
@@ -133,16 +134,33 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
     return [Job(tuple(gaits), ((path, name),))]
 
 
-def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
-        measure: bool = False, tolerance_m: float | None = None) -> Outcome:
-    """Bake and write one job, measuring each clip where asked; a QuadbakeError becomes the
-    outcome's error line."""
+@dataclass(frozen=True)
+class Started:
+    """A job with its clips baked and every output but the slow-starting formats' written (see
+    export.Format.slow_start); `finish` writes the rest, in this process or another."""
+
+    outcome: Outcome  # so far: the files written, the clips baked and measured, or the error
+    rest: tuple[tuple[Path, str], ...]  # the outputs still to write
+    clips: tuple[Clip, ...]  # every clip for the rest
+
+    @property
+    def clip_bytes(self) -> int:
+        return sum(clip.times.nbytes + clip.local_translations.nbytes
+                   + clip.local_rotations.nbytes for clip in self.clips)
+
+
+def start(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
+          measure: bool = False, tolerance_m: float | None = None) -> Started:
+    """Bake a job's clips (measuring each where asked), draw its plots and write its outputs but
+    the slow-starting ones; a QuadbakeError becomes the outcome's error line."""
     written: list[Path] = []
     reports: list[dict] = []
     baked: list[tuple[str, int]] = []
+    clips: list[Clip] = []
+    quick = tuple(output for output in job.outputs
+                  if not export.FORMATS[output[1]].slow_start)
     try:
         rig = skeleton.load(resources.find_skeleton(skeleton_name))
-        clips = []
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
             gait_spec = spec.load(gait)
             if job.speed is not None:
@@ -162,20 +180,50 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.O
                 plot_path.parent.mkdir(exist_ok=True)
                 plot.write(plot_path, result.clip, rig)
                 written.append(plot_path)
-        reduced = None
-        for path, name in job.outputs:
-            path.parent.mkdir(exist_ok=True)
-            chosen = clips
-            if tolerance_m is not None and export.FORMATS[name].several_clips:
-                # Only glTF keeps keys per channel; the other formats key every frame.
-                from .reduce import reduce_keys
-                reduced = reduced or [reduce_keys(clip, rig, tolerance_m) for clip in clips]
-                chosen = reduced
-            export.write(path, rig, chosen, name, options)
-            written.append(path)
+        _write(quick, rig, clips, options, tolerance_m, written)
     except QuadbakeError as error:
-        return Outcome(job, tuple(written), tuple(baked), tuple(reports), error.one_line())
-    return Outcome(job, tuple(written), tuple(baked), tuple(reports), None)
+        return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports),
+                               error.one_line()), (), ())
+    rest = tuple(output for output in job.outputs if output not in quick)
+    return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports), None), rest,
+                   tuple(clips) if rest else ())
+
+
+def finish(started: Started, skeleton_name: str, options: export.Options,
+           tolerance_m: float | None = None) -> Outcome:
+    """Write the outputs a started job has left; a QuadbakeError becomes the error line."""
+    if not started.rest:
+        return started.outcome
+    written = list(started.outcome.written)
+    try:
+        rig = skeleton.load(resources.find_skeleton(skeleton_name))
+        _write(started.rest, rig, list(started.clips), options, tolerance_m, written)
+    except QuadbakeError as error:
+        return replace(started.outcome, written=tuple(written), error=error.one_line())
+    return replace(started.outcome, written=tuple(written))
+
+
+def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
+        measure: bool = False, tolerance_m: float | None = None) -> Outcome:
+    """Bake and write one job: its quick outputs first, then the slow-starting ones."""
+    return finish(start(job, skeleton_name, settings, options, measure, tolerance_m),
+                  skeleton_name, options, tolerance_m)
+
+
+def _write(outputs: tuple[tuple[Path, str], ...], rig: skeleton.Skeleton, clips: list[Clip],
+           options: export.Options, tolerance_m: float | None, written: list[Path]) -> None:
+    """Write each output, appending its path to `written` once it is in place."""
+    reduced = None
+    for path, name in outputs:
+        path.parent.mkdir(exist_ok=True)
+        chosen = clips
+        if tolerance_m is not None and export.FORMATS[name].several_clips:
+            # Only glTF keeps keys per channel; the other formats key every frame.
+            from .reduce import reduce_keys
+            reduced = reduced or [reduce_keys(clip, rig, tolerance_m) for clip in clips]
+            chosen = reduced
+        export.write(path, rig, chosen, name, options)
+        written.append(path)
 
 
 def run_all(jobs: list[Job], skeleton_name: str, settings: bake.Settings,
@@ -187,12 +235,9 @@ def run_all(jobs: list[Job], skeleton_name: str, settings: bake.Settings,
         for job in jobs:
             yield run(job, skeleton_name, settings, options, measure, tolerance_m)
         return
-    from concurrent.futures import ProcessPoolExecutor
-    from functools import partial
-    with ProcessPoolExecutor(max_workers=min(workers, len(jobs))) as pool:
-        yield from pool.map(partial(run, skeleton_name=skeleton_name, settings=settings,
-                                    options=options, measure=measure,
-                                    tolerance_m=tolerance_m), jobs)
+    from . import parallel
+    yield from parallel.run_all(jobs, min(workers, len(jobs)), skeleton_name, settings, options,
+                                measure, tolerance_m)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:

@@ -47,16 +47,23 @@ def run(command: list[str]) -> tuple[float, int]:
     return seconds, usage.ru_maxrss * 1024
 
 
-def paired_runs(commands: list[list[str]], repeats: int) -> tuple[list[float], float]:
+def paired_runs(commands: list[list[str]], repeats: int) -> tuple[list[float], list[float]]:
     """Median seconds of each command, run in turn `repeats` times so that a drift of the
-    machine falls on all alike, and the median over the turns of the first's time over the
-    last's."""
+    machine falls on all alike, and for each command after the first the median over the turns
+    of the first's time over its time."""
     for command in commands:
         run(command)  # warm
     turns = [[run(command)[0] for command in commands] for _ in range(repeats)]
     medians = [statistics.median(turn[index] for turn in turns)
                for index in range(len(commands))]
-    return medians, statistics.median(turn[0] / turn[-1] for turn in turns)
+    return medians, [statistics.median(turn[0] / turn[index] for turn in turns)
+                     for index in range(1, len(commands))]
+
+
+def at_once(commands: list[list[str]]) -> list[str]:
+    """One command that runs `commands` side by side and waits for them all."""
+    return [PYTHON, "-c", "import subprocess, sys; processes = [subprocess.Popen(command) for "
+            f"command in {commands!r}]; sys.exit(any([process.wait() for process in processes]))"]
 
 
 def median_run(command: list[str], repeats: int) -> tuple[float, int]:
@@ -181,24 +188,25 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
 
 def two_core_ceiling(repeats: int) -> float:
     """How much faster two CPU-bound processes finish than the same work in one, on this
-    machine: the most any --jobs 2 can give (two virtual cores of a shared machine seldom give
-    twice one's speed). Each loop runs about a second, so the extra interpreter that starts the
-    pair costs the pair little."""
+    machine (two virtual cores of a shared machine seldom give twice one's speed). Each loop
+    runs about a second, so the extra interpreter that starts the pair costs the pair little."""
     loop = [PYTHON, "-c", "x = 0\nfor i in range(20_000_000): x += i"]
-    both = [PYTHON, "-c", "import subprocess; processes = [subprocess.Popen("
-            f"{loop!r}) for _ in range(2)]; [process.wait() for process in processes]"]
-    _, ratio = paired_runs([loop, both], repeats)
+    _, (ratio,) = paired_runs([loop, at_once([loop, loop])], repeats)
     return 2 * ratio
 
 
-def amdahl_bounds(jobs_1: float, start_up: float, usd_import: float, ceiling: float) -> dict:
-    """The most --jobs 2 can speed up a batch that takes `jobs_1` seconds on one process, on a
-    machine whose two cores give `ceiling`: the start-up stays serial, the rest splits; and
-    the same when each of the two workers imports usd-core (`usd_import` s) for itself."""
-    shared = jobs_1 - start_up
-    return {"bound_any": jobs_1 / (start_up + shared / ceiling),
-            "bound_usd_core_per_worker": jobs_1 / (start_up + usd_import
-                                                   + (shared - usd_import) / ceiling)}
+def batch_command(folder: Path, clip_seconds: int, jobs: int) -> list[str]:
+    """Every preset x glb, usdc and bvh at 60 fps into `folder`."""
+    return [QUADBAKE, "--gait", str(GAITS), "-o", f"{folder}/", "--format", "glb,usdc,bvh",
+            "--fps", "60", "--seconds", str(clip_seconds), "--jobs", str(jobs)]
+
+
+def amdahl_bound(jobs_1: float, start_up: float, per_worker: float, ceiling: float) -> float:
+    """The most --jobs 2 can speed up a batch that takes `jobs_1` seconds on one process, where
+    two such batches side by side run `ceiling` times as fast as one after the other: the
+    parent's start-up stays serial, and so does `per_worker` (s), work each of the two workers
+    does in full at the same time (importing usd-core); the rest splits."""
+    return jobs_1 / (start_up + per_worker + (jobs_1 - start_up - per_worker) / ceiling)
 
 
 def main() -> None:
@@ -228,14 +236,18 @@ def main() -> None:
         batch = {"two_core_ceiling": two_core_ceiling(repeats), "start_up_s": start_up}
         for clip_seconds in (10, 60):
             one, two = out / f"batch{clip_seconds}_1", out / f"batch{clip_seconds}_2"
-            (jobs_1, jobs_2), speedup = paired_runs([
-                [QUADBAKE, "--gait", str(GAITS), "-o", f"{folder}/", "--format",
-                 "glb,usdc,bvh", "--fps", "60", "--seconds", str(clip_seconds), "--jobs", jobs]
-                for folder, jobs in ((one, "1"), (two, "2"))],
+            # The third command is the ceiling for this very work: two --jobs 1 batches at once.
+            (jobs_1, jobs_2, _), (speedup, side_by_side) = paired_runs(
+                [batch_command(one, clip_seconds, 1), batch_command(two, clip_seconds, 2),
+                 at_once([batch_command(out / f"batch{clip_seconds}_{side}", clip_seconds, 1)
+                          for side in ("a", "b")])],
                 repeats if clip_seconds <= 10 else max(3, repeats // 2))
+            ceiling = 2 * side_by_side
             row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup,
-                   **amdahl_bounds(jobs_1, start_up, usd_floor - floor,
-                                   batch["two_core_ceiling"])}
+                   "two_batches_ceiling": ceiling,
+                   "bound_any": amdahl_bound(jobs_1, start_up, 0.0, ceiling),
+                   "bound_usd_core_per_worker": amdahl_bound(jobs_1, start_up,
+                                                             usd_floor - floor, ceiling)}
             row["files"] = len(os.listdir(one))
             row["identical"] = all((one / name).read_bytes() == (two / name).read_bytes()
                                    for name in os.listdir(one))
@@ -298,21 +310,24 @@ def markdown(results: dict) -> str:
     lines += [f"| {name} | {seconds * 1000:.1f} |" for name, seconds in results["stages_s"].items()]
     batch = results["batch_every_preset"]
     lines += ["", "## Batch: every preset x glb, usdc, bvh at 60 fps, one call", "",
-              "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | most possible | "
-              "most with usd-core in each worker | files | byte-identical |",
-              "|---|---|---|---|---|---|---|---|"]
+              "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | two --jobs 1 batches at "
+              "once | most possible | most with usd-core in each worker | files | "
+              "byte-identical |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for length in ("10s", "60s"):
         row = batch[length]
         lines.append(f"| {length[:-1]} | {row['jobs_1']:.2f} | {row['jobs_2']:.2f} | "
-                     f"{row['speedup']:.2f}x | {row['bound_any']:.2f}x | "
-                     f"{row['bound_usd_core_per_worker']:.2f}x | {row['files']} | "
-                     f"{row['identical']} |")
-    lines += ["", f"This machine's ceiling: two CPU-bound processes at once finish "
-              f"{batch['two_core_ceiling']:.2f}x faster than one doing both. \"Most possible\" "
-              f"is Amdahl's bound from this run's figures: the parent's start-up "
-              f"(`quadbake --version`, {batch['start_up_s']:.3f} s) stays serial and the rest "
-              "of the --jobs 1 time splits at the ceiling; the last column adds to the serial part "
-              "usd-core's import (USD floor minus floor), which both workers pay at once.", "",
+                     f"{row['speedup']:.2f}x | {row['two_batches_ceiling']:.2f}x | "
+                     f"{row['bound_any']:.2f}x | {row['bound_usd_core_per_worker']:.2f}x | "
+                     f"{row['files']} | {row['identical']} |")
+    lines += ["", "\"Two --jobs 1 batches at once\" is this work's ceiling on this machine: two "
+              "whole batches side by side (each with its own start-up) against one after the "
+              "other. \"Most possible\" is Amdahl's bound at that ceiling: the parent's start-up "
+              f"(`quadbake --version`, {batch['start_up_s']:.3f} s) stays serial and the rest of "
+              "the --jobs 1 time splits; the last column also keeps serial usd-core's import (USD "
+              "floor minus floor), which both workers pay at once. For comparison, two CPU-bound "
+              f"Python loops at once finish {batch['two_core_ceiling']:.2f}x faster than one "
+              "doing both.", "",
               "## Scaling: trot at 60 fps", "",
               "| clip (s) | glb (s) | glb peak RSS (MB) | glb ms per clip s | bvh (s) | "
               "bvh peak RSS (MB) | bvh ms per clip s |",

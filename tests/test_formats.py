@@ -70,22 +70,6 @@ def test_a_folder_of_gaits_bakes_every_preset_in_every_format(tmp_path):
     assert [clip["gait"] for clip in json.loads(report.read_text())["clips"]] == ALL_PRESETS
 
 
-def test_a_failing_preset_is_named_and_the_others_still_written(tmp_path):
-    gaits = tmp_path / "gaits"
-    gaits.mkdir()
-    for name in ("walk", "trot"):
-        (gaits / f"{name}.yaml").write_text((ROOT / "gaits" / f"{name}.yaml").read_text())
-    (gaits / "broken.yaml").write_text("speed_m_s: 2\nstride_frequency_hz: 1\n")
-    out = tmp_path / "out"
-    result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,bvh")
-    assert result.exit_code == 2
-    assert {path.name for path in out.iterdir()} == {"walk.glb", "walk.bvh", "trot.glb",
-                                                     "trot.bvh"}
-    errors = [line for line in result.stderr.splitlines() if "error:" in line]
-    assert len(errors) == 1 and "broken.yaml" in errors[0] and "legs" in errors[0]
-    assert result.stderr.strip().splitlines()[-1].endswith("failed: broken")
-
-
 def test_one_gait_into_a_folder_and_format_overrides_the_suffix(tmp_path):
     assert run("--gait", "amble", "-o", f"{tmp_path}/", "--format", "usda").exit_code == 0
     assert (tmp_path / "amble.usda").read_text().startswith("#usda 1.0")

@@ -1,6 +1,6 @@
-"""What the speed and size work must not change: parallel batches give the same files, long
-clips done in pieces equal clips done at once, and key reduction keeps its bound. (Timings are
-for `make bench`, never asserted here.)"""
+"""What the speed and size work must not change: long clips done in pieces equal clips done at
+once, and key reduction keeps its bound (parallel batches: test_parallel.py). Timings are for
+`make bench`, never asserted here."""
 
 from __future__ import annotations
 
@@ -13,27 +13,12 @@ from click.testing import CliRunner
 from quadbake import bake, cli, kinematics, quat, reduce, resources, spec
 from quadbake.export import bvh
 
-from conftest import ROOT, baked, horse, validate_gltf
+from conftest import baked, horse, validate_gltf
 from readers import gltf_document
 
 
 def run(*args: str):
     return CliRunner().invoke(cli.main, list(args))
-
-
-def test_two_processes_write_the_same_files_as_one(tmp_path):
-    gaits = tmp_path / "gaits"
-    gaits.mkdir()
-    for name in ("walk", "trot", "gallop", "walk_trot_canter"):
-        (gaits / f"{name}.yaml").write_text((ROOT / "gaits" / f"{name}.yaml").read_text())
-    outputs = {}
-    for jobs in ("1", "2"):
-        out = tmp_path / f"out{jobs}"
-        result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,usdc,bvh",
-                     "--jobs", jobs)
-        assert result.exit_code == 0, result.stderr
-        outputs[jobs] = {p.name: p.read_bytes() for p in out.iterdir()}
-    assert len(outputs["1"]) == 12 and outputs["1"] == outputs["2"]
 
 
 def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():

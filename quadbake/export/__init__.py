@@ -7,7 +7,9 @@ from __future__ import annotations
 import importlib
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 
+from .. import interrupts
 from ..clip import Clip
 from ..errors import QuadbakeError
 from ..skeleton import Skeleton
@@ -17,14 +19,18 @@ from ..skeleton import Skeleton
 class Format:
     module: str
     several_clips: bool  # can one file hold several clips (one animation each)?
+    # Is the writer's library slow to start (usd-core: 0.15 s to import, 0.03 s more for its
+    # first file)? A job writes these outputs last; a batch on several processes imports the
+    # library once (parallel.py).
+    slow_start: bool = False
 
 
 FORMATS = {
     "glb": Format("quadbake.export.gltf", True),
     "gltf": Format("quadbake.export.gltf", True),
-    "usda": Format("quadbake.export.usd", False),
-    "usdc": Format("quadbake.export.usd", False),
-    "usdz": Format("quadbake.export.usd", False),
+    "usda": Format("quadbake.export.usd", False, slow_start=True),
+    "usdc": Format("quadbake.export.usd", False, slow_start=True),
+    "usdz": Format("quadbake.export.usd", False, slow_start=True),
     "bvh": Format("quadbake.export.bvh", False),
 }
 
@@ -34,6 +40,15 @@ class Options:
     """Format-specific choices."""
 
     bvh_units_per_metre: float = 1.0  # 100 for BVH in centimetres
+
+
+def import_writer(name: str) -> ModuleType:
+    """A format's writer module, imported on first use.
+
+    Ctrl-C waits until the import is done (usd-core's module loader would lose it).
+    """
+    with interrupts.held():
+        return importlib.import_module(FORMATS[name].module)
 
 
 def known() -> str:
@@ -65,4 +80,4 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     if len(clips) > 1 and not FORMATS[name].several_clips:
         raise QuadbakeError(f"{name} holds one clip per file; give a folder (-o out/) for "
                             f"{len(clips)} clips", file=str(path))
-    importlib.import_module(FORMATS[name].module).write(path, skeleton, clips, name, options)
+    import_writer(name).write(path, skeleton, clips, name, options)

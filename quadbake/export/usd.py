@@ -12,18 +12,25 @@ the .usdc packaged by UsdUtils. usd-core is imported here only, when a USD file 
 from __future__ import annotations
 
 import json
+import os
 import struct
 import tempfile
 from pathlib import Path
 
 import numpy as np
-from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt, Work
 
 from .. import quat
 from ..clip import Clip
 from ..files import write_atomically
 from ..proxy import proxy_mesh
 from ..skeleton import Skeleton, rest_model_transforms
+
+# One thread: a clip's stage is too small for usd-core to share out, and the thread pool it
+# starts at the first stage (one per core) spins after each use, taking the other core's time
+# from a batch's other worker (about 20 ms a 14-preset batch). A user's own setting stands.
+if "PXR_WORK_THREAD_LIMIT" not in os.environ:
+    Work.SetConcurrencyLimit(1)
 
 
 def joint_paths(skeleton: Skeleton) -> list[str]:
