@@ -142,6 +142,7 @@ class Started:
     outcome: Outcome  # so far: the files written, the clips baked and measured, or the error
     rest: tuple[tuple[Path, str], ...]  # the outputs still to write
     clips: tuple[Clip, ...]  # every clip for the rest
+    rig: skeleton.Skeleton | None  # theirs; None when nothing is left to write
 
     @property
     def clip_bytes(self) -> int:
@@ -183,31 +184,35 @@ def start(job: Job, skeleton_name: str, settings: bake.Settings, options: export
         _write(quick, rig, clips, options, tolerance_m, written)
     except QuadbakeError as error:
         return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports),
-                               error.one_line()), (), ())
+                               error.one_line()), (), (), None)
     rest = tuple(output for output in job.outputs if output not in quick)
     return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports), None), rest,
-                   tuple(clips) if rest else ())
+                   tuple(clips) if rest else (), rig if rest else None)
 
 
-def finish(started: Started, skeleton_name: str, options: export.Options,
+def finish(started: Started, options: export.Options,
            tolerance_m: float | None = None) -> Outcome:
-    """Write the outputs a started job has left; a QuadbakeError becomes the error line."""
+    """Write the outputs a started job has left; a QuadbakeError becomes the error line. The
+    files written are listed plots first, then in the job's order of outputs."""
     if not started.rest:
         return started.outcome
     written = list(started.outcome.written)
+    error = None
     try:
-        rig = skeleton.load(resources.find_skeleton(skeleton_name))
-        _write(started.rest, rig, list(started.clips), options, tolerance_m, written)
-    except QuadbakeError as error:
-        return replace(started.outcome, written=tuple(written), error=error.one_line())
-    return replace(started.outcome, written=tuple(written))
+        _write(started.rest, started.rig, list(started.clips), options, tolerance_m, written)
+    except QuadbakeError as failure:
+        error = failure.one_line()
+    order = {path: index for index, (path, _) in enumerate(started.outcome.job.outputs)}
+    return replace(started.outcome, error=error,
+                   written=tuple(sorted(written, key=lambda path: order.get(path, -1))))
 
 
 def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None) -> Outcome:
-    """Bake and write one job: its quick outputs first, then the slow-starting ones."""
-    return finish(start(job, skeleton_name, settings, options, measure, tolerance_m),
-                  skeleton_name, options, tolerance_m)
+    """Bake and write one job: its quick outputs first, then the slow-starting ones (so when
+    a quick one fails, the slow ones are not written)."""
+    return finish(start(job, skeleton_name, settings, options, measure, tolerance_m), options,
+                  tolerance_m)
 
 
 def _write(outputs: tuple[tuple[Path, str], ...], rig: skeleton.Skeleton, clips: list[Clip],

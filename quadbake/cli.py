@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import sys
+from contextlib import closing
 from pathlib import Path
 
 # Before numpy's first import: its OpenBLAS would start a thread per core that spins for about
@@ -14,7 +15,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import click  # noqa: E402
 
-from . import __version__, bake, batch, export, files, resources, spec  # noqa: E402
+from . import __version__, bake, batch, export, files, interrupts, resources, spec  # noqa: E402
 from .errors import QuadbakeError  # noqa: E402
 from .files import write_bytes  # noqa: E402
 
@@ -62,7 +63,8 @@ def run() -> None:
     clean-up, which frees every object one by one (20-40 ms, usd-core's the most) when every
     file is already written, closed and renamed into place."""
     try:
-        main()
+        with interrupts.terminate_unwinds():
+            main()
         status = 0
     except SystemExit as done:
         status = done.code if isinstance(done.code, int) else 0 if done.code is None else 1
@@ -171,15 +173,17 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
                              root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
     measure = report is not None
-    results = batch.run_all(planned, skeleton_name, settings, options, measure, workers,
-                            None if tolerance_mm is None else tolerance_mm / 1000.0)
-    if len(planned) == 1:
-        outcomes = list(results)
-    else:
-        with click.progressbar(results, length=len(planned), label="baking", file=sys.stderr,
-                               item_show_func=lambda done: done.job.gaits[0].stem if done
-                               else "") as bar:
-            outcomes = list(bar)
+    tolerance_m = None if tolerance_mm is None else tolerance_mm / 1000.0
+    # Closed on any way out, so that a batch's workers stop with the command.
+    with closing(batch.run_all(planned, skeleton_name, settings, options, measure, workers,
+                               tolerance_m)) as results:
+        if len(planned) == 1:
+            outcomes = list(results)
+        else:
+            with click.progressbar(results, length=len(planned), label="baking",
+                                   file=sys.stderr, item_show_func=lambda done:
+                                   done.job.gaits[0].stem if done else "") as bar:
+                outcomes = list(bar)
     failed = [outcome for outcome in outcomes if outcome.error]
     for outcome in failed:
         click.echo(f"quadbake: error: {outcome.error}", err=True)

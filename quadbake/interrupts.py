@@ -7,6 +7,8 @@ and the bake go on. Such code runs with both signals held; they arrive when it i
 
 from __future__ import annotations
 
+import ctypes
+import os
 import signal
 import sys
 import threading
@@ -17,21 +19,46 @@ STOPPING = {signal.SIGINT, signal.SIGTERM}
 
 @contextmanager
 def held():
-    """Within: Ctrl-C and SIGTERM wait (where the system can hold signals back)."""
-    if not hasattr(signal, "pthread_sigmask"):
+    """Within: Ctrl-C and SIGTERM wait, and arrive as the block ends.
+
+    They are blocked in this thread, so that a process forked within starts with one pending
+    rather than lost; should another thread (OpenBLAS's, say) take one, a handler that only
+    notes it stands in meanwhile. Signals can be handled in the main thread only; elsewhere,
+    as it was.
+    """
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, STOPPING)
+    noted: list[int] = []
+    handlers = {number: signal.signal(number, lambda number, _frame: noted.append(number))
+                for number in STOPPING}
+    can_block = hasattr(signal, "pthread_sigmask")
+    mask = signal.pthread_sigmask(signal.SIG_BLOCK, STOPPING) if can_block else None
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for number, handler in handlers.items():
+            signal.signal(number, signal.SIG_DFL if handler is None else handler)
+        if can_block:
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # a pending one arrives now
+        for number in noted:
+            signal.raise_signal(number)
 
 
 def release() -> None:
     """Let them in again in a process forked while they were held (it inherits the mask)."""
     if hasattr(signal, "pthread_sigmask"):
         signal.pthread_sigmask(signal.SIG_UNBLOCK, STOPPING)
+
+
+def stop_with_parent(parent_pid: int) -> None:
+    """In a forked worker: a SIGTERM when the parent dies (Linux: the kernel sends it), rather
+    than baking on alone; on other systems the worker stops at its next word to the parent."""
+    if sys.platform.startswith("linux"):
+        set_parent_death_signal = 1  # PR_SET_PDEATHSIG
+        ctypes.CDLL(None).prctl(set_parent_death_signal, signal.SIGTERM)
+    if os.getppid() != parent_pid:  # it died before that was set
+        sys.exit(128 + signal.SIGTERM)
 
 
 def exit_on_terminate(signal_number: int, _frame) -> None:
@@ -41,8 +68,9 @@ def exit_on_terminate(signal_number: int, _frame) -> None:
 
 @contextmanager
 def terminate_unwinds():
-    """Within: SIGTERM (a CI job cancelled, say) raises SystemExit. Signal handlers can be set
-    from the main thread only; elsewhere, as it was."""
+    """Within: SIGTERM (a CI job cancelled, say) raises SystemExit, so that temporary files are
+    removed and a batch's workers stopped. Signal handlers can be set from the main thread only;
+    elsewhere, as it was."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -15,8 +15,10 @@ Fork is what passes the import on; where there is none, a plain pool does the ba
 from __future__ import annotations
 
 import multiprocessing
+import os
 import pickle
 import queue
+import shutil
 import signal
 import sys
 import tempfile
@@ -53,37 +55,41 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: b
     processes, readers = [], []
     with tempfile.TemporaryDirectory(prefix="quadbake-") as folder:
         shared = _Shared(jobs, skeleton_name, settings, options, measure, tolerance_m,
-                         workers - quick_workers, Path(folder), next_job=context.Value("q", 0),
+                         slow_workers=workers - quick_workers, parent_pid=os.getpid(),
+                         folder=Path(folder), next_job=context.Value("q", 0),
                          bytes_handed=context.Value("q", 0), handed=context.Queue())
 
         def fork(role) -> None:
             reader, writer = context.Pipe(duplex=False)
-            process = context.Process(target=_worker, args=(role, shared, writer))
+            # The worker closes every reader it inherits, so that a parent gone leaves its pipe
+            # with no reader (BrokenPipeError) rather than one nobody reads (a hang when full).
+            process = context.Process(target=_worker,
+                                      args=(role, shared, writer, (*readers, reader)))
             process.start()
             writer.close()  # the worker's end: closed here, so later forks do not hold it
             processes.append(process)
             readers.append(reader)
 
         try:
-            with interrupts.terminate_unwinds():
-                with interrupts.held():  # fork's hooks, like usd-core's import, lose a Ctrl-C
-                    for _ in range(quick_workers):
-                        fork(_quick)
-                    for name in slow:  # while the quick worker bakes
-                        export.import_writer(name)
-                    for _ in range(workers - quick_workers):
-                        fork(_slow)
-                yield from _collect(len(jobs), dict(zip(readers, processes)))
-                for process in processes:
-                    process.join()
-        finally:
-            # After a Ctrl-C, a SIGTERM or a worker's failure, stop the others: SIGTERM unwinds
-            # a worker too, so write_atomically removes any file it had begun.
-            for process in processes:
-                if process.is_alive():
-                    process.terminate()
+            with interrupts.held():  # fork's hooks, like usd-core's import, lose a Ctrl-C
+                for _ in range(quick_workers):
+                    fork(_quick)
+                for name in slow:  # while the quick worker bakes
+                    export.import_writer(name)
+                for _ in range(workers - quick_workers):
+                    fork(_slow)
+            yield from _collect(len(jobs), dict(zip(readers, processes)))
             for process in processes:
                 process.join()
+        finally:
+            # After a Ctrl-C, a SIGTERM or a worker's failure, stop the others (a second Ctrl-C
+            # waits): SIGTERM unwinds a worker, so write_atomically removes a file it had begun.
+            with interrupts.held():
+                for process in processes:
+                    if process.is_alive():
+                        process.terminate()
+                for process in processes:
+                    process.join()
 
 
 @dataclass(frozen=True)
@@ -97,6 +103,7 @@ class _Shared:
     measure: bool
     tolerance_m: float | None
     slow_workers: int
+    parent_pid: int
     # Each handed job's batch.Started as <index>.pickle: through the queue's pipe, 64 KB at a
     # time, a clip cost both ends a process switch and a wait for the GIL at every chunk.
     folder: Path
@@ -115,7 +122,7 @@ class _Shared:
                            self.measure, self.tolerance_m)
 
     def finish(self, started: batch.Started) -> batch.Outcome:
-        return batch.finish(started, self.skeleton_name, self.options, self.tolerance_m)
+        return batch.finish(started, self.options, self.tolerance_m)
 
     def hand_over(self, index: int, started: batch.Started) -> bool:
         """Leave a started job to the slow workers, unless too many bytes wait already or the
@@ -137,7 +144,11 @@ class _Shared:
 
     def take_over(self, index: int) -> batch.Outcome:
         path = self.folder / f"{index}.pickle"
-        started = pickle.loads(path.read_bytes())
+        try:
+            started = pickle.loads(path.read_bytes())
+        except OSError as error:
+            return batch.Outcome(self.jobs[index], (), (), (),
+                                 f"{path}: cannot read the job handed over ({error.strerror})")
         path.unlink()
         with self.bytes_handed.get_lock():
             self.bytes_handed.value -= started.clip_bytes
@@ -172,16 +183,22 @@ def _slow(shared: _Shared, send) -> None:
         send((index, shared.take_over(index)))
 
 
-def _worker(role, shared: _Shared, writer: connection.Connection) -> None:
+def _worker(role, shared: _Shared, writer: connection.Connection, inherited_readers) -> None:
     # Ctrl-C reaches the whole process group; the parent alone answers it, with SIGTERM, which
     # unwinds a worker like an exception. Each outcome goes back as (job index, batch.Outcome).
+    for reader in inherited_readers:
+        reader.close()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, interrupts.exit_on_terminate)
     interrupts.release()
     try:
+        interrupts.stop_with_parent(shared.parent_pid)
         role(shared, writer.send)
     except BrokenPipeError:  # the parent is gone: nobody wants the rest
         sys.exit(1)
+    finally:
+        if os.getppid() != shared.parent_pid:  # nor will it remove the handed jobs
+            shutil.rmtree(shared.folder, ignore_errors=True)
     writer.close()
 
 
@@ -191,8 +208,8 @@ def _collect(count: int, live: dict):
     next_index = 0
     while next_index < count:
         if not live:
-            raise QuadbakeError(f"the batch's workers stopped with {count - next_index} of "
-                                f"{count} jobs undone")
+            raise QuadbakeError(f"the batch's workers stopped with "
+                                f"{count - next_index - len(waiting)} of {count} jobs unfinished")
         for reader in connection.wait(list(live)):
             try:
                 index, outcome = reader.recv()
@@ -203,7 +220,8 @@ def _collect(count: int, live: dict):
                     how = (f"signal {-process.exitcode}" if process.exitcode < 0
                            else f"exit status {process.exitcode}")
                     raise QuadbakeError(f"a batch worker stopped ({how}) with "
-                                        f"{count - next_index} of {count} jobs undone") from None
+                                        f"{count - next_index - len(waiting)} of {count} jobs "
+                                        "unfinished") from None
                 continue
             waiting[index] = outcome
         while next_index in waiting:

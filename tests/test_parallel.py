@@ -3,17 +3,19 @@ reported like any other, and a stopped batch leaves no partial file and no proce
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import signal
 import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 
-from quadbake import batch, cli, parallel
+from quadbake import bake, batch, cli, export, interrupts, parallel
 from quadbake.errors import QuadbakeError
 from quadbake.export import usd
 
@@ -96,23 +98,51 @@ def test_a_failing_gait_is_named_and_the_others_still_written(tmp_path, formats,
     assert result.stderr.strip().splitlines()[-1].endswith("failed: broken")
 
 
-def test_a_handed_over_write_that_fails_keeps_the_quick_outputs(tmp_path, monkeypatch):
-    write = usd.write
-
-    def refuse_trot(path, *args, **kwargs):
-        if path.stem == "trot":
-            raise QuadbakeError("cannot write (No space left on device)", file=str(path))
-        write(path, *args, **kwargs)
-    monkeypatch.setattr(usd, "write", refuse_trot)  # the workers fork with it
+def test_a_usd_write_that_fails_keeps_the_jobs_other_outputs(tmp_path, monkeypatch):
+    def disk_full(path, *args, **kwargs):
+        raise QuadbakeError("cannot write (No space left on device)", file=str(path))
+    monkeypatch.setattr(usd, "write", disk_full)  # the workers fork with it
     gaits = copy_gaits(tmp_path, ("walk", "trot", "pace"))
     out = tmp_path / "out"
     result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,usdc,bvh",
                  "--jobs", "2")
     assert result.exit_code == 2
-    assert set(files_of(out)) == {"walk.glb", "walk.usdc", "walk.bvh", "pace.glb",
-                                  "pace.usdc", "pace.bvh", "trot.glb", "trot.bvh"}
+    assert set(files_of(out)) == {f"{name}.{suffix}" for name in ("walk", "trot", "pace")
+                                  for suffix in ("glb", "bvh")}
     errors = [line for line in result.stderr.splitlines() if "error:" in line]
-    assert len(errors) == 1 and "trot.usdc" in errors[0] and "No space left" in errors[0]
+    assert [error.split("/")[-1] for error in errors] == [
+        f"{name}.usdc: cannot write (No space left on device)" for name in ("pace", "trot",
+                                                                            "walk")]
+
+
+def test_a_job_handed_over_through_its_file_is_finished_as_at_home(tmp_path):
+    job = batch.Job((ROOT / "gaits" / "trot.yaml",), ((tmp_path / "trot.glb", "glb"),
+                                                      (tmp_path / "trot.usdc", "usdc")))
+    settings, options = bake.Settings(), export.Options()
+    at_home = batch.run(job, "horse", settings, options)
+    home_usd = (tmp_path / "trot.usdc").read_bytes()
+    context = multiprocessing.get_context("fork")
+    shared = parallel._Shared([job], "horse", settings, options, False, None, slow_workers=1,
+                              parent_pid=os.getpid(), folder=tmp_path,
+                              next_job=context.Value("q", 0), bytes_handed=context.Value("q", 0),
+                              handed=context.Queue())
+    started = shared.start(0)
+    assert started.rest == ((tmp_path / "trot.usdc", "usdc"),)
+    assert shared.hand_over(0, started) and shared.handed.get(timeout=10) == 0
+    assert shared.bytes_handed.value == started.clip_bytes > 0
+    assert shared.take_over(0) == at_home
+    assert (tmp_path / "trot.usdc").read_bytes() == home_usd
+    assert shared.bytes_handed.value == 0 and not (tmp_path / "0.pickle").exists()
+
+
+def test_a_ctrl_c_while_held_arrives_when_let_go():
+    arrived = []
+    with pytest.raises(KeyboardInterrupt):
+        with interrupts.held():
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+            arrived.append("not yet")
+    assert arrived == ["not yet"]
 
 
 def test_a_worker_that_dies_stops_the_batch_in_one_line(tmp_path, monkeypatch):
@@ -123,28 +153,49 @@ def test_a_worker_that_dies_stops_the_batch_in_one_line(tmp_path, monkeypatch):
     result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,usdc", "--jobs", "2")
     assert result.exit_code == 2
     assert result.stderr.strip().splitlines()[-1] == (
-        "quadbake: error: a batch worker stopped (exit status 3) with 3 of 3 jobs undone")
+        "quadbake: error: a batch worker stopped (exit status 3) with 3 of 3 jobs unfinished")
     assert "Traceback" not in result.stderr
     assert not [path for path in out.iterdir() if ".partial" in path.name]
     assert not list(tmp_path.glob("quadbake-*"))  # the hand-over folder
 
 
-@pytest.mark.parametrize("how, status", [
-    ("ctrl-c", 2),  # the terminal signals the whole process group
-    ("sigterm", 128 + signal.SIGTERM),  # a CI job cancelled, say: the parent alone
-])
-def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, status):
-    out = tmp_path / "out"
-    folder = tmp_path / "tmp"
+def start_batch(tmp_path, jobs: str = "2"):
+    """Every preset in three formats, 60 s clips (seconds of work), once its first file is in
+    place; in a process group of its own, the hand-over folder under tmp_path/tmp."""
+    out, folder = tmp_path / "out", tmp_path / "tmp"
     folder.mkdir()
     batch_run = subprocess.Popen(
         [SCRIPT, "--gait", str(ROOT / "gaits"), "-o", f"{out}/", "--format", "glb,usdc,bvh",
-         "--fps", "60", "--seconds", "60", "--jobs", "2"],
+         "--fps", "60", "--seconds", "60", "--jobs", jobs],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
         env={**os.environ, "TMPDIR": str(folder)})
-    while not (out.is_dir() and any(out.iterdir())):  # the workers are writing
+    while not (out.is_dir() and any(out.iterdir())):
         assert batch_run.poll() is None, batch_run.stderr.read()
         time.sleep(0.01)
+    return batch_run, out, folder
+
+
+def running_in_group(group: int) -> list[int]:
+    """Processes of a process group still running (a zombie waits on its parent, or on init once
+    orphaned, however slow init is to reap it)."""
+    running = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:  # gone meanwhile
+            continue
+        if int(fields[2]) == group and fields[0] != "Z":
+            running.append(int(stat.parent.name))
+    return running
+
+
+@pytest.mark.parametrize("how, jobs, status", [
+    ("ctrl-c", "2", 2),  # the terminal signals the whole process group
+    ("sigterm", "2", 128 + signal.SIGTERM),  # a CI job cancelled, say: the parent alone
+    ("sigterm", "1", 128 + signal.SIGTERM),
+])
+def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jobs, status):
+    batch_run, out, folder = start_batch(tmp_path, jobs)
     if how == "ctrl-c":
         os.killpg(batch_run.pid, signal.SIGINT)
     else:
@@ -156,5 +207,20 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, st
     assert "Traceback" not in stderr
     assert not [path for path in out.iterdir() if ".partial" in path.name]
     assert not list(folder.iterdir())  # the hand-over folder
-    with pytest.raises(ProcessLookupError):
-        os.killpg(batch_run.pid, 0)  # no worker is left in the batch's process group
+    assert running_in_group(batch_run.pid) == []  # no worker is left in the batch's group
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the kernel's parent-death "
+                    "signal and /proc are Linux's; elsewhere a worker stops at its next outcome")
+def test_workers_stop_when_the_parent_is_killed(tmp_path):
+    batch_run, out, folder = start_batch(tmp_path)
+    written = set(out.iterdir())
+    batch_run.kill()
+    batch_run.wait(timeout=60)
+    deadline = time.monotonic() + 30
+    while running_in_group(batch_run.pid) and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert running_in_group(batch_run.pid) == []
+    assert len(set(out.iterdir()) - written) <= 2  # stopped then, not baking on alone
+    assert not [path for path in out.iterdir() if ".partial" in path.name]
+    assert not list(folder.iterdir())  # the hand-over folder
