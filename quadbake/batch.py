@@ -142,7 +142,7 @@ class Started:
     outcome: Outcome  # so far: the files written, the clips baked and measured, or the error
     rest: tuple[tuple[Path, str], ...]  # the outputs still to write
     clips: tuple[Clip, ...]  # every clip for the rest
-    rig: skeleton.Skeleton | None  # theirs; None when nothing is left to write
+    rig: skeleton.Skeleton | None  # the clips' skeleton; None when nothing is left to write
 
     @property
     def clip_bytes(self) -> int:
