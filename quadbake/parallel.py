@@ -206,10 +206,13 @@ def _collect(count: int, live: dict):
     """Outcomes in job order from the workers' pipes (reader -> process)."""
     waiting: dict[int, batch.Outcome] = {}
     next_index = 0
+
+    def unfinished() -> str:
+        return f"{count - next_index - len(waiting)} of {count} jobs unfinished"
+
     while next_index < count:
         if not live:
-            raise QuadbakeError(f"the batch's workers stopped with "
-                                f"{count - next_index - len(waiting)} of {count} jobs unfinished")
+            raise QuadbakeError(f"the batch's workers stopped with {unfinished()}")
         for reader in connection.wait(list(live)):
             try:
                 index, outcome = reader.recv()
@@ -220,8 +223,7 @@ def _collect(count: int, live: dict):
                     how = (f"signal {-process.exitcode}" if process.exitcode < 0
                            else f"exit status {process.exitcode}")
                     raise QuadbakeError(f"a batch worker stopped ({how}) with "
-                                        f"{count - next_index - len(waiting)} of {count} jobs "
-                                        "unfinished") from None
+                                        f"{unfinished()}") from None
                 continue
             waiting[index] = outcome
         while next_index in waiting:
