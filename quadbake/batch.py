@@ -1,6 +1,6 @@
 """From what the user asked (gaits, an output file or folder, formats) to independent jobs, and
-running one job. A job bakes its gaits and writes each of its outputs; a failing job reports its
-error and leaves the other jobs to run.
+running one job. A job bakes its gaits and writes each of its outputs; a failing bake or output
+reports its error and leaves the other jobs, and the job's other outputs, to be written.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ class Outcome:
     written: tuple[Path, ...]
     clips: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
     reports: tuple[dict, ...]  # what each bake measured, where asked
-    error: str | None  # one line, or None when every output was written
+    errors: tuple[str, ...]  # one line each: the bake's, or each output's that failed
 
 
 def expand_gaits(names: list[str]) -> list[Path]:
@@ -135,31 +135,29 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
 
 
 @dataclass(frozen=True)
-class Started:
-    """A job with its clips baked and every output but the slow-starting formats' written (see
-    export.Format.slow_start); `finish` writes the rest, in this process or another."""
+class Baked:
+    """A job's clips, baked, measured where asked and plotted: all that writing any of its
+    outputs needs, in this process or another (parallel.py)."""
 
-    outcome: Outcome  # so far: the files written, the clips baked and measured, or the error
-    rest: tuple[tuple[Path, str], ...]  # the outputs still to write
-    clips: tuple[Clip, ...]  # every clip for the rest
-    rig: skeleton.Skeleton | None  # the clips' skeleton; None when nothing is left to write
+    job: Job
+    rig: skeleton.Skeleton | None  # None when the bake failed
+    clips: tuple[Clip, ...]
+    # The same clips with glTF's keys reduced (--tolerance), where a glTF output asks for them.
+    reduced: tuple[Clip, ...] | None
+    baked: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
+    reports: tuple[dict, ...]
+    plots: tuple[Path, ...]  # drawn
+    error: str | None  # one line, when the bake failed
 
-    @property
-    def clip_bytes(self) -> int:
-        return sum(clip.times.nbytes + clip.local_translations.nbytes
-                   + clip.local_rotations.nbytes for clip in self.clips)
 
-
-def start(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
-          measure: bool = False, tolerance_m: float | None = None) -> Started:
-    """Bake a job's clips (measuring each where asked), draw its plots and write its outputs but
-    the slow-starting ones; a QuadbakeError becomes the outcome's error line."""
-    written: list[Path] = []
+def bake_job(job: Job, skeleton_name: str, settings: bake.Settings, measure: bool = False,
+             tolerance_m: float | None = None) -> Baked:
+    """Bake a job's clips, measure each where asked, draw its plots and reduce the keys for its
+    glTF outputs where a tolerance asks; a QuadbakeError becomes the error line."""
     reports: list[dict] = []
     baked: list[tuple[str, int]] = []
     clips: list[Clip] = []
-    quick = tuple(output for output in job.outputs
-                  if not export.FORMATS[output[1]].slow_start)
+    plots: list[Path] = []
     try:
         rig = skeleton.load(resources.find_skeleton(skeleton_name))
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
@@ -180,55 +178,50 @@ def start(job: Job, skeleton_name: str, settings: bake.Settings, options: export
                 from . import plot  # matplotlib: only for plots
                 plot_path.parent.mkdir(exist_ok=True)
                 plot.write(plot_path, result.clip, rig)
-                written.append(plot_path)
-        _write(quick, rig, clips, options, tolerance_m, written)
+                plots.append(plot_path)
+        reduced = None
+        if tolerance_m is not None and any(export.FORMATS[name].several_clips
+                                           for _, name in job.outputs):
+            # Only glTF keeps keys per channel; the other formats key every frame.
+            from .reduce import reduce_keys
+            reduced = tuple(reduce_keys(clip, rig, tolerance_m) for clip in clips)
     except QuadbakeError as error:
-        return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports),
-                               error.one_line()), (), (), None)
-    rest = tuple(output for output in job.outputs if output not in quick)
-    return Started(Outcome(job, tuple(written), tuple(baked), tuple(reports), None), rest,
-                   tuple(clips) if rest else (), rig if rest else None)
+        return Baked(job, None, (), None, tuple(baked), tuple(reports), tuple(plots),
+                     error.one_line())
+    return Baked(job, rig, tuple(clips), reduced, tuple(baked), tuple(reports), tuple(plots),
+                 None)
 
 
-def finish(started: Started, options: export.Options,
-           tolerance_m: float | None = None) -> Outcome:
-    """Write the outputs a started job has left; a QuadbakeError becomes the error line. The
-    files written are listed plots first, then in the job's order of outputs."""
-    if not started.rest:
-        return started.outcome
-    written = list(started.outcome.written)
-    error = None
+def write_output(baked: Baked, output: tuple[Path, str], options: export.Options) -> str | None:
+    """Write one output of a baked job; its error line, or None once it is in place."""
+    path, name = output
+    clips = baked.reduced if baked.reduced is not None and export.FORMATS[name].several_clips \
+        else baked.clips
     try:
-        _write(started.rest, started.rig, list(started.clips), options, tolerance_m, written)
-    except QuadbakeError as failure:
-        error = failure.one_line()
-    order = {path: index for index, (path, _) in enumerate(started.outcome.job.outputs)}
-    return replace(started.outcome, error=error,
-                   written=tuple(sorted(written, key=lambda path: order.get(path, -1))))
+        path.parent.mkdir(exist_ok=True)
+        export.write(path, baked.rig, list(clips), name, options)
+    except QuadbakeError as error:
+        return error.one_line()
+    return None
+
+
+def outcome(baked: Baked, errors: tuple[str | None, ...]) -> Outcome:
+    """A job's outcome from its bake and each output's error (None: written), in the job's
+    order of outputs; every output is tried whatever became of the others."""
+    if baked.error is not None:
+        return Outcome(baked.job, baked.plots, baked.baked, baked.reports, (baked.error,))
+    written = tuple(path for (path, _), error in zip(baked.job.outputs, errors) if error is None)
+    return Outcome(baked.job, baked.plots + written, baked.baked, baked.reports,
+                   tuple(error for error in errors if error is not None))
 
 
 def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None) -> Outcome:
-    """Bake and write one job: its quick outputs first, then the slow-starting ones (so when
-    a quick one fails, the slow ones are not written)."""
-    return finish(start(job, skeleton_name, settings, options, measure, tolerance_m), options,
-                  tolerance_m)
-
-
-def _write(outputs: tuple[tuple[Path, str], ...], rig: skeleton.Skeleton, clips: list[Clip],
-           options: export.Options, tolerance_m: float | None, written: list[Path]) -> None:
-    """Write each output, appending its path to `written` once it is in place."""
-    reduced = None
-    for path, name in outputs:
-        path.parent.mkdir(exist_ok=True)
-        chosen = clips
-        if tolerance_m is not None and export.FORMATS[name].several_clips:
-            # Only glTF keeps keys per channel; the other formats key every frame.
-            from .reduce import reduce_keys
-            reduced = reduced or [reduce_keys(clip, rig, tolerance_m) for clip in clips]
-            chosen = reduced
-        export.write(path, rig, chosen, name, options)
-        written.append(path)
+    """Bake one job and write each of its outputs."""
+    baked = bake_job(job, skeleton_name, settings, measure, tolerance_m)
+    if baked.error is not None:
+        return outcome(baked, ())
+    return outcome(baked, tuple(write_output(baked, output, options) for output in job.outputs))
 
 
 def run_all(jobs: list[Job], skeleton_name: str, settings: bake.Settings,

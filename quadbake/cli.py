@@ -184,9 +184,9 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
                                    file=sys.stderr, item_show_func=lambda done:
                                    done.job.gaits[0].stem if done else "") as bar:
                 outcomes = list(bar)
-    failed = [outcome for outcome in outcomes if outcome.error]
-    for outcome in failed:
-        click.echo(f"quadbake: error: {outcome.error}", err=True)
+    failed = [outcome for outcome in outcomes if outcome.errors]
+    for error in (error for outcome in failed for error in outcome.errors):
+        click.echo(f"quadbake: error: {error}", err=True)
     if report is not None:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]

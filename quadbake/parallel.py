@@ -1,100 +1,90 @@
-"""A batch's jobs on several processes, with usd-core imported once.
+"""A batch's jobs on several processes, with usd-core imported once and the last files shared.
 
 usd-core takes about 0.15 s to import and 0.03 s more for its first file. In a plain process
 pool every worker pays that at the same moment, so all of it lands on the batch's wall time.
 Here the parent forks one "quick" worker first, which starts baking at once while the parent
 imports the slow-starting writers (export.Format.slow_start); the other, "slow", workers are
-forked after that and inherit the import. The quick worker bakes each job it takes and writes
-its other outputs, then hands the job, clips and all, to the slow workers for the slow-starting
-outputs. Those take handed jobs before new ones, and whole jobs when none is waiting, so the
-load evens out. A batch with no slow-starting output has quick workers only.
+forked after that and inherit the import. A batch with no slow-starting output has quick
+workers only.
+
+The workers meet at a board in shared memory: the jobs nobody has taken yet, and the state of
+every job's every output. A worker takes a job, bakes it and writes its outputs one by one (a
+slow worker the slow-starting ones first). It leaves on the board, with the job's clips in a
+file, the outputs it cannot write (a quick worker's slow-starting ones), and all it has not
+begun once another worker has nothing else to do. A worker takes outputs left on the board
+before new jobs (a slow worker the slow-starting ones first). So the quick worker bakes while
+the slow ones write its USD files, and at the end of a batch the two finish within one file of
+each other rather than one job.
 
 Fork is what passes the import on; where there is none, a plain pool does the batch.
 """
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import pickle
-import queue
 import shutil
 import signal
 import sys
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
-from multiprocessing import connection
 from pathlib import Path
-from typing import Any
+from typing import BinaryIO
 
-from . import bake, batch, export, interrupts
+from . import bake, batch, export, forked, interrupts
 from .errors import QuadbakeError
 
-# Handed jobs wait as files; past this many bytes of them, the quick worker writes the slow
-# outputs itself (paying the import once: a clip that large bakes for longer than that).
-MOST_BYTES_HANDED = 64 * 2**20
+# Clips left on the board wait as files; past this many bytes of them, a quick worker writes
+# the slow-starting outputs itself (paying the import once: a clip that large bakes for longer).
+MOST_BYTES_LEFT = 64 * 2**20
 
+# The state of each output on the board.
+KEPT = 0  # its job is untaken, or its baker holds it
+LEFT = 1  # waiting for any worker that can write it; its job's clips are in the job's file
+TAKEN = 2  # being written or written, or its job's bake failed
 
-def can_fork() -> bool:
-    return "fork" in multiprocessing.get_all_start_methods()
+# What _Board.counts holds.
+NEXT_JOB, QUICK_IDLE, SLOW_IDLE, BYTES_LEFT = range(4)
 
 
 def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: bake.Settings,
             options: export.Options, measure: bool, tolerance_m: float | None):
     """Outcomes of every job in order, as they finish, on `workers` (>= 2) processes."""
-    if not can_fork():
+    if not forked.can_fork():
         yield from _run_in_pool(jobs, workers, skeleton_name, settings, options, measure,
                                 tolerance_m)
         return
     slow = sorted({name for job in jobs for _, name in job.outputs
                    if export.FORMATS[name].slow_start})
     quick_workers = 1 if slow else workers
-    context = multiprocessing.get_context("fork")
-    processes, readers = [], []
+    started: list[forked.Worker] = []
     with tempfile.TemporaryDirectory(prefix="quadbake-") as folder:
-        shared = _Shared(jobs, skeleton_name, settings, options, measure, tolerance_m,
-                         slow_workers=workers - quick_workers, parent_pid=os.getpid(),
-                         folder=Path(folder), next_job=context.Value("q", 0),
-                         bytes_handed=context.Value("q", 0), handed=context.Queue())
-
-        def fork(role) -> None:
-            reader, writer = context.Pipe(duplex=False)
-            # The worker closes every reader it inherits, so that a parent gone leaves its pipe
-            # with no reader (BrokenPipeError) rather than one nobody reads (a hang when full).
-            process = context.Process(target=_worker,
-                                      args=(role, shared, writer, (*readers, reader)))
-            process.start()
-            writer.close()  # the worker's end: closed here, so later forks do not hold it
-            processes.append(process)
-            readers.append(reader)
-
+        board = _board(jobs, skeleton_name, settings, options, measure, tolerance_m,
+                       Path(folder))
         try:
             with interrupts.held():  # fork's hooks, like usd-core's import, lose a Ctrl-C
                 for _ in range(quick_workers):
-                    fork(_quick)
+                    started.append(forked.start(_worker, board, False, workers=started))
                 for name in slow:  # while the quick worker bakes
                     export.import_writer(name)
                 for _ in range(workers - quick_workers):
-                    fork(_slow)
-            yield from _collect(len(jobs), dict(zip(readers, processes)))
-            for process in processes:
-                process.join()
+                    started.append(forked.start(_worker, board, True, workers=started))
+            yield from _collect(board, list(started))
         finally:
             # After a Ctrl-C, a SIGTERM or a worker's failure, stop the others (a second Ctrl-C
             # waits): SIGTERM unwinds a worker, so write_atomically removes a file it had begun.
             with interrupts.held():
-                for process in processes:
-                    if process.is_alive():
-                        process.terminate()
-                for process in processes:
-                    process.join()
+                forked.stop(started)
 
 
 @dataclass(frozen=True)
-class _Shared:
-    """What every worker inherits at fork: the batch, and where the workers meet."""
+class _Board:
+    """What every worker inherits at fork: the batch, and the board where the workers meet.
+
+    Outputs are numbered job by job in the jobs' order of outputs ("slots"). Everything shared
+    is read and changed with `changed` held; its bell wakes idle workers.
+    """
 
     jobs: list[batch.Job]
     skeleton_name: str
@@ -102,136 +92,246 @@ class _Shared:
     options: export.Options
     measure: bool
     tolerance_m: float | None
-    slow_workers: int
     parent_pid: int
-    # Each handed job's batch.Started as <index>.pickle: through the queue's pipe, 64 KB at a
-    # time, a clip cost both ends a process switch and a wait for the GIL at every chunk.
-    folder: Path
-    next_job: Any  # multiprocessing.Value: the index of the first job nobody has taken
-    bytes_handed: Any  # multiprocessing.Value: of the clips in `folder`
-    handed: Any  # multiprocessing.Queue: each handed job's index, then None per slow worker
+    folder: Path  # <job>.pickle: the job's batch.Baked while outputs of it are left
+    first_slot: list[int]  # of each job, and one past the last slot
+    slot_job: list[int]
+    slot_is_slow: list[bool]  # slow-starting format
+    changed: forked.Lock
+    states: memoryview  # KEPT, LEFT or TAKEN, for every slot
+    # [the index of the first job nobody has taken, quick workers idle, slow workers idle,
+    # bytes of the job files in `folder`]
+    counts: memoryview
 
-    def take(self) -> int | None:
-        with self.next_job.get_lock():
-            index = self.next_job.value
-            self.next_job.value += 1
-        return index if index < len(self.jobs) else None
+    def output(self, slot: int) -> tuple[Path, str]:
+        job = self.slot_job[slot]
+        return self.jobs[job].outputs[slot - self.first_slot[job]]
 
-    def start(self, index: int) -> batch.Started:
-        return batch.start(self.jobs[index], self.skeleton_name, self.settings, self.options,
-                           self.measure, self.tolerance_m)
+    def slots(self, job: int, slow_first: bool) -> list[int]:
+        slots = range(self.first_slot[job], self.first_slot[job + 1])
+        return sorted(slots, key=lambda slot: not self.slot_is_slow[slot]) if slow_first \
+            else list(slots)
 
-    def finish(self, started: batch.Started) -> batch.Outcome:
-        return batch.finish(started, self.options, self.tolerance_m)
+    def job_file(self, job: int) -> Path:
+        return self.folder / f"{job}.pickle"
 
-    def hand_over(self, index: int, started: batch.Started) -> bool:
-        """Leave a started job to the slow workers, unless too many bytes wait already or the
-        file cannot be written (a full temporary folder)."""
-        with self.bytes_handed.get_lock():
-            if self.bytes_handed.value + started.clip_bytes > MOST_BYTES_HANDED:
+    def next_task(self, writes_slow: bool) -> tuple | None:
+        """What this worker does next: ("write", slot, its job's file opened or why it could
+        not be) for an output left on the board, else ("bake", job) for a job nobody has taken;
+        None when nothing is left. Waits while a baker may yet leave an output this worker
+        can write."""
+        with self.changed:
+            while True:
+                slot = self._left_slot(writes_slow)
+                if slot is not None:
+                    self.states[slot] = TAKEN
+                    return "write", slot, self._open_job_file(self.slot_job[slot])
+                if self.counts[NEXT_JOB] < len(self.jobs):
+                    self.counts[NEXT_JOB] += 1
+                    return "bake", self.counts[NEXT_JOB] - 1
+                if not self._may_be_left(writes_slow):
+                    return None
+                idle = SLOW_IDLE if writes_slow else QUICK_IDLE
+                self.counts[idle] += 1
+                self.changed.wait()
+                self.counts[idle] -= 1
+
+    def someone_idle_for(self, slots: list[int]) -> bool:
+        """Is a worker waiting that could write one of these?"""
+        with self.changed:
+            return self.counts[SLOW_IDLE] > 0 or (self.counts[QUICK_IDLE] > 0 and not all(
+                self.slot_is_slow[slot] for slot in slots))
+
+    def leave(self, job: int, baked: batch.Baked, slots: list[int], has_file: bool) -> bool:
+        """Put these outputs on the board, writing the job's file unless `has_file`; False
+        (the baker keeps them) when that would pass MOST_BYTES_LEFT or the file cannot be
+        written (a full temporary folder)."""
+        if not has_file:
+            data = pickle.dumps(baked, protocol=5)
+            with self.changed:
+                if self.counts[BYTES_LEFT] + len(data) > MOST_BYTES_LEFT:
+                    return False
+                self.counts[BYTES_LEFT] += len(data)
+            try:
+                self.job_file(job).write_bytes(data)
+            except OSError:
+                self.job_file(job).unlink(missing_ok=True)
+                with self.changed:
+                    self.counts[BYTES_LEFT] -= len(data)
                 return False
-            self.bytes_handed.value += started.clip_bytes
-        path = self.folder / f"{index}.pickle"
-        try:
-            path.write_bytes(pickle.dumps(started, protocol=5))
-        except OSError:
-            path.unlink(missing_ok=True)
-            with self.bytes_handed.get_lock():
-                self.bytes_handed.value -= started.clip_bytes
-            return False
-        self.handed.put(index)
+        with self.changed:
+            for slot in slots:
+                self.states[slot] = LEFT
+            self._wake_the_idle()
         return True
 
-    def take_over(self, index: int) -> batch.Outcome:
-        path = self.folder / f"{index}.pickle"
+    def keep(self, slot: int) -> None:
+        """The baker writes this output itself."""
+        with self.changed:
+            self.states[slot] = TAKEN
+            self._forget_if_done(self.slot_job[slot])
+            self._wake_the_idle()  # one waiting for it may stop
+
+    def drop(self, job: int) -> None:
+        """A failed bake: none of its outputs will be written."""
+        with self.changed:
+            for slot in range(self.first_slot[job], self.first_slot[job + 1]):
+                self.states[slot] = TAKEN
+            self._wake_the_idle()
+
+    def _left_slot(self, writes_slow: bool) -> int | None:
+        # Outputs are left a few at a time, so finding the first in the bytes is quick.
+        states, found = bytes(self.states), None
+        slot = states.find(LEFT)
+        while slot >= 0:
+            if self.slot_is_slow[slot] == writes_slow:
+                return slot  # only a slow worker can take a slow one; take those first
+            if writes_slow and found is None:
+                found = slot
+            slot = states.find(LEFT, slot + 1)
+        return found
+
+    def _may_be_left(self, writes_slow: bool) -> bool:
+        """Does a taken job's baker still hold an output this worker could write?"""
+        states = bytes(self.states[:self.first_slot[self.counts[NEXT_JOB]]])
+        slot = states.find(KEPT)
+        while slot >= 0:
+            if writes_slow or not self.slot_is_slow[slot]:
+                return True
+            slot = states.find(KEPT, slot + 1)
+        return False
+
+    def _open_job_file(self, job: int) -> BinaryIO | str:
+        path = self.job_file(job)
         try:
-            started = pickle.loads(path.read_bytes())
+            file = path.open("rb")
         except OSError as error:
-            return batch.Outcome(self.jobs[index], (), (), (),
-                                 f"{path}: cannot read the job handed over ({error.strerror})")
-        path.unlink()
-        with self.bytes_handed.get_lock():
-            self.bytes_handed.value -= started.clip_bytes
-        return self.finish(started)
+            return f"{path}: cannot read the job left on the board ({error.strerror})"
+        self._forget_if_done(job)  # the file stays readable while open
+        return file
 
-
-def _quick(shared: _Shared, send) -> None:
-    """Take jobs until none is left, handing over each one's slow-starting outputs."""
-    try:
-        while (index := shared.take()) is not None:
-            started = shared.start(index)
-            if not (started.rest and shared.slow_workers and shared.hand_over(index, started)):
-                send((index, shared.finish(started)))
-    finally:  # even when stopped, so that no slow worker waits for ever
-        for _ in range(shared.slow_workers):
-            shared.handed.put(None)  # behind every handed job: one producer, first in first out
-
-
-def _slow(shared: _Shared, send) -> None:
-    """Finish handed jobs first, whole new jobs when none waits, then the rest handed."""
-    while True:
-        try:
-            index = shared.handed.get_nowait()
-        except queue.Empty:
-            index = shared.take()
-            if index is not None:
-                send((index, shared.finish(shared.start(index))))
-                continue
-            index = shared.handed.get()
-        if index is None:  # the quick worker has taken its last job
+    def _forget_if_done(self, job: int) -> None:
+        """Remove the job's file once none of its outputs is kept or left."""
+        first, end = self.first_slot[job], self.first_slot[job + 1]
+        if bytes(self.states[first:end]).count(TAKEN) < end - first:
             return
-        send((index, shared.take_over(index)))
+        path = self.job_file(job)
+        try:
+            self.counts[BYTES_LEFT] -= path.stat().st_size
+            path.unlink()
+        except FileNotFoundError:  # it never had one
+            pass
+
+    def _wake_the_idle(self) -> None:
+        if self.counts[QUICK_IDLE] or self.counts[SLOW_IDLE]:
+            self.changed.ring()
 
 
-def _worker(role, shared: _Shared, writer: connection.Connection, inherited_readers) -> None:
+def _board(jobs: list[batch.Job], skeleton_name: str, settings: bake.Settings,
+           options: export.Options, measure: bool, tolerance_m: float | None, folder: Path,
+) -> _Board:
+    first_slot, slot_job, slot_is_slow = [0], [], []
+    for index, job in enumerate(jobs):
+        first_slot.append(first_slot[-1] + len(job.outputs))
+        slot_job.extend([index] * len(job.outputs))
+        slot_is_slow.extend(export.FORMATS[name].slow_start for _, name in job.outputs)
+    return _Board(jobs, skeleton_name, settings, options, measure, tolerance_m, os.getpid(),
+                  folder, first_slot, slot_job, slot_is_slow,
+                  changed=forked.Lock(str(folder / "board.lock")),
+                  states=forked.shared_memory(len(slot_job)),
+                  counts=forked.shared_memory(4 * 8).cast("q"))
+
+
+def _work(board: _Board, writes_slow: bool, send) -> None:
+    """Take tasks from the board until none is left. Each result goes back as ("baked", job,
+    its batch.Baked without clips) or ("wrote", slot, the error line or None)."""
+    while (task := board.next_task(writes_slow)) is not None:
+        if task[0] == "bake":
+            _bake(board, task[1], writes_slow, send)
+            continue
+        _, slot, file = task
+        if isinstance(file, str):
+            send(("wrote", slot, file))
+            continue
+        with file:
+            baked = pickle.load(file)
+        send(("wrote", slot, batch.write_output(baked, board.output(slot), board.options)))
+
+
+def _bake(board: _Board, job: int, writes_slow: bool, send) -> None:
+    """Bake a job and write its outputs, leaving on the board those this worker cannot write
+    and, once another worker is idle, the rest."""
+    baked = batch.bake_job(board.jobs[job], board.skeleton_name, board.settings, board.measure,
+                           board.tolerance_m)
+    send(("baked", job, replace(baked, rig=None, clips=(), reduced=None)))
+    if baked.error is not None:
+        board.drop(job)
+        return
+    slots = board.slots(job, slow_first=writes_slow)
+    has_file = False
+    if not writes_slow:
+        slow = [slot for slot in slots if board.slot_is_slow[slot]]
+        if slow and board.leave(job, baked, slow, has_file):
+            slots, has_file = [slot for slot in slots if slot not in slow], True
+    for position, slot in enumerate(slots):
+        rest = slots[position:]
+        if board.someone_idle_for(rest) and board.leave(job, baked, rest, has_file):
+            return
+        board.keep(slot)
+        send(("wrote", slot, batch.write_output(baked, board.output(slot), board.options)))
+
+
+def _worker(send, board: _Board, writes_slow: bool) -> None:
     # Ctrl-C reaches the whole process group; the parent alone answers it, with SIGTERM, which
-    # unwinds a worker like an exception. Each outcome goes back as (job index, batch.Outcome).
-    for reader in inherited_readers:
-        reader.close()
+    # unwinds a worker like an exception.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, interrupts.exit_on_terminate)
     interrupts.release()
     try:
-        interrupts.stop_with_parent(shared.parent_pid)
-        role(shared, writer.send)
+        interrupts.stop_with_parent(board.parent_pid)
+        _work(board, writes_slow, send)
     except BrokenPipeError:  # the parent is gone: nobody wants the rest
         sys.exit(1)
     finally:
-        if os.getppid() != shared.parent_pid:  # nor will it remove the handed jobs
-            shutil.rmtree(shared.folder, ignore_errors=True)
-    writer.close()
+        if os.getppid() != board.parent_pid:  # nor will it remove the jobs' files
+            shutil.rmtree(board.folder, ignore_errors=True)
 
 
-def _collect(count: int, live: dict):
-    """Outcomes in job order from the workers' pipes (reader -> process)."""
-    waiting: dict[int, batch.Outcome] = {}
+def _collect(board: _Board, live: list[forked.Worker]):
+    """Outcomes in job order from the workers' messages."""
+    count = len(board.jobs)
+    baked: dict[int, batch.Baked] = {}
+    errors: dict[int, str | None] = {}  # of each slot written or failed
     next_index = 0
 
-    def unfinished() -> str:
-        return f"{count - next_index - len(waiting)} of {count} jobs unfinished"
+    def done(job: int) -> bool:
+        return job in baked and (baked[job].error is not None or all(
+            slot in errors for slot in range(board.first_slot[job], board.first_slot[job + 1])))
 
-    while next_index < count:
-        if not live:
-            raise QuadbakeError(f"the batch's workers stopped with {unfinished()}")
-        for reader in connection.wait(list(live)):
-            try:
-                index, outcome = reader.recv()
-            except EOFError:  # that worker is done, or died
-                process = live.pop(reader)
-                process.join()
-                if process.exitcode != 0:
-                    how = (f"signal {-process.exitcode}" if process.exitcode < 0
-                           else f"exit status {process.exitcode}")
-                    raise QuadbakeError(f"a batch worker stopped ({how}) with "
-                                        f"{unfinished()}") from None
-                continue
-            waiting[index] = outcome
-        while next_index in waiting:
-            yield waiting.pop(next_index)
+    def unfinished() -> str:
+        left = sum(not done(job) for job in range(next_index, count))
+        return f"{left} of {count} jobs unfinished"
+
+    for worker, message in forked.receive(live):
+        if message is None:  # that worker is done, or died
+            if worker.exit_code != 0:
+                how = (f"signal {-worker.exit_code}" if worker.exit_code < 0
+                       else f"exit status {worker.exit_code}")
+                raise QuadbakeError(f"a batch worker stopped ({how}) with {unfinished()}")
+            continue
+        kind, index, result = message
+        (baked if kind == "baked" else errors)[index] = result
+        while next_index < count and done(next_index):
+            slots = range(board.first_slot[next_index], board.first_slot[next_index + 1])
+            yield batch.outcome(baked.pop(next_index), tuple(errors.pop(slot, None)
+                                                             for slot in slots))
             next_index += 1
+    if next_index < count:
+        raise QuadbakeError(f"the batch's workers stopped with {unfinished()}")
 
 
 def _run_in_pool(jobs, workers, skeleton_name, settings, options, measure, tolerance_m):
+    from concurrent.futures import ProcessPoolExecutor  # 7 ms to import: only without fork
     with ProcessPoolExecutor(max_workers=workers) as pool:
         yield from pool.map(partial(batch.run, skeleton_name=skeleton_name, settings=settings,
                                     options=options, measure=measure, tolerance_m=tolerance_m),

@@ -3,8 +3,8 @@ reported like any other, and a stopped batch leaves no partial file and no proce
 
 from __future__ import annotations
 
-import multiprocessing
 import os
+import pickle
 import signal
 import subprocess
 import sys
@@ -15,9 +15,9 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from quadbake import bake, batch, cli, export, interrupts, parallel
+from quadbake import bake, batch, cli, export, forked, interrupts, parallel
 from quadbake.errors import QuadbakeError
-from quadbake.export import usd
+from quadbake.export import gltf, usd
 
 from conftest import ROOT
 
@@ -42,15 +42,15 @@ def files_of(folder):
     return {path.name: path.read_bytes() for path in folder.iterdir()}
 
 
-@pytest.mark.parametrize("formats, jobs, handed_bytes", [
-    ("glb,usdc,bvh", "2", parallel.MOST_BYTES_HANDED),  # one quick worker, one slow
-    ("usdc,glb", "3", parallel.MOST_BYTES_HANDED),  # two slow workers share the handed jobs
+@pytest.mark.parametrize("formats, jobs, bytes_left", [
+    ("glb,usdc,bvh", "2", parallel.MOST_BYTES_LEFT),  # one quick worker, one slow
+    ("usdc,glb", "3", parallel.MOST_BYTES_LEFT),  # two slow workers share the USD files
     ("glb,usdc,bvh", "2", 0),  # nothing may wait: the quick worker writes USD itself
-    ("glb,bvh", "2", parallel.MOST_BYTES_HANDED),  # nothing slow-starting: quick workers only
+    ("glb,bvh", "2", parallel.MOST_BYTES_LEFT),  # nothing slow-starting: quick workers only
 ])
 def test_several_processes_write_the_same_files_as_one(tmp_path, monkeypatch, formats, jobs,
-                                                       handed_bytes):
-    monkeypatch.setattr(parallel, "MOST_BYTES_HANDED", handed_bytes)
+                                                       bytes_left):
+    monkeypatch.setattr(parallel, "MOST_BYTES_LEFT", bytes_left)
     gaits = copy_gaits(tmp_path, ("trot", "gallop", "walk_trot_canter"))
     outputs = {}
     for count in ("1", jobs):
@@ -62,9 +62,9 @@ def test_several_processes_write_the_same_files_as_one(tmp_path, monkeypatch, fo
 
 
 def test_a_full_temporary_folder_leaves_the_usd_to_the_quick_worker(tmp_path, monkeypatch):
-    def full(*args, **kwargs):
-        raise OSError(28, "No space left on device")
-    monkeypatch.setattr(parallel.pickle, "dumps", full)  # what a hand-over file is written from
+    # Where a job's file cannot be written, as in a full folder, its baker keeps the outputs.
+    monkeypatch.setattr(parallel._Board, "job_file",
+                        lambda board, job: tmp_path / "missing" / f"{job}.pickle")
     gaits = copy_gaits(tmp_path, ("walk", "trot"))
     for count in ("1", "2"):
         result = run("--gait", str(gaits), "-o", f"{tmp_path}/out{count}/", "--format",
@@ -75,7 +75,7 @@ def test_a_full_temporary_folder_leaves_the_usd_to_the_quick_worker(tmp_path, mo
 
 
 def test_a_batch_without_fork_runs_on_a_plain_pool(tmp_path, monkeypatch):
-    monkeypatch.setattr(parallel, "can_fork", lambda: False)
+    monkeypatch.setattr(forked, "can_fork", lambda: False)
     gaits = copy_gaits(tmp_path, ("walk", "trot"))
     result = run("--gait", str(gaits), "-o", f"{tmp_path}/out/", "--format", "glb,usdc",
                  "--jobs", "2")
@@ -98,41 +98,83 @@ def test_a_failing_gait_is_named_and_the_others_still_written(tmp_path, formats,
     assert result.stderr.strip().splitlines()[-1].endswith("failed: broken")
 
 
-def test_a_usd_write_that_fails_keeps_the_jobs_other_outputs(tmp_path, monkeypatch):
+@pytest.mark.parametrize("failing, jobs", [(usd, "2"), (usd, "1"), (gltf, "2"), (gltf, "1")])
+def test_an_output_that_fails_keeps_the_jobs_other_outputs(tmp_path, monkeypatch, failing, jobs):
     def disk_full(path, *args, **kwargs):
         raise QuadbakeError("cannot write (No space left on device)", file=str(path))
-    monkeypatch.setattr(usd, "write", disk_full)  # the workers fork with it
+    monkeypatch.setattr(failing, "write", disk_full)  # the workers fork with it
+    suffix = "usdc" if failing is usd else "glb"
     gaits = copy_gaits(tmp_path, ("walk", "trot", "pace"))
     out = tmp_path / "out"
     result = run("--gait", str(gaits), "-o", f"{out}/", "--format", "glb,usdc,bvh",
-                 "--jobs", "2")
+                 "--jobs", jobs)
     assert result.exit_code == 2
-    assert set(files_of(out)) == {f"{name}.{suffix}" for name in ("walk", "trot", "pace")
-                                  for suffix in ("glb", "bvh")}
+    assert set(files_of(out)) == {f"{name}.{kept}" for name in ("walk", "trot", "pace")
+                                  for kept in {"glb", "usdc", "bvh"} - {suffix}}
     errors = [line for line in result.stderr.splitlines() if "error:" in line]
     assert [error.split("/")[-1] for error in errors] == [
-        f"{name}.usdc: cannot write (No space left on device)" for name in ("pace", "trot",
-                                                                            "walk")]
+        f"{name}.{suffix}: cannot write (No space left on device)" for name in ("pace", "trot",
+                                                                                "walk")]
 
 
-def test_a_job_handed_over_through_its_file_is_finished_as_at_home(tmp_path):
-    job = batch.Job((ROOT / "gaits" / "trot.yaml",), ((tmp_path / "trot.glb", "glb"),
-                                                      (tmp_path / "trot.usdc", "usdc")))
-    settings, options = bake.Settings(), export.Options()
-    at_home = batch.run(job, "horse", settings, options)
-    home_usd = (tmp_path / "trot.usdc").read_bytes()
-    context = multiprocessing.get_context("fork")
-    shared = parallel._Shared([job], "horse", settings, options, False, None, slow_workers=1,
-                              parent_pid=os.getpid(), folder=tmp_path,
-                              next_job=context.Value("q", 0), bytes_handed=context.Value("q", 0),
-                              handed=context.Queue())
-    started = shared.start(0)
-    assert started.rest == ((tmp_path / "trot.usdc", "usdc"),)
-    assert shared.hand_over(0, started) and shared.handed.get(timeout=10) == 0
-    assert shared.bytes_handed.value == started.clip_bytes > 0
-    assert shared.take_over(0) == at_home
-    assert (tmp_path / "trot.usdc").read_bytes() == home_usd
-    assert shared.bytes_handed.value == 0 and not (tmp_path / "0.pickle").exists()
+def board_for(tmp_path, formats=("glb", "usdc", "bvh")):
+    """A board of one job, the trot in `formats` into tmp_path/out, its files in tmp_path."""
+    (tmp_path / "out").mkdir()
+    job = batch.Job((ROOT / "gaits" / "trot.yaml",),
+                    tuple((tmp_path / "out" / f"trot.{name}", name) for name in formats))
+    board = parallel._board([job], "horse", bake.Settings(), export.Options(), False, None,
+                            tmp_path)
+    return job, board
+
+
+def files_at_home(tmp_path, job):
+    """The job's files from one process, by name."""
+    home = tmp_path / "home"
+    home.mkdir()
+    batch.run(batch.Job(job.gaits, tuple((home / path.name, name) for path, name in job.outputs)),
+              "horse", bake.Settings(), export.Options())
+    return files_of(home)
+
+
+def test_a_quick_worker_leaves_the_usd_on_the_board_and_writes_the_rest(tmp_path):
+    job, board = board_for(tmp_path)
+    sent = []
+    assert board.next_task(writes_slow=False) == ("bake", 0)
+    parallel._bake(board, 0, False, sent.append)
+    glb, usdc, bvh = range(3)
+    assert [(kind, index) for kind, index, _ in sent] == [("baked", 0), ("wrote", glb),
+                                                         ("wrote", bvh)]
+    assert list(board.states) == [parallel.TAKEN, parallel.LEFT, parallel.TAKEN]
+    assert board.job_file(0).exists() and board.counts[parallel.BYTES_LEFT] > 0
+    assert board.next_task(writes_slow=False) is None  # a quick worker cannot write it
+    kind, slot, file = board.next_task(writes_slow=True)
+    assert (kind, slot) == ("write", usdc)
+    assert not board.job_file(0).exists() and board.counts[parallel.BYTES_LEFT] == 0  # read while open
+    with file:
+        baked = pickle.load(file)
+    assert batch.write_output(baked, board.output(slot), board.options) is None
+    assert board.next_task(writes_slow=True) is None
+    assert files_of(tmp_path / "out") == files_at_home(tmp_path, job)
+
+
+def test_with_a_worker_idle_a_baker_leaves_every_output_it_has_not_begun(tmp_path):
+    job, board = board_for(tmp_path)
+    board.counts[parallel.QUICK_IDLE] = 1  # as though a quick worker waited
+    sent = []
+    assert board.next_task(writes_slow=True) == ("bake", 0)
+    parallel._bake(board, 0, True, sent.append)
+    assert [kind for kind, _, _ in sent] == ["baked"]
+    assert list(board.states) == [parallel.LEFT] * 3
+    board.counts[parallel.QUICK_IDLE] = 0
+    taken = [board.next_task(writes_slow=False), board.next_task(writes_slow=True),
+             board.next_task(writes_slow=True)]
+    assert [slot for _, slot, _ in taken] == [0, 1, 2]  # glb; then usdc, a slow one, first
+    for _, slot, file in taken:
+        with file:
+            assert batch.write_output(pickle.load(file), board.output(slot), board.options) \
+                is None
+    assert not board.job_file(0).exists() and board.next_task(writes_slow=False) is None
+    assert files_of(tmp_path / "out") == files_at_home(tmp_path, job)
 
 
 def test_a_ctrl_c_while_held_arrives_when_let_go():
@@ -146,7 +188,7 @@ def test_a_ctrl_c_while_held_arrives_when_let_go():
 
 
 def test_a_worker_that_dies_stops_the_batch_in_one_line(tmp_path, monkeypatch):
-    monkeypatch.setattr(batch, "finish", lambda *args, **kwargs: os._exit(3))
+    monkeypatch.setattr(batch, "write_output", lambda *args, **kwargs: os._exit(3))
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
     gaits = copy_gaits(tmp_path, ("walk", "trot", "pace"))
     out = tmp_path / "out"
@@ -155,13 +197,13 @@ def test_a_worker_that_dies_stops_the_batch_in_one_line(tmp_path, monkeypatch):
     assert result.stderr.strip().splitlines()[-1] == (
         "quadbake: error: a batch worker stopped (exit status 3) with 3 of 3 jobs unfinished")
     assert "Traceback" not in result.stderr
-    assert not [path for path in out.iterdir() if ".partial" in path.name]
-    assert not list(tmp_path.glob("quadbake-*"))  # the hand-over folder
+    assert not out.exists()  # each worker died at its first output
+    assert not list(tmp_path.glob("quadbake-*"))  # the folder of the jobs' files
 
 
 def start_batch(tmp_path, jobs: str = "2"):
     """Every preset in three formats, 60 s clips (seconds of work), once its first file is in
-    place; in a process group of its own, the hand-over folder under tmp_path/tmp."""
+    place; in a process group of its own, the folder of its jobs' files under tmp_path/tmp."""
     out, folder = tmp_path / "out", tmp_path / "tmp"
     folder.mkdir()
     batch_run = subprocess.Popen(
@@ -206,7 +248,7 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jo
         assert stderr.strip().endswith("quadbake: error: aborted")
     assert "Traceback" not in stderr
     assert not [path for path in out.iterdir() if ".partial" in path.name]
-    assert not list(folder.iterdir())  # the hand-over folder
+    assert not list(folder.iterdir())  # the folder of the jobs' files
     assert running_in_group(batch_run.pid) == []  # no worker is left in the batch's group
 
 
@@ -223,4 +265,4 @@ def test_workers_stop_when_the_parent_is_killed(tmp_path):
     assert running_in_group(batch_run.pid) == []
     assert len(set(out.iterdir()) - written) <= 2  # stopped then, not baking on alone
     assert not [path for path in out.iterdir() if ".partial" in path.name]
-    assert not list(folder.iterdir())  # the hand-over folder
+    assert not list(folder.iterdir())  # the folder of the jobs' files
