@@ -1,6 +1,9 @@
 """From what the user asked (gaits, an output file or folder, formats) to independent jobs, and
 running one job. A job bakes its gaits and writes each of its outputs; a failing bake or output
 reports its error and leaves the other jobs, and the job's other outputs, to be written.
+
+Planning needs no numpy: the bake's modules are imported where a job is baked, so that a batch's
+parent plans and forks its workers (parallel.py) before any of them is imported.
 """
 
 from __future__ import annotations
@@ -8,11 +11,16 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from . import bake, export, resources, skeleton, spec, speed
-from .clip import Clip
+from . import export, resources
 from .errors import QuadbakeError
 from .files import check_folder
+from .settings import Settings
+
+if TYPE_CHECKING:
+    from .clip import Clip
+    from .skeleton import Skeleton
 
 
 @dataclass(frozen=True)
@@ -66,11 +74,13 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
     `<folder>/<gait>.png` for each gait; a plot file takes one gait. With a speed and no gait,
     the gait is the one a horse uses at that speed.
     """
-    if not gait_names:
-        rig = skeleton.load(resources.find_skeleton(skeleton_name))
-        gait_names = [speed.gait_for(speed_m_s, skeleton.hip_height(rig))]
-    elif speed_m_s is not None:
-        speed.check(speed_m_s)
+    if speed_m_s is not None:
+        from . import skeleton, speed
+        if gait_names:
+            speed.check(speed_m_s)
+        else:
+            rig = skeleton.load(resources.find_skeleton(skeleton_name))
+            gait_names = [speed.gait_for(speed_m_s, skeleton.hip_height(rig))]
     gaits = expand_gaits(gait_names)
     plots = _plots(plot, gaits)
     jobs = _outputs(gaits, output, formats)
@@ -140,7 +150,7 @@ class Baked:
     outputs needs, in this process or another (parallel.py)."""
 
     job: Job
-    rig: skeleton.Skeleton | None  # None when the bake failed
+    rig: Skeleton | None  # None when the bake failed
     clips: tuple[Clip, ...]
     # The same clips with glTF's keys reduced (--tolerance), where a glTF output asks for them.
     reduced: tuple[Clip, ...] | None
@@ -150,10 +160,11 @@ class Baked:
     error: str | None  # one line, when the bake failed
 
 
-def bake_job(job: Job, skeleton_name: str, settings: bake.Settings, measure: bool = False,
+def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = False,
              tolerance_m: float | None = None) -> Baked:
     """Bake a job's clips, measure each where asked, draw its plots and reduce the keys for its
     glTF outputs where a tolerance asks; a QuadbakeError becomes the error line."""
+    from . import bake, skeleton, spec, speed
     reports: list[dict] = []
     baked: list[tuple[str, int]] = []
     clips: list[Clip] = []
@@ -215,7 +226,7 @@ def outcome(baked: Baked, errors: tuple[str | None, ...]) -> Outcome:
                    tuple(error for error in errors if error is not None))
 
 
-def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.Options,
+def run(job: Job, skeleton_name: str, settings: Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None) -> Outcome:
     """Bake one job and write each of its outputs."""
     baked = bake_job(job, skeleton_name, settings, measure, tolerance_m)
@@ -224,7 +235,7 @@ def run(job: Job, skeleton_name: str, settings: bake.Settings, options: export.O
     return outcome(baked, tuple(write_output(baked, output, options) for output in job.outputs))
 
 
-def run_all(jobs: list[Job], skeleton_name: str, settings: bake.Settings,
+def run_all(jobs: list[Job], skeleton_name: str, settings: Settings,
             options: export.Options, measure: bool = False, workers: int = 1,
             tolerance_m: float | None = None):
     """Outcomes of every job, in order, as they finish; on `workers` processes where more than

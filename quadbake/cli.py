@@ -15,9 +15,11 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import click  # noqa: E402
 
-from . import __version__, bake, batch, export, files, interrupts, resources, spec  # noqa: E402
+# None of these imports numpy or the bake: a batch's parent forks its workers before them.
+from . import __version__, batch, export, files, interrupts, resources  # noqa: E402
 from .errors import QuadbakeError  # noqa: E402
 from .files import write_bytes  # noqa: E402
+from .settings import Settings  # noqa: E402
 
 EXAMPLES = """
 \b
@@ -142,6 +144,7 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
          preset_table):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     if print_spec_reference:
+        from . import spec
         click.echo(spec.reference_text(), nl=False)
         return
     if preset_table:
@@ -169,8 +172,8 @@ def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, i
     planned = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
                          plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
                          base_layer=layers)
-    settings = bake.Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
-                             root_motion="in_place" if in_place else root_motion.replace("-", "_"))
+    settings = Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
+                        root_motion="in_place" if in_place else root_motion.replace("-", "_"))
     options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
     measure = report is not None
     tolerance_m = None if tolerance_mm is None else tolerance_mm / 1000.0

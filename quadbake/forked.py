@@ -72,7 +72,7 @@ class Worker:
         self.pid = pid
         self.reader = reader  # the parent's end of the worker's pipe
         self.exit_code: int | None = None  # once it has ended
-        self.received = bytearray()  # what has come through the pipe of the next message
+        self.received = bytearray()  # of the next message, what has come so far
 
 
 def start(target, *args, workers: list[Worker]) -> Worker:
@@ -86,15 +86,13 @@ def start(target, *args, workers: list[Worker]) -> Worker:
         stream.flush()
     pid = os.fork()
     if pid == 0:
-        os.close(reader)
-        for worker in workers:
-            os.close(worker.reader)
-        _run(target, args, writer)
+        _run(target, args, writer, [reader] + [worker.reader for worker in workers])
     os.close(writer)
     return Worker(pid, reader)
 
 
-def _run(target, args, writer: int) -> None:
+def _run(target, args, writer: int, readers: list[int]) -> None:
+    """The forked process, to its end: never back into the parent's code."""
     def send(message) -> None:
         data = pickle.dumps(message, protocol=5)
         view = memoryview(_LENGTH.pack(len(data)) + data)
@@ -103,6 +101,8 @@ def _run(target, args, writer: int) -> None:
 
     status = 1
     try:
+        for reader in readers:
+            os.close(reader)
         target(send, *args)
         status = 0
     except SystemExit as stop:

@@ -7,7 +7,6 @@ and the bake go on. Such code runs with both signals held; they arrive when it i
 
 from __future__ import annotations
 
-import ctypes
 import os
 import signal
 import sys
@@ -55,6 +54,7 @@ def stop_with_parent(parent_pid: int) -> None:
     """In a forked worker: a SIGTERM when the parent dies (Linux: the kernel sends it), rather
     than baking on alone; on other systems the worker stops at its next word to the parent."""
     if sys.platform.startswith("linux"):
+        import ctypes  # 1.5 ms to import: workers only
         set_parent_death_signal = 1  # PR_SET_PDEATHSIG
         ctypes.CDLL(None).prctl(set_parent_death_signal, signal.SIGTERM)
     if os.getppid() != parent_pid:  # it died before that was set

@@ -1,11 +1,11 @@
-"""A batch's jobs on several processes, with usd-core imported once and the last files shared.
+"""A batch's jobs on several processes: bakes and files shared out, usd-core kept off the way.
 
-usd-core takes about 0.15 s to import and 0.03 s more for its first file. In a plain process
-pool every worker pays that at the same moment, so all of it lands on the batch's wall time.
-Here the parent forks one "quick" worker first, which starts baking at once while the parent
-imports the slow-starting writers (export.Format.slow_start); the other, "slow", workers are
-forked after that and inherit the import. A batch with no slow-starting output has quick
-workers only.
+usd-core takes about 0.15 s to import and 0.03 s more for its first file; numpy and the bake,
+0.1 s. The parent plans without either (its start-up is under half a --jobs 1 batch's) and
+forks every worker at once: one "quick" worker imports the bake and bakes, while the others,
+"slow" ones, import the slow-starting writers (export.Format.slow_start), for which there is
+nothing to write until the first bake. A batch with no slow-starting output has quick workers
+only.
 
 The workers meet at a board in shared memory: the jobs nobody has taken yet, and the state of
 every job's every output. A worker takes a job, bakes it and writes its outputs one by one (a
@@ -13,10 +13,10 @@ slow worker the slow-starting ones first). It leaves on the board, with the job'
 file, the outputs it cannot write (a quick worker's slow-starting ones), and all it has not
 begun once another worker has nothing else to do. A worker takes outputs left on the board
 before new jobs (a slow worker the slow-starting ones first). So the quick worker bakes while
-the slow ones write its USD files, and at the end of a batch the two finish within one file of
-each other rather than one job.
+the slow ones write its USD files, and at the end of a batch the workers finish within one file
+of each other rather than one job.
 
-Fork is what passes the import on; where there is none, a plain pool does the batch.
+Where there is no fork, a plain pool does the batch.
 """
 
 from __future__ import annotations
@@ -32,8 +32,9 @@ from functools import partial
 from pathlib import Path
 from typing import BinaryIO
 
-from . import bake, batch, export, forked, interrupts
+from . import batch, export, forked, interrupts
 from .errors import QuadbakeError
+from .settings import Settings
 
 # Clips left on the board wait as files; past this many bytes of them, a quick worker writes
 # the slow-starting outputs itself (paying the import once: a clip that large bakes for longer).
@@ -48,28 +49,23 @@ TAKEN = 2  # being written or written, or its job's bake failed
 NEXT_JOB, QUICK_IDLE, SLOW_IDLE, BYTES_LEFT = range(4)
 
 
-def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: bake.Settings,
+def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: Settings,
             options: export.Options, measure: bool, tolerance_m: float | None):
     """Outcomes of every job in order, as they finish, on `workers` (>= 2) processes."""
     if not forked.can_fork():
         yield from _run_in_pool(jobs, workers, skeleton_name, settings, options, measure,
                                 tolerance_m)
         return
-    slow = sorted({name for job in jobs for _, name in job.outputs
-                   if export.FORMATS[name].slow_start})
-    quick_workers = 1 if slow else workers
     started: list[forked.Worker] = []
     with tempfile.TemporaryDirectory(prefix="quadbake-") as folder:
         board = _board(jobs, skeleton_name, settings, options, measure, tolerance_m,
                        Path(folder))
+        quick_workers = 1 if board.slow_formats else workers
         try:
-            with interrupts.held():  # fork's hooks, like usd-core's import, lose a Ctrl-C
-                for _ in range(quick_workers):
-                    started.append(forked.start(_worker, board, False, workers=started))
-                for name in slow:  # while the quick worker bakes
-                    export.import_writer(name)
-                for _ in range(workers - quick_workers):
-                    started.append(forked.start(_worker, board, True, workers=started))
+            with interrupts.held():  # fork's hooks lose a Ctrl-C
+                for index in range(workers):
+                    started.append(forked.start(_worker, board, index >= quick_workers,
+                                                workers=started))
             yield from _collect(board, list(started))
         finally:
             # After a Ctrl-C, a SIGTERM or a worker's failure, stop the others (a second Ctrl-C
@@ -83,12 +79,12 @@ class _Board:
     """What every worker inherits at fork: the batch, and the board where the workers meet.
 
     Outputs are numbered job by job in the jobs' order of outputs ("slots"). Everything shared
-    is read and changed with `changed` held; its bell wakes idle workers.
+    is read and changed with `lock` held; its bell wakes idle workers.
     """
 
     jobs: list[batch.Job]
     skeleton_name: str
-    settings: bake.Settings
+    settings: Settings
     options: export.Options
     measure: bool
     tolerance_m: float | None
@@ -97,7 +93,8 @@ class _Board:
     first_slot: list[int]  # of each job, and one past the last slot
     slot_job: list[int]
     slot_is_slow: list[bool]  # slow-starting format
-    changed: forked.Lock
+    slow_formats: list[str]  # each slow worker imports their writers first
+    lock: forked.Lock
     states: memoryview  # KEPT, LEFT or TAKEN, for every slot
     # [the index of the first job nobody has taken, quick workers idle, slow workers idle,
     # bytes of the job files in `folder`]
@@ -120,7 +117,7 @@ class _Board:
         not be) for an output left on the board, else ("bake", job) for a job nobody has taken;
         None when nothing is left. Waits while a baker may yet leave an output this worker
         can write."""
-        with self.changed:
+        with self.lock:
             while True:
                 slot = self._left_slot(writes_slow)
                 if slot is not None:
@@ -133,12 +130,12 @@ class _Board:
                     return None
                 idle = SLOW_IDLE if writes_slow else QUICK_IDLE
                 self.counts[idle] += 1
-                self.changed.wait()
+                self.lock.wait()
                 self.counts[idle] -= 1
 
     def someone_idle_for(self, slots: list[int]) -> bool:
         """Is a worker waiting that could write one of these?"""
-        with self.changed:
+        with self.lock:
             return self.counts[SLOW_IDLE] > 0 or (self.counts[QUICK_IDLE] > 0 and not all(
                 self.slot_is_slow[slot] for slot in slots))
 
@@ -148,7 +145,7 @@ class _Board:
         written (a full temporary folder)."""
         if not has_file:
             data = pickle.dumps(baked, protocol=5)
-            with self.changed:
+            with self.lock:
                 if self.counts[BYTES_LEFT] + len(data) > MOST_BYTES_LEFT:
                     return False
                 self.counts[BYTES_LEFT] += len(data)
@@ -156,10 +153,10 @@ class _Board:
                 self.job_file(job).write_bytes(data)
             except OSError:
                 self.job_file(job).unlink(missing_ok=True)
-                with self.changed:
+                with self.lock:
                     self.counts[BYTES_LEFT] -= len(data)
                 return False
-        with self.changed:
+        with self.lock:
             for slot in slots:
                 self.states[slot] = LEFT
             self._wake_the_idle()
@@ -167,14 +164,14 @@ class _Board:
 
     def keep(self, slot: int) -> None:
         """The baker writes this output itself."""
-        with self.changed:
+        with self.lock:
             self.states[slot] = TAKEN
             self._forget_if_done(self.slot_job[slot])
             self._wake_the_idle()  # one waiting for it may stop
 
     def drop(self, job: int) -> None:
         """A failed bake: none of its outputs will be written."""
-        with self.changed:
+        with self.lock:
             for slot in range(self.first_slot[job], self.first_slot[job + 1]):
                 self.states[slot] = TAKEN
             self._wake_the_idle()
@@ -224,10 +221,10 @@ class _Board:
 
     def _wake_the_idle(self) -> None:
         if self.counts[QUICK_IDLE] or self.counts[SLOW_IDLE]:
-            self.changed.ring()
+            self.lock.ring()
 
 
-def _board(jobs: list[batch.Job], skeleton_name: str, settings: bake.Settings,
+def _board(jobs: list[batch.Job], skeleton_name: str, settings: Settings,
            options: export.Options, measure: bool, tolerance_m: float | None, folder: Path,
 ) -> _Board:
     first_slot, slot_job, slot_is_slow = [0], [], []
@@ -237,7 +234,9 @@ def _board(jobs: list[batch.Job], skeleton_name: str, settings: bake.Settings,
         slot_is_slow.extend(export.FORMATS[name].slow_start for _, name in job.outputs)
     return _Board(jobs, skeleton_name, settings, options, measure, tolerance_m, os.getpid(),
                   folder, first_slot, slot_job, slot_is_slow,
-                  changed=forked.Lock(str(folder / "board.lock")),
+                  sorted({name for job in jobs for _, name in job.outputs
+                          if export.FORMATS[name].slow_start}),
+                  lock=forked.Lock(str(folder / "board.lock")),
                   states=forked.shared_memory(len(slot_job)),
                   counts=forked.shared_memory(4 * 8).cast("q"))
 
@@ -289,6 +288,9 @@ def _worker(send, board: _Board, writes_slow: bool) -> None:
     interrupts.release()
     try:
         interrupts.stop_with_parent(board.parent_pid)
+        if writes_slow:  # while the quick worker bakes
+            for name in board.slow_formats:
+                export.import_writer(name)
         _work(board, writes_slow, send)
     except BrokenPipeError:  # the parent is gone: nobody wants the rest
         sys.exit(1)

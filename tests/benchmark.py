@@ -201,12 +201,12 @@ def batch_command(folder: Path, clip_seconds: int, jobs: int) -> list[str]:
             "--fps", "60", "--seconds", str(clip_seconds), "--jobs", str(jobs)]
 
 
-def amdahl_bound(jobs_1: float, start_up: float, per_worker: float, ceiling: float) -> float:
+def amdahl_bound(jobs_1: float, start_up: float, ceiling: float) -> float:
     """The most --jobs 2 can speed up a batch that takes `jobs_1` seconds on one process, where
     two such batches side by side run `ceiling` times as fast as one after the other: the
-    parent's start-up stays serial, and so does `per_worker` (s), work each of the two workers
-    does in full at the same time (importing usd-core); the rest splits."""
-    return jobs_1 / (start_up + per_worker + (jobs_1 - start_up - per_worker) / ceiling)
+    parent's start-up stays serial and the rest splits (what both workers import, numpy above
+    all, is counted once)."""
+    return jobs_1 / (start_up + (jobs_1 - start_up) / ceiling)
 
 
 def main() -> None:
@@ -247,9 +247,7 @@ def main() -> None:
             ceiling = 2 * side_by_side
             row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup,
                    "two_batches_ceiling": ceiling,
-                   "bound_any": amdahl_bound(jobs_1, start_up, 0.0, ceiling),
-                   "bound_usd_core_per_worker": amdahl_bound(jobs_1, start_up,
-                                                             usd_floor - floor, ceiling)}
+                   "bound_any": amdahl_bound(jobs_1, start_up, ceiling)}
             row["files"] = len(os.listdir(one))
             row["identical"] = all((one / name).read_bytes() == (two / name).read_bytes()
                                    for name in os.listdir(one))
@@ -313,23 +311,21 @@ def markdown(results: dict) -> str:
     batch = results["batch_every_preset"]
     lines += ["", "## Batch: every preset x glb, usdc, bvh at 60 fps, one call", "",
               "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | two --jobs 1 batches at "
-              "once | most possible | most with usd-core in each worker | files | "
-              "byte-identical |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "once | most possible | files | byte-identical |",
+              "|---|---|---|---|---|---|---|---|"]
     for length in ("10s", "60s"):
         row = batch[length]
         lines.append(f"| {length[:-1]} | {row['jobs_1']:.2f} | {row['jobs_2']:.2f} | "
                      f"{row['speedup']:.2f}x | {row['two_batches_ceiling']:.2f}x | "
-                     f"{row['bound_any']:.2f}x | {row['bound_usd_core_per_worker']:.2f}x | "
+                     f"{row['bound_any']:.2f}x | "
                      f"{row['files']} | {row['identical']} |")
     lines += ["", "\"Two --jobs 1 batches at once\" is this work's ceiling on this machine: two "
               "whole batches side by side (each with its own start-up) against one after the "
               "other. \"Most possible\" is Amdahl's bound at that ceiling: the parent's start-up "
               f"(`quadbake --version`, {batch['start_up_s']:.3f} s) stays serial and the rest of "
-              "the --jobs 1 time splits; the last column also keeps serial usd-core's import (USD "
-              "floor minus floor), which both workers pay at once. For comparison, two CPU-bound "
-              f"Python loops at once finish {batch['two_core_ceiling']:.2f}x faster than one "
-              "doing both.", "",
+              "the --jobs 1 time splits (though both workers import numpy). For comparison, two "
+              f"CPU-bound Python loops at once finish {batch['two_core_ceiling']:.2f}x faster "
+              "than one doing both.", "",
               "## Scaling: trot at 60 fps", "",
               "| clip (s) | glb (s) | glb peak RSS (MB) | glb ms per clip s | bvh (s) | "
               "bvh peak RSS (MB) | bvh ms per clip s |",

@@ -125,7 +125,8 @@ def _threads_after(code: str, blas_threads: str | None) -> int:
 
 def test_the_command_starts_no_blas_threads_unless_the_user_asks():
     """numpy's OpenBLAS starts a spinning thread per core (on 2 cores, 2 threads in all); the
-    command's start-up leaves only its own, and a user's OPENBLAS_NUM_THREADS stands."""
-    assert _threads_after("import quadbake.cli", None) == 1
-    assert (_threads_after("import quadbake.cli", "2")
+    command's start-up leaves only its own, and a user's OPENBLAS_NUM_THREADS stands. (The
+    command imports numpy only once it bakes.)"""
+    assert _threads_after("import quadbake.cli, numpy", None) == 1
+    assert (_threads_after("import quadbake.cli, numpy", "2")
             == _threads_after("import numpy", "2") == min(2, os.cpu_count()))

@@ -61,6 +61,21 @@ def test_several_processes_write_the_same_files_as_one(tmp_path, monkeypatch, fo
     assert len(outputs["1"]) == 3 * len(formats.split(",")) and outputs["1"] == outputs[jobs]
 
 
+def test_a_batchs_parent_forks_its_workers_without_numpy_or_usd_core(tmp_path):
+    # Its workers import what they need at once, side by side; the parent only plans and waits.
+    out = tmp_path / "out"
+    code = ("import sys\nfrom quadbake import cli\ntry:\n"
+            f"    cli.main(['--gait', 'walk', '--gait', 'trot', '-o', '{out}/', '--format',"
+            " 'glb,usdc', '--jobs', '2'])\n"
+            "except SystemExit as done:\n    assert done.code == 0\n"
+            "print(sorted(name for name in ('numpy', 'pxr', 'yaml', 'quadbake.bake')"
+            " if name in sys.modules))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=120)
+    assert done.stdout.strip() == "[]", done.stderr
+    assert sorted(files_of(out)) == ["trot.glb", "trot.usdc", "walk.glb", "walk.usdc"]
+
+
 def test_a_full_temporary_folder_leaves_the_usd_to_the_quick_worker(tmp_path, monkeypatch):
     # Where a job's file cannot be written, as in a full folder, its baker keeps the outputs.
     monkeypatch.setattr(parallel._Board, "job_file",

@@ -8,11 +8,14 @@ import importlib
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
+from typing import TYPE_CHECKING
 
 from .. import interrupts
-from ..clip import Clip
 from ..errors import QuadbakeError
-from ..skeleton import Skeleton
+
+if TYPE_CHECKING:  # numpy and the skeleton's YAML come with the writers, not with the formats
+    from ..clip import Clip
+    from ..skeleton import Skeleton
 
 
 @dataclass(frozen=True)
