@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import export, resources
+from . import export, interrupts, resources
 from .errors import QuadbakeError
 from .files import check_folder
 from .settings import Settings
@@ -75,10 +75,11 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
     the gait is the one a horse uses at that speed.
     """
     if speed_m_s is not None:
-        from . import skeleton, speed
+        from . import speed
         if gait_names:
             speed.check(speed_m_s)
-        else:
+        else:  # one gait: a bake in this process
+            from . import skeleton
             rig = skeleton.load(resources.find_skeleton(skeleton_name))
             gait_names = [speed.gait_for(speed_m_s, skeleton.hip_height(rig))]
     gaits = expand_gaits(gait_names)
@@ -164,7 +165,8 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
              tolerance_m: float | None = None) -> Baked:
     """Bake a job's clips, measure each where asked, draw its plots and reduce the keys for its
     glTF outputs where a tolerance asks; a QuadbakeError becomes the error line."""
-    from . import bake, skeleton, spec, speed
+    with interrupts.held():  # Python's import machinery, like usd-core's, loses a Ctrl-C
+        from . import bake, skeleton, spec, speed
     reports: list[dict] = []
     baked: list[tuple[str, int]] = []
     clips: list[Clip] = []
@@ -186,7 +188,8 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
             if measure:
                 reports.append(result.report)
             if plot_path is not None:
-                from . import plot  # matplotlib: only for plots
+                with interrupts.held():
+                    from . import plot  # matplotlib: only for plots
                 plot_path.parent.mkdir(exist_ok=True)
                 plot.write(plot_path, result.clip, rig)
                 plots.append(plot_path)
@@ -194,7 +197,8 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
         if tolerance_m is not None and any(export.FORMATS[name].several_clips
                                            for _, name in job.outputs):
             # Only glTF keeps keys per channel; the other formats key every frame.
-            from .reduce import reduce_keys
+            with interrupts.held():
+                from .reduce import reduce_keys
             reduced = tuple(reduce_keys(clip, rig, tolerance_m) for clip in clips)
     except QuadbakeError as error:
         return Baked(job, None, (), None, tuple(baked), tuple(reports), tuple(plots),
@@ -244,7 +248,8 @@ def run_all(jobs: list[Job], skeleton_name: str, settings: Settings,
         for job in jobs:
             yield run(job, skeleton_name, settings, options, measure, tolerance_m)
         return
-    from . import parallel
+    with interrupts.held():
+        from . import parallel
     yield from parallel.run_all(jobs, min(workers, len(jobs)), skeleton_name, settings, options,
                                 measure, tolerance_m)
 

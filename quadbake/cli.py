@@ -69,7 +69,7 @@ def run() -> None:
             main()
         status = 0
     except SystemExit as done:
-        status = done.code if isinstance(done.code, int) else 0 if done.code is None else 1
+        status = interrupts.exit_status(done)
     try:
         sys.stdout.flush()
         sys.stderr.flush()

@@ -1,9 +1,9 @@
-"""Worker processes by fork, and what they share: memory, a lock with a doorbell, and a pipe back
-to the parent for each.
+"""Worker processes by fork, and what they share: memory, a lock with a bell for each, and a pipe
+back to the parent for each.
 
 The standard library's multiprocessing does all this too, but its import, its shared objects and
-its start-up cost a batch about 10 ms before the first worker bakes (on a 0.7 s batch), where
-these system calls take 1.5 ms.
+its start-up cost a batch about 10 ms before the first worker bakes (of a 0.7 s batch), where
+these system calls take about 2 ms.
 """
 
 from __future__ import annotations
@@ -16,8 +16,12 @@ import select
 import signal
 import struct
 import sys
+import time
+
+from . import interrupts
 
 _LENGTH = struct.Struct("<Q")  # of each message on a pipe, before its pickle
+STOP_WAIT_S = 10.0  # for stopped workers to unwind before they are killed
 
 
 def can_fork() -> bool:
@@ -30,17 +34,20 @@ def shared_memory(size: int) -> memoryview:
 
 
 class Lock:
-    """A lock between processes forked after it is made, with a doorbell for those who wait.
+    """A lock between processes forked after it is made, with a bell for each of its `members`
+    (numbered from 0) to wait on.
 
     A POSIX record lock on a file of its own: held by a process, not inherited by its forks, and
-    let go by the kernel when its holder dies. Waiters count themselves in shared memory and
-    block reading a pipe; ringing writes one byte for each of them.
+    let go by the kernel when its holder dies. A member waits on a pipe of its own, so that a
+    ring meant for one cannot wake another.
     """
 
-    def __init__(self, path: str):
+    def __init__(self, path: str, members: int):
         self._file = os.open(path, os.O_RDWR | os.O_CREAT, 0o600)
-        self._waiting = shared_memory(8).cast("q")
-        self._bell_reader, self._bell_writer = os.pipe()
+        self._waiting = shared_memory(members)  # 1 where that member waits
+        self._bells = [os.pipe() for _ in range(members)]
+        for reader, _ in self._bells:
+            os.set_blocking(reader, False)
 
     def __enter__(self) -> Lock:
         fcntl.lockf(self._file, fcntl.LOCK_EX)
@@ -49,20 +56,35 @@ class Lock:
     def __exit__(self, *_exception) -> None:
         fcntl.lockf(self._file, fcntl.LOCK_UN)
 
-    def wait(self) -> None:
-        """Let go of the lock until the bell rings, then take it again (held on entry)."""
-        self._waiting[0] += 1
+    def wait(self, member: int, timeout_s: float) -> None:
+        """Let go of the lock until this member's bell rings or `timeout_s` passes, then take it
+        again (held on entry)."""
+        reader = self._bells[member][0]
+        self._waiting[member] = 1
         self.__exit__()
         try:
-            os.read(self._bell_reader, 1)
+            select.select([reader], [], [], timeout_s)
         finally:
             self.__enter__()
+            self._waiting[member] = 0
+            try:
+                os.read(reader, 64)  # this wait's ring, if it came: not the next wait's
+            except BlockingIOError:
+                pass
 
     def ring(self) -> None:
-        """Wake every process that waits (lock held)."""
-        if self._waiting[0]:
-            os.write(self._bell_writer, b"\0" * self._waiting[0])
-            self._waiting[0] = 0
+        """Wake every member that waits (lock held)."""
+        for member, waiting in enumerate(self._waiting):
+            if waiting:
+                self._waiting[member] = 0
+                os.write(self._bells[member][1], b"\0")
+
+    def close(self) -> None:
+        """Close this process's file and pipes of the lock (each fork has its own)."""
+        os.close(self._file)
+        for pipe in self._bells:
+            for end in pipe:
+                os.close(end)
 
 
 class Worker:
@@ -70,7 +92,7 @@ class Worker:
 
     def __init__(self, pid: int, reader: int):
         self.pid = pid
-        self.reader = reader  # the parent's end of the worker's pipe
+        self.reader = reader  # the parent's end of the worker's pipe; -1 once closed
         self.exit_code: int | None = None  # once it has ended
         self.received = bytearray()  # of the next message, what has come so far
 
@@ -106,7 +128,7 @@ def _run(target, args, writer: int, readers: list[int]) -> None:
         target(send, *args)
         status = 0
     except SystemExit as stop:
-        status = stop.code if isinstance(stop.code, int) else 0 if stop.code is None else 1
+        status = interrupts.exit_status(stop)
     except BaseException:
         import traceback  # 0.5 ms to import, for a failure
         traceback.print_exc()
@@ -128,7 +150,8 @@ def receive(live: list[Worker]):
             if not data:
                 live.remove(worker)
                 os.close(worker.reader)
-                worker.exit_code = os.waitstatus_to_exitcode(os.waitpid(worker.pid, 0)[1])
+                worker.reader = -1
+                worker.exit_code = _exit_code(worker)
                 yield worker, None
                 continue
             worker.received += data
@@ -142,13 +165,37 @@ def receive(live: list[Worker]):
 
 
 def stop(workers: list[Worker]) -> None:
-    """SIGTERM every worker not yet ended, and wait for them all."""
+    """SIGTERM every worker not yet ended and wait for them all: STOP_WAIT_S at most, then
+    SIGKILL (a worker that lost the SIGTERM, in code that loses exceptions, would bake on)."""
     for worker in workers:
         if worker.exit_code is None:
-            try:
-                os.kill(worker.pid, signal.SIGTERM)
-            except ProcessLookupError:  # ended, not yet waited for
-                pass
+            _signal(worker, signal.SIGTERM)
+    deadline = time.monotonic() + STOP_WAIT_S
     for worker in workers:
+        while worker.exit_code is None and time.monotonic() < deadline:
+            worker.exit_code = _exit_code(worker, os.WNOHANG)
+            if worker.exit_code is None:
+                time.sleep(0.005)
         if worker.exit_code is None:
-            worker.exit_code = os.waitstatus_to_exitcode(os.waitpid(worker.pid, 0)[1])
+            _signal(worker, signal.SIGKILL)
+            worker.exit_code = _exit_code(worker)
+        if worker.reader >= 0:
+            os.close(worker.reader)
+            worker.reader = -1
+
+
+def _signal(worker: Worker, number: int) -> None:
+    try:
+        os.kill(worker.pid, number)
+    except ProcessLookupError:  # ended, not yet waited for
+        pass
+
+
+def _exit_code(worker: Worker, options: int = 0) -> int | None:
+    """Its exit code once it has ended (None for os.WNOHANG while it runs); a worker already
+    waited for by a `receive` that was stopped before it kept the code ends with 0."""
+    try:
+        pid, status = os.waitpid(worker.pid, options)
+    except ChildProcessError:
+        return 0
+    return os.waitstatus_to_exitcode(status) if pid else None

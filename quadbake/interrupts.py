@@ -1,8 +1,10 @@
 """How a bake stops when asked to: Ctrl-C (SIGINT) and SIGTERM.
 
-Some code loses an exception raised inside it: usd-core's module loader and Python's at-fork
-hooks each report one as a warning and carry on, so a Ctrl-C arriving there would be ignored
-and the bake go on. Such code runs with both signals held; they arrive when it is done.
+Some code loses an exception raised inside it: usd-core's module loader, Python's own import
+machinery (a callback that frees a module's lock) and Python's at-fork hooks each report one as
+a warning and carry on, so a Ctrl-C arriving there would be ignored and the bake go on. Such
+code (forks, and imports after start-up) runs with both signals held; they arrive when it is
+done.
 """
 
 from __future__ import annotations
@@ -79,3 +81,8 @@ def terminate_unwinds():
         yield
     finally:
         signal.signal(signal.SIGTERM, previous)
+
+
+def exit_status(stop: SystemExit) -> int:
+    """The process's exit status for a SystemExit, as Python's own exit gives it."""
+    return stop.code if isinstance(stop.code, int) else 0 if stop.code is None else 1

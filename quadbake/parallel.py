@@ -39,6 +39,9 @@ from .settings import Settings
 # Clips left on the board wait as files; past this many bytes of them, a quick worker writes
 # the slow-starting outputs itself (paying the import once: a clip that large bakes for longer).
 MOST_BYTES_LEFT = 64 * 2**20
+# How often an idle worker looks whether its parent is still there, where the kernel does not
+# tell it (no PR_SET_PDEATHSIG: not Linux).
+IDLE_LOOK_S = 1.0
 
 # The state of each output on the board.
 KEPT = 0  # its job is untaken, or its baker holds it
@@ -58,28 +61,30 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: S
         return
     started: list[forked.Worker] = []
     with tempfile.TemporaryDirectory(prefix="quadbake-") as folder:
-        board = _board(jobs, skeleton_name, settings, options, measure, tolerance_m,
+        board = _board(jobs, workers, skeleton_name, settings, options, measure, tolerance_m,
                        Path(folder))
-        quick_workers = 1 if board.slow_formats else workers
         try:
             with interrupts.held():  # fork's hooks lose a Ctrl-C
-                for index in range(workers):
-                    started.append(forked.start(_worker, board, index >= quick_workers,
-                                                workers=started))
+                for member in range(workers):
+                    started.append(forked.start(_worker, board, member, workers=started))
             yield from _collect(board, list(started))
         finally:
             # After a Ctrl-C, a SIGTERM or a worker's failure, stop the others (a second Ctrl-C
             # waits): SIGTERM unwinds a worker, so write_atomically removes a file it had begun.
-            with interrupts.held():
-                forked.stop(started)
+            try:
+                with interrupts.held():
+                    forked.stop(started)
+            finally:
+                board.lock.close()
 
 
 @dataclass(frozen=True)
 class _Board:
     """What every worker inherits at fork: the batch, and the board where the workers meet.
 
-    Outputs are numbered job by job in the jobs' order of outputs ("slots"). Everything shared
-    is read and changed with `lock` held; its bell wakes idle workers.
+    Outputs are numbered job by job in the jobs' order of outputs ("slots"); workers are the
+    lock's members, numbered from 0, the quick ones first. Everything shared is read and changed
+    with `lock` held; its bells wake idle workers.
     """
 
     jobs: list[batch.Job]
@@ -94,29 +99,33 @@ class _Board:
     slot_job: list[int]
     slot_is_slow: list[bool]  # slow-starting format
     slow_formats: list[str]  # each slow worker imports their writers first
+    quick_workers: int
     lock: forked.Lock
     states: memoryview  # KEPT, LEFT or TAKEN, for every slot
     # [the index of the first job nobody has taken, quick workers idle, slow workers idle,
     # bytes of the job files in `folder`]
     counts: memoryview
+    file_bytes: memoryview  # of each job's file, 0 while it has none
+
+    def writes_slow(self, member: int) -> bool:
+        return member >= self.quick_workers
 
     def output(self, slot: int) -> tuple[Path, str]:
         job = self.slot_job[slot]
         return self.jobs[job].outputs[slot - self.first_slot[job]]
 
-    def slots(self, job: int, slow_first: bool) -> list[int]:
-        slots = range(self.first_slot[job], self.first_slot[job + 1])
-        return sorted(slots, key=lambda slot: not self.slot_is_slow[slot]) if slow_first \
-            else list(slots)
+    def job_slots(self, job: int) -> range:
+        return range(self.first_slot[job], self.first_slot[job + 1])
 
     def job_file(self, job: int) -> Path:
         return self.folder / f"{job}.pickle"
 
-    def next_task(self, writes_slow: bool) -> tuple | None:
+    def next_task(self, member: int) -> tuple | None:
         """What this worker does next: ("write", slot, its job's file opened or why it could
         not be) for an output left on the board, else ("bake", job) for a job nobody has taken;
         None when nothing is left. Waits while a baker may yet leave an output this worker
         can write."""
+        writes_slow = self.writes_slow(member)
         with self.lock:
             while True:
                 slot = self._left_slot(writes_slow)
@@ -130,8 +139,10 @@ class _Board:
                     return None
                 idle = SLOW_IDLE if writes_slow else QUICK_IDLE
                 self.counts[idle] += 1
-                self.lock.wait()
+                self.lock.wait(member, IDLE_LOOK_S)
                 self.counts[idle] -= 1
+                if os.getppid() != self.parent_pid:
+                    sys.exit(128 + signal.SIGTERM)  # as the kernel's signal would have
 
     def someone_idle_for(self, slots: list[int]) -> bool:
         """Is a worker waiting that could write one of these?"""
@@ -139,23 +150,23 @@ class _Board:
             return self.counts[SLOW_IDLE] > 0 or (self.counts[QUICK_IDLE] > 0 and not all(
                 self.slot_is_slow[slot] for slot in slots))
 
-    def leave(self, job: int, baked: batch.Baked, slots: list[int], has_file: bool) -> bool:
-        """Put these outputs on the board, writing the job's file unless `has_file`; False
-        (the baker keeps them) when that would pass MOST_BYTES_LEFT or the file cannot be
+    def leave(self, job: int, baked: batch.Baked, slots: list[int]) -> bool:
+        """Put these outputs on the board, with the job's file written first where it has none;
+        False (the baker keeps them) when that would pass MOST_BYTES_LEFT or the file cannot be
         written (a full temporary folder)."""
-        if not has_file:
-            data = pickle.dumps(baked, protocol=5)
-            with self.lock:
-                if self.counts[BYTES_LEFT] + len(data) > MOST_BYTES_LEFT:
+        if not self.file_bytes[job]:
+            with self.lock:  # before pickling: the clips' arrays are most of the file
+                if self.counts[BYTES_LEFT] + _clip_bytes(baked) > MOST_BYTES_LEFT:
                     return False
-                self.counts[BYTES_LEFT] += len(data)
+            data = pickle.dumps(baked, protocol=5)
             try:
                 self.job_file(job).write_bytes(data)
             except OSError:
                 self.job_file(job).unlink(missing_ok=True)
-                with self.lock:
-                    self.counts[BYTES_LEFT] -= len(data)
                 return False
+            with self.lock:
+                self.counts[BYTES_LEFT] += len(data)
+                self.file_bytes[job] = len(data)
         with self.lock:
             for slot in slots:
                 self.states[slot] = LEFT
@@ -172,7 +183,7 @@ class _Board:
     def drop(self, job: int) -> None:
         """A failed bake: none of its outputs will be written."""
         with self.lock:
-            for slot in range(self.first_slot[job], self.first_slot[job + 1]):
+            for slot in self.job_slots(job):
                 self.states[slot] = TAKEN
             self._wake_the_idle()
 
@@ -203,50 +214,56 @@ class _Board:
         try:
             file = path.open("rb")
         except OSError as error:
-            return f"{path}: cannot read the job left on the board ({error.strerror})"
-        self._forget_if_done(job)  # the file stays readable while open
+            file = f"{path}: cannot read the job left on the board ({error.strerror})"
+        self._forget_if_done(job)  # an open file stays readable
         return file
 
     def _forget_if_done(self, job: int) -> None:
         """Remove the job's file once none of its outputs is kept or left."""
-        first, end = self.first_slot[job], self.first_slot[job + 1]
-        if bytes(self.states[first:end]).count(TAKEN) < end - first:
+        slots = self.job_slots(job)
+        if not self.file_bytes[job] or \
+                bytes(self.states[slots.start:slots.stop]).count(TAKEN) < len(slots):
             return
-        path = self.job_file(job)
-        try:
-            self.counts[BYTES_LEFT] -= path.stat().st_size
-            path.unlink()
-        except FileNotFoundError:  # it never had one
-            pass
+        self.counts[BYTES_LEFT] -= self.file_bytes[job]
+        self.file_bytes[job] = 0
+        self.job_file(job).unlink(missing_ok=True)
 
     def _wake_the_idle(self) -> None:
         if self.counts[QUICK_IDLE] or self.counts[SLOW_IDLE]:
             self.lock.ring()
 
 
-def _board(jobs: list[batch.Job], skeleton_name: str, settings: Settings,
-           options: export.Options, measure: bool, tolerance_m: float | None, folder: Path,
-) -> _Board:
-    first_slot, slot_job, slot_is_slow = [0], [], []
+def _clip_bytes(baked: batch.Baked) -> int:
+    return sum(clip.times.nbytes + clip.local_translations.nbytes + clip.local_rotations.nbytes
+               for clip in baked.clips + (baked.reduced or ()))
+
+
+def _board(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: Settings,
+           options: export.Options, measure: bool, tolerance_m: float | None,
+           folder: Path) -> _Board:
+    first_slot, slot_job, slot_is_slow, slow_formats = [0], [], [], set()
     for index, job in enumerate(jobs):
         first_slot.append(first_slot[-1] + len(job.outputs))
         slot_job.extend([index] * len(job.outputs))
-        slot_is_slow.extend(export.FORMATS[name].slow_start for _, name in job.outputs)
+        for _, name in job.outputs:
+            slot_is_slow.append(export.FORMATS[name].slow_start)
+            if slot_is_slow[-1]:
+                slow_formats.add(name)
     return _Board(jobs, skeleton_name, settings, options, measure, tolerance_m, os.getpid(),
-                  folder, first_slot, slot_job, slot_is_slow,
-                  sorted({name for job in jobs for _, name in job.outputs
-                          if export.FORMATS[name].slow_start}),
-                  lock=forked.Lock(str(folder / "board.lock")),
+                  folder, first_slot, slot_job, slot_is_slow, sorted(slow_formats),
+                  quick_workers=1 if slow_formats else workers,
+                  lock=forked.Lock(str(folder / "board.lock"), workers),
                   states=forked.shared_memory(len(slot_job)),
-                  counts=forked.shared_memory(4 * 8).cast("q"))
+                  counts=forked.shared_memory(4 * 8).cast("q"),
+                  file_bytes=forked.shared_memory(8 * len(jobs)).cast("q"))
 
 
-def _work(board: _Board, writes_slow: bool, send) -> None:
+def _work(board: _Board, member: int, send) -> None:
     """Take tasks from the board until none is left. Each result goes back as ("baked", job,
     its batch.Baked without clips) or ("wrote", slot, the error line or None)."""
-    while (task := board.next_task(writes_slow)) is not None:
+    while (task := board.next_task(member)) is not None:
         if task[0] == "bake":
-            _bake(board, task[1], writes_slow, send)
+            _bake(board, task[1], member, send)
             continue
         _, slot, file = task
         if isinstance(file, str):
@@ -257,30 +274,31 @@ def _work(board: _Board, writes_slow: bool, send) -> None:
         send(("wrote", slot, batch.write_output(baked, board.output(slot), board.options)))
 
 
-def _bake(board: _Board, job: int, writes_slow: bool, send) -> None:
-    """Bake a job and write its outputs, leaving on the board those this worker cannot write
-    and, once another worker is idle, the rest."""
+def _bake(board: _Board, job: int, member: int, send) -> None:
+    """Bake a job and write its outputs (a slow worker the slow-starting ones first), leaving
+    on the board those this worker cannot write and, once another worker is idle, the rest."""
     baked = batch.bake_job(board.jobs[job], board.skeleton_name, board.settings, board.measure,
                            board.tolerance_m)
     send(("baked", job, replace(baked, rig=None, clips=(), reduced=None)))
     if baked.error is not None:
         board.drop(job)
         return
-    slots = board.slots(job, slow_first=writes_slow)
-    has_file = False
-    if not writes_slow:
+    slots = list(board.job_slots(job))
+    if board.writes_slow(member):
+        slots.sort(key=lambda slot: not board.slot_is_slow[slot])
+    else:
         slow = [slot for slot in slots if board.slot_is_slow[slot]]
-        if slow and board.leave(job, baked, slow, has_file):
-            slots, has_file = [slot for slot in slots if slot not in slow], True
+        if slow and board.leave(job, baked, slow):
+            slots = [slot for slot in slots if slot not in slow]
     for position, slot in enumerate(slots):
         rest = slots[position:]
-        if board.someone_idle_for(rest) and board.leave(job, baked, rest, has_file):
+        if board.someone_idle_for(rest) and board.leave(job, baked, rest):
             return
         board.keep(slot)
         send(("wrote", slot, batch.write_output(baked, board.output(slot), board.options)))
 
 
-def _worker(send, board: _Board, writes_slow: bool) -> None:
+def _worker(send, board: _Board, member: int) -> None:
     # Ctrl-C reaches the whole process group; the parent alone answers it, with SIGTERM, which
     # unwinds a worker like an exception.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -288,10 +306,10 @@ def _worker(send, board: _Board, writes_slow: bool) -> None:
     interrupts.release()
     try:
         interrupts.stop_with_parent(board.parent_pid)
-        if writes_slow:  # while the quick worker bakes
+        if board.writes_slow(member):  # while the quick worker bakes
             for name in board.slow_formats:
                 export.import_writer(name)
-        _work(board, writes_slow, send)
+        _work(board, member, send)
     except BrokenPipeError:  # the parent is gone: nobody wants the rest
         sys.exit(1)
     finally:
@@ -308,7 +326,7 @@ def _collect(board: _Board, live: list[forked.Worker]):
 
     def done(job: int) -> bool:
         return job in baked and (baked[job].error is not None or all(
-            slot in errors for slot in range(board.first_slot[job], board.first_slot[job + 1])))
+            slot in errors for slot in board.job_slots(job)))
 
     def unfinished() -> str:
         left = sum(not done(job) for job in range(next_index, count))
@@ -324,9 +342,8 @@ def _collect(board: _Board, live: list[forked.Worker]):
         kind, index, result = message
         (baked if kind == "baked" else errors)[index] = result
         while next_index < count and done(next_index):
-            slots = range(board.first_slot[next_index], board.first_slot[next_index + 1])
-            yield batch.outcome(baked.pop(next_index), tuple(errors.pop(slot, None)
-                                                             for slot in slots))
+            yield batch.outcome(baked.pop(next_index), tuple(
+                errors.pop(slot, None) for slot in board.job_slots(next_index)))
             next_index += 1
     if next_index < count:
         raise QuadbakeError(f"the batch's workers stopped with {unfinished()}")

@@ -12,11 +12,14 @@ the leg), so duty factors fall as speed rises, as measured in horses (0.47 to 0.
 from __future__ import annotations
 
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from . import reference
 from .errors import QuadbakeError
 from .reference import GRAVITY
-from .spec import GaitSpec
+
+if TYPE_CHECKING:  # a batch's parent checks --speed without numpy (see batch.py)
+    from .spec import GaitSpec
 
 # (gait, highest Froude number it is used at). Walk to trot at Fr 0.35 (the reference,
 # Griffin et al. 2004); trot to canter and canter to gallop where horses change, about 5 and

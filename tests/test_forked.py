@@ -7,7 +7,7 @@ import os
 import signal
 import time
 
-from quadbake import forked
+from quadbake import forked, interrupts
 
 
 def received(workers):
@@ -42,7 +42,7 @@ def test_a_failing_worker_ends_with_its_status_and_a_traceback(capfd):
 
 
 def test_the_lock_keeps_out_another_process_until_let_go(tmp_path):
-    lock = forked.Lock(str(tmp_path / "lock"))
+    lock = forked.Lock(str(tmp_path / "lock"), 1)
 
     def target(send):
         with lock:
@@ -56,49 +56,75 @@ def test_the_lock_keeps_out_another_process_until_let_go(tmp_path):
     assert taken >= let_go
 
 
-def test_the_bell_wakes_a_waiting_process(tmp_path):
-    lock = forked.Lock(str(tmp_path / "lock"))
-    counts = forked.shared_memory(8).cast("q")
+def test_a_process_that_dies_holding_the_lock_lets_it_go(tmp_path):
+    lock = forked.Lock(str(tmp_path / "lock"), 1)
 
     def target(send):
+        lock.__enter__()
+        os._exit(3)
+
+    worker = forked.start(target, workers=[])
+    received([worker])
+    assert worker.exit_code == 3
+    with lock:  # no wait for ever
+        pass
+
+
+def wait_until_waiting(lock, member):
+    deadline = time.monotonic() + 30
+    while True:
         with lock:
-            counts[0] = 1
-            while counts[0] != 2:
-                lock.wait()
+            if lock._waiting[member]:
+                return
+        assert time.monotonic() < deadline
+        time.sleep(0.001)
+
+
+def test_a_ring_wakes_the_members_waiting_then_and_no_other(tmp_path):
+    lock = forked.Lock(str(tmp_path / "lock"), 2)
+
+    def target(send, member):
+        with lock:
+            started = time.monotonic()
+            lock.wait(member, 30.0 if member == 0 else 0.5)
+        send(time.monotonic() - started)
+
+    first = forked.start(target, 0, workers=[])
+    wait_until_waiting(lock, 0)
+    with lock:
+        lock.ring()
+    second = forked.start(target, 1, workers=[first])  # waits after the ring
+    waits = {pid: wait for pid, wait in received([first, second]) if wait is not None}
+    assert waits[first.pid] < 10  # rung, not timed out
+    assert waits[second.pid] >= 0.45  # timed out: the ring was not for it
+
+
+def test_stop_ends_a_waiting_worker_that_unwinds_on_sigterm(tmp_path):
+    lock = forked.Lock(str(tmp_path / "lock"), 1)
+
+    def target(send):
+        signal.signal(signal.SIGTERM, interrupts.exit_on_terminate)
+        with lock:
+            lock.wait(0, 60.0)
         send("woken")
 
     worker = forked.start(target, workers=[])
-    deadline = time.monotonic() + 30
-    while True:  # until the worker waits
-        with lock:
-            if counts[0] == 1 and lock._waiting[0] == 1:
-                counts[0] = 2
-                lock.ring()
-                break
-        assert time.monotonic() < deadline
-        time.sleep(0.001)
-    assert received([worker]) == [(worker.pid, "woken"), (worker.pid, None)]
+    wait_until_waiting(lock, 0)
+    forked.stop([worker])
+    assert worker.exit_code == 128 + signal.SIGTERM
+    with lock:  # let go as it unwound
+        pass
 
 
-def test_stop_ends_a_worker_that_waits_for_ever(tmp_path):
-    lock = forked.Lock(str(tmp_path / "lock"))
+def test_stop_kills_a_worker_that_ignores_sigterm(tmp_path, monkeypatch):
+    monkeypatch.setattr(forked, "STOP_WAIT_S", 0.2)
 
     def target(send):
-        send("waiting")
-        with lock:
-            lock.wait()
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        send("ignoring")
+        time.sleep(60)
 
     worker = forked.start(target, workers=[])
-    messages = forked.receive([worker])
-    assert next(messages) == (worker, "waiting")
+    assert next(forked.receive([worker])) == (worker, "ignoring")
     forked.stop([worker])
-    assert worker.exit_code == -signal.SIGTERM
-    assert not _running(worker.pid)
-
-
-def _running(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return True
+    assert worker.exit_code == -signal.SIGKILL and worker.reader == -1

@@ -44,9 +44,9 @@ def files_of(folder):
 
 @pytest.mark.parametrize("formats, jobs, bytes_left", [
     ("glb,usdc,bvh", "2", parallel.MOST_BYTES_LEFT),  # one quick worker, one slow
-    ("usdc,glb", "3", parallel.MOST_BYTES_LEFT),  # two slow workers share the USD files
-    ("glb,usdc,bvh", "2", 0),  # nothing may wait: the quick worker writes USD itself
-    ("glb,bvh", "2", parallel.MOST_BYTES_LEFT),  # nothing slow-starting: quick workers only
+    ("usdc,glb", "3", parallel.MOST_BYTES_LEFT),  # one quick worker, two slow
+    ("glb,usdc,bvh", "2", 0),  # nothing may be left on the board
+    ("glb,bvh", "2", parallel.MOST_BYTES_LEFT),  # nothing slow-starting: two quick workers
 ])
 def test_several_processes_write_the_same_files_as_one(tmp_path, monkeypatch, formats, jobs,
                                                        bytes_left):
@@ -74,19 +74,6 @@ def test_a_batchs_parent_forks_its_workers_without_numpy_or_usd_core(tmp_path):
                           timeout=120)
     assert done.stdout.strip() == "[]", done.stderr
     assert sorted(files_of(out)) == ["trot.glb", "trot.usdc", "walk.glb", "walk.usdc"]
-
-
-def test_a_full_temporary_folder_leaves_the_usd_to_the_quick_worker(tmp_path, monkeypatch):
-    # Where a job's file cannot be written, as in a full folder, its baker keeps the outputs.
-    monkeypatch.setattr(parallel._Board, "job_file",
-                        lambda board, job: tmp_path / "missing" / f"{job}.pickle")
-    gaits = copy_gaits(tmp_path, ("walk", "trot"))
-    for count in ("1", "2"):
-        result = run("--gait", str(gaits), "-o", f"{tmp_path}/out{count}/", "--format",
-                     "glb,usdc", "--jobs", count)
-        assert result.exit_code == 0, result.stderr
-    assert len(files_of(tmp_path / "out1")) == 4
-    assert files_of(tmp_path / "out1") == files_of(tmp_path / "out2")
 
 
 def test_a_batch_without_fork_runs_on_a_plain_pool(tmp_path, monkeypatch):
@@ -132,12 +119,16 @@ def test_an_output_that_fails_keeps_the_jobs_other_outputs(tmp_path, monkeypatch
                                                                                 "walk")]
 
 
+QUICK, SLOW = 0, 1  # the members of a board for two workers with USD to write
+
+
 def board_for(tmp_path, formats=("glb", "usdc", "bvh")):
-    """A board of one job, the trot in `formats` into tmp_path/out, its files in tmp_path."""
+    """A board for two workers of one job, the trot in `formats` into tmp_path/out, its files
+    in tmp_path."""
     (tmp_path / "out").mkdir()
     job = batch.Job((ROOT / "gaits" / "trot.yaml",),
                     tuple((tmp_path / "out" / f"trot.{name}", name) for name in formats))
-    board = parallel._board([job], "horse", bake.Settings(), export.Options(), False, None,
+    board = parallel._board([job], 2, "horse", bake.Settings(), export.Options(), False, None,
                             tmp_path)
     return job, board
 
@@ -154,42 +145,70 @@ def files_at_home(tmp_path, job):
 def test_a_quick_worker_leaves_the_usd_on_the_board_and_writes_the_rest(tmp_path):
     job, board = board_for(tmp_path)
     sent = []
-    assert board.next_task(writes_slow=False) == ("bake", 0)
-    parallel._bake(board, 0, False, sent.append)
+    assert board.next_task(QUICK) == ("bake", 0)
+    parallel._bake(board, 0, QUICK, sent.append)
     glb, usdc, bvh = range(3)
     assert [(kind, index) for kind, index, _ in sent] == [("baked", 0), ("wrote", glb),
                                                          ("wrote", bvh)]
     assert list(board.states) == [parallel.TAKEN, parallel.LEFT, parallel.TAKEN]
-    assert board.job_file(0).exists() and board.counts[parallel.BYTES_LEFT] > 0
-    assert board.next_task(writes_slow=False) is None  # a quick worker cannot write it
-    kind, slot, file = board.next_task(writes_slow=True)
+    file_bytes = board.job_file(0).stat().st_size
+    assert board.counts[parallel.BYTES_LEFT] == board.file_bytes[0] == file_bytes > 0
+    assert board.next_task(QUICK) is None  # a quick worker cannot write it
+    kind, slot, file = board.next_task(SLOW)
     assert (kind, slot) == ("write", usdc)
-    assert not board.job_file(0).exists() and board.counts[parallel.BYTES_LEFT] == 0  # read while open
+    assert not board.job_file(0).exists()  # the last output taken: removed, and read while open
+    assert board.counts[parallel.BYTES_LEFT] == board.file_bytes[0] == 0
     with file:
         baked = pickle.load(file)
     assert batch.write_output(baked, board.output(slot), board.options) is None
-    assert board.next_task(writes_slow=True) is None
+    assert board.next_task(SLOW) is None
     assert files_of(tmp_path / "out") == files_at_home(tmp_path, job)
 
 
 def test_with_a_worker_idle_a_baker_leaves_every_output_it_has_not_begun(tmp_path):
     job, board = board_for(tmp_path)
-    board.counts[parallel.QUICK_IDLE] = 1  # as though a quick worker waited
+    board.counts[parallel.QUICK_IDLE] = 1  # as though the quick worker waited
     sent = []
-    assert board.next_task(writes_slow=True) == ("bake", 0)
-    parallel._bake(board, 0, True, sent.append)
+    assert board.next_task(SLOW) == ("bake", 0)
+    parallel._bake(board, 0, SLOW, sent.append)
     assert [kind for kind, _, _ in sent] == ["baked"]
     assert list(board.states) == [parallel.LEFT] * 3
     board.counts[parallel.QUICK_IDLE] = 0
-    taken = [board.next_task(writes_slow=False), board.next_task(writes_slow=True),
-             board.next_task(writes_slow=True)]
+    taken = [board.next_task(QUICK), board.next_task(SLOW), board.next_task(SLOW)]
     assert [slot for _, slot, _ in taken] == [0, 1, 2]  # glb; then usdc, a slow one, first
     for _, slot, file in taken:
         with file:
             assert batch.write_output(pickle.load(file), board.output(slot), board.options) \
                 is None
-    assert not board.job_file(0).exists() and board.next_task(writes_slow=False) is None
+    assert not board.job_file(0).exists() and board.next_task(QUICK) is None
     assert files_of(tmp_path / "out") == files_at_home(tmp_path, job)
+
+
+def test_where_the_jobs_file_cannot_be_written_the_quick_worker_writes_the_usd(tmp_path,
+                                                                               monkeypatch):
+    # As in a full temporary folder.
+    monkeypatch.setattr(parallel._Board, "job_file",
+                        lambda board, job: tmp_path / "missing" / f"{job}.pickle")
+    job, board = board_for(tmp_path)
+    sent = []
+    assert board.next_task(QUICK) == ("bake", 0)
+    parallel._bake(board, 0, QUICK, sent.append)
+    assert [(kind, index, error) for kind, index, error in sent[1:]] == [
+        ("wrote", 0, None), ("wrote", 1, None), ("wrote", 2, None)]
+    assert list(board.states) == [parallel.TAKEN] * 3
+    assert board.counts[parallel.BYTES_LEFT] == 0 and board.next_task(SLOW) is None
+    assert files_of(tmp_path / "out") == files_at_home(tmp_path, job)
+
+
+def test_a_job_file_gone_fails_that_output_in_one_line(tmp_path):
+    job, board = board_for(tmp_path)
+    assert board.next_task(QUICK) == ("bake", 0)
+    parallel._bake(board, 0, QUICK, [].append)
+    board.job_file(0).unlink()  # a disk error, say
+    kind, slot, error = board.next_task(SLOW)
+    assert (kind, slot) == ("write", 1)
+    assert error.startswith(f"{board.job_file(0)}: cannot read the job left on the board")
+    assert board.counts[parallel.BYTES_LEFT] == 0 and board.next_task(SLOW) is None
 
 
 def test_a_ctrl_c_while_held_arrives_when_let_go():
@@ -212,8 +231,18 @@ def test_a_worker_that_dies_stops_the_batch_in_one_line(tmp_path, monkeypatch):
     assert result.stderr.strip().splitlines()[-1] == (
         "quadbake: error: a batch worker stopped (exit status 3) with 3 of 3 jobs unfinished")
     assert "Traceback" not in result.stderr
-    assert not out.exists()  # each worker died at its first output
     assert not list(tmp_path.glob("quadbake-*"))  # the folder of the jobs' files
+
+
+def test_an_aborted_batch_leaves_no_file_descriptor_open(tmp_path, monkeypatch):
+    monkeypatch.setattr(batch, "write_output", lambda *args, **kwargs: os._exit(3))
+    gaits = copy_gaits(tmp_path, ("walk", "trot"))
+    before = len(os.listdir("/proc/self/fd"))
+    for _ in range(3):
+        result = run("--gait", str(gaits), "-o", f"{tmp_path}/out/", "--format", "glb,usdc",
+                     "--jobs", "2")
+        assert result.exit_code == 2
+    assert len(os.listdir("/proc/self/fd")) == before
 
 
 def start_batch(tmp_path, jobs: str = "2"):
@@ -267,6 +296,26 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jo
     assert running_in_group(batch_run.pid) == []  # no worker is left in the batch's group
 
 
+@pytest.mark.parametrize("delay_s", [0.05, 0.12, 0.2])
+def test_a_ctrl_c_while_the_workers_start_stops_the_batch(tmp_path, delay_s):
+    # The parent plans, the workers import numpy, the bake and usd-core: code that loses an
+    # exception raised inside it, so a stop must not depend on a worker's SIGTERM arriving.
+    out, folder = tmp_path / "out", tmp_path / "tmp"
+    folder.mkdir()
+    batch_run = subprocess.Popen(
+        [SCRIPT, "--gait", str(ROOT / "gaits"), "-o", f"{out}/", "--format", "glb,usdc,bvh",
+         "--fps", "60", "--seconds", "20", "--jobs", "2"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        env={**os.environ, "TMPDIR": str(folder)})
+    time.sleep(delay_s)
+    os.killpg(batch_run.pid, signal.SIGINT)
+    _, stderr = batch_run.communicate(timeout=60)
+    assert batch_run.returncode != 0, stderr
+    assert running_in_group(batch_run.pid) == []
+    assert not out.exists() or not [path for path in out.iterdir() if ".partial" in path.name]
+    assert not list(folder.iterdir())
+
+
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the kernel's parent-death "
                     "signal and /proc are Linux's; elsewhere a worker stops at its next outcome")
 def test_workers_stop_when_the_parent_is_killed(tmp_path):
@@ -281,3 +330,33 @@ def test_workers_stop_when_the_parent_is_killed(tmp_path):
     assert len(set(out.iterdir()) - written) <= 2  # stopped then, not baking on alone
     assert not [path for path in out.iterdir() if ".partial" in path.name]
     assert not list(folder.iterdir())  # the folder of the jobs' files
+
+
+def test_an_idle_worker_stops_once_its_parent_is_gone_without_the_kernels_word(tmp_path):
+    # As on systems with no parent-death signal: the worker that waits for the other's outputs
+    # looks for its parent every parallel.IDLE_LOOK_S.
+    out = tmp_path / "out"
+    code = ("import sys, time\nfrom quadbake import batch, cli, interrupts\n"
+            "interrupts.stop_with_parent = lambda parent_pid: None\n"
+            "bake_job = batch.bake_job\n"
+            "def slow(job, *args, **kwargs):\n"
+            "    if job.gaits[0].stem == 'trot':\n        time.sleep(120)\n"
+            "    return bake_job(job, *args, **kwargs)\n"
+            "batch.bake_job = slow\n"
+            f"sys.argv = ['quadbake', '--gait', 'walk', '--gait', 'trot', '-o', '{out}/',"
+            " '--format', 'glb', '--jobs', '2']\n"
+            "cli.run()\n")
+    batch_run = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        while not (out / "walk.glb").exists():
+            assert batch_run.poll() is None
+            time.sleep(0.01)
+        batch_run.kill()
+        batch_run.wait(timeout=60)
+        deadline = time.monotonic() + 10 * parallel.IDLE_LOOK_S
+        while len(running_in_group(batch_run.pid)) > 1 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert len(running_in_group(batch_run.pid)) == 1  # the one still baking the trot
+    finally:
+        os.killpg(batch_run.pid, signal.SIGKILL)

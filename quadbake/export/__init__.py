@@ -23,8 +23,8 @@ class Format:
     module: str
     several_clips: bool  # can one file hold several clips (one animation each)?
     # Is the writer's library slow to start (usd-core: 0.15 s to import, 0.03 s more for its
-    # first file)? A job writes these outputs last; a batch on several processes imports the
-    # library once (parallel.py).
+    # first file)? A batch on several processes keeps it out of the worker that bakes first
+    # (parallel.py).
     slow_start: bool = False
 
 
