@@ -181,9 +181,10 @@ def test_two_bakes_are_byte_identical(tmp_path, suffix):
 def test_an_installed_wheel_finds_its_presets_and_skeletons_by_name(tmp_path):
     """Built and installed apart from the checkout, `--gait amble` still resolves."""
     wheels = tmp_path / "wheels"
+    # With the dev extras' hatchling: no build environment to make (2 s) on every run.
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--disable-pip-version-check", "-w", str(wheels), str(ROOT)],
-                   check=True, timeout=600)
+                    "--no-build-isolation", "--disable-pip-version-check", "-w", str(wheels),
+                    str(ROOT)], check=True, timeout=600)
     site = tmp_path / "site"
     subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
                     "--disable-pip-version-check", "--target", str(site),

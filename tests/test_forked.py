@@ -86,7 +86,7 @@ def test_a_ring_wakes_the_members_waiting_then_and_no_other(tmp_path):
     def target(send, member):
         with lock:
             started = time.monotonic()
-            lock.wait(member, 30.0 if member == 0 else 0.5)
+            lock.wait(member, 30.0 if member == 0 else 0.2)
         send(time.monotonic() - started)
 
     first = forked.start(target, 0, workers=[])
@@ -96,7 +96,7 @@ def test_a_ring_wakes_the_members_waiting_then_and_no_other(tmp_path):
     second = forked.start(target, 1, workers=[first])  # waits after the ring
     waits = {pid: wait for pid, wait in received([first, second]) if wait is not None}
     assert waits[first.pid] < 10  # rung, not timed out
-    assert waits[second.pid] >= 0.45  # timed out: the ring was not for it
+    assert waits[second.pid] >= 0.19  # timed out: the ring was not for it
 
 
 def test_stop_ends_a_waiting_worker_that_unwinds_on_sigterm(tmp_path):

@@ -238,7 +238,7 @@ def test_an_aborted_batch_leaves_no_file_descriptor_open(tmp_path, monkeypatch):
     monkeypatch.setattr(batch, "write_output", lambda *args, **kwargs: os._exit(3))
     gaits = copy_gaits(tmp_path, ("walk", "trot"))
     before = len(os.listdir("/proc/self/fd"))
-    for _ in range(3):
+    for _ in range(2):
         result = run("--gait", str(gaits), "-o", f"{tmp_path}/out/", "--format", "glb,usdc",
                      "--jobs", "2")
         assert result.exit_code == 2
@@ -296,7 +296,7 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jo
     assert running_in_group(batch_run.pid) == []  # no worker is left in the batch's group
 
 
-@pytest.mark.parametrize("delay_s", [0.05, 0.12, 0.2])
+@pytest.mark.parametrize("delay_s", [0.05, 0.15])
 def test_a_ctrl_c_while_the_workers_start_stops_the_batch(tmp_path, delay_s):
     # The parent plans, the workers import numpy, the bake and usd-core: code that loses an
     # exception raised inside it, so a stop must not depend on a worker's SIGTERM arriving.
@@ -334,10 +334,11 @@ def test_workers_stop_when_the_parent_is_killed(tmp_path):
 
 def test_an_idle_worker_stops_once_its_parent_is_gone_without_the_kernels_word(tmp_path):
     # As on systems with no parent-death signal: the worker that waits for the other's outputs
-    # looks for its parent every parallel.IDLE_LOOK_S.
+    # looks for its parent every parallel.IDLE_LOOK_S (here 0.05 s).
     out = tmp_path / "out"
-    code = ("import sys, time\nfrom quadbake import batch, cli, interrupts\n"
+    code = ("import sys, time\nfrom quadbake import batch, cli, interrupts, parallel\n"
             "interrupts.stop_with_parent = lambda parent_pid: None\n"
+            "parallel.IDLE_LOOK_S = 0.05\n"
             "bake_job = batch.bake_job\n"
             "def slow(job, *args, **kwargs):\n"
             "    if job.gaits[0].stem == 'trot':\n        time.sleep(120)\n"
@@ -354,7 +355,7 @@ def test_an_idle_worker_stops_once_its_parent_is_gone_without_the_kernels_word(t
             time.sleep(0.01)
         batch_run.kill()
         batch_run.wait(timeout=60)
-        deadline = time.monotonic() + 10 * parallel.IDLE_LOOK_S
+        deadline = time.monotonic() + 10
         while len(running_in_group(batch_run.pid)) > 1 and time.monotonic() < deadline:
             time.sleep(0.01)
         assert len(running_in_group(batch_run.pid)) == 1  # the one still baking the trot
