@@ -241,7 +241,7 @@ def main() -> None:
                 [batch_command(one, clip_seconds, 1), batch_command(two, clip_seconds, 2),
                  at_once([batch_command(out / f"batch{clip_seconds}_{side}", clip_seconds, 1)
                           for side in ("a", "b")])],
-                # The 0.7 s batch's ratio moves by some 5 % from turn to turn on a shared
+                # The 0.7 s batch's ratio moves by 10 % and more from turn to turn on a shared
                 # machine: twice the turns for its median.
                 2 * repeats + 1 if clip_seconds <= 10 else max(3, repeats // 2))
             ceiling = 2 * side_by_side
