@@ -54,12 +54,18 @@ def release() -> None:
 
 def stop_with_parent(parent_pid: int) -> None:
     """In a forked worker: a SIGTERM when the parent dies (Linux: the kernel sends it), rather
-    than baking on alone; on other systems the worker stops at its next word to the parent."""
+    than baking on alone; on other systems the worker stops at its next word to the parent, or
+    when it next looks (exit_if_orphaned)."""
     if sys.platform.startswith("linux"):
         import ctypes  # 1.5 ms to import: workers only
         set_parent_death_signal = 1  # PR_SET_PDEATHSIG
         ctypes.CDLL(None).prctl(set_parent_death_signal, signal.SIGTERM)
-    if os.getppid() != parent_pid:  # it died before that was set
+    exit_if_orphaned(parent_pid)  # it may have died before that was set
+
+
+def exit_if_orphaned(parent_pid: int) -> None:
+    """Exit as the parent-death signal would have, if the parent is gone."""
+    if os.getppid() != parent_pid:
         sys.exit(128 + signal.SIGTERM)
 
 

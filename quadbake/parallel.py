@@ -141,8 +141,7 @@ class _Board:
                 self.counts[idle] += 1
                 self.lock.wait(member, IDLE_LOOK_S)
                 self.counts[idle] -= 1
-                if os.getppid() != self.parent_pid:
-                    sys.exit(128 + signal.SIGTERM)  # as the kernel's signal would have
+                interrupts.exit_if_orphaned(self.parent_pid)
 
     def someone_idle_for(self, slots: list[int]) -> bool:
         """Is a worker waiting that could write one of these?"""
@@ -154,6 +153,7 @@ class _Board:
         """Put these outputs on the board, with the job's file written first where it has none;
         False (the baker keeps them) when that would pass MOST_BYTES_LEFT or the file cannot be
         written (a full temporary folder)."""
+        written = 0  # bytes of the job's file, where this call writes it
         if not self.file_bytes[job]:
             with self.lock:  # before pickling: the clips' arrays are most of the file
                 if self.counts[BYTES_LEFT] + _clip_bytes(baked) > MOST_BYTES_LEFT:
@@ -164,10 +164,11 @@ class _Board:
             except OSError:
                 self.job_file(job).unlink(missing_ok=True)
                 return False
-            with self.lock:
-                self.counts[BYTES_LEFT] += len(data)
-                self.file_bytes[job] = len(data)
+            written = len(data)
         with self.lock:
+            if written:
+                self.counts[BYTES_LEFT] += written
+                self.file_bytes[job] = written
             for slot in slots:
                 self.states[slot] = LEFT
             self._wake_the_idle()

@@ -245,9 +245,9 @@ def test_an_aborted_batch_leaves_no_file_descriptor_open(tmp_path, monkeypatch):
     assert len(os.listdir("/proc/self/fd")) == before
 
 
-def start_batch(tmp_path, jobs: str = "2"):
-    """Every preset in three formats, 60 s clips (seconds of work), once its first file is in
-    place; in a process group of its own, the folder of its jobs' files under tmp_path/tmp."""
+def launch_batch(tmp_path, jobs: str = "2"):
+    """Every preset in three formats, 60 s clips (seconds of work), just started; in a process
+    group of its own, the folder of its jobs' files under tmp_path/tmp."""
     out, folder = tmp_path / "out", tmp_path / "tmp"
     folder.mkdir()
     batch_run = subprocess.Popen(
@@ -255,6 +255,12 @@ def start_batch(tmp_path, jobs: str = "2"):
          "--fps", "60", "--seconds", "60", "--jobs", jobs],
         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
         env={**os.environ, "TMPDIR": str(folder)})
+    return batch_run, out, folder
+
+
+def start_batch(tmp_path, jobs: str = "2"):
+    """launch_batch's batch, once its first file is in place."""
+    batch_run, out, folder = launch_batch(tmp_path, jobs)
     while not (out.is_dir() and any(out.iterdir())):
         assert batch_run.poll() is None, batch_run.stderr.read()
         time.sleep(0.01)
@@ -300,13 +306,7 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jo
 def test_a_ctrl_c_while_the_workers_start_stops_the_batch(tmp_path, delay_s):
     # The parent plans, the workers import numpy, the bake and usd-core: code that loses an
     # exception raised inside it, so a stop must not depend on a worker's SIGTERM arriving.
-    out, folder = tmp_path / "out", tmp_path / "tmp"
-    folder.mkdir()
-    batch_run = subprocess.Popen(
-        [SCRIPT, "--gait", str(ROOT / "gaits"), "-o", f"{out}/", "--format", "glb,usdc,bvh",
-         "--fps", "60", "--seconds", "20", "--jobs", "2"],
-        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
-        env={**os.environ, "TMPDIR": str(folder)})
+    batch_run, out, folder = launch_batch(tmp_path)
     time.sleep(delay_s)
     os.killpg(batch_run.pid, signal.SIGINT)
     _, stderr = batch_run.communicate(timeout=60)
