@@ -1,9 +1,9 @@
 """From what the user asked (gaits, an output file or folder, formats) to independent jobs, and
-running one job. A job bakes its gaits and writes each of its outputs; a failing bake or output
+running them. A job bakes its gaits and writes each of its outputs; a failing bake or output
 reports its error and leaves the other jobs, and the job's other outputs, to be written.
 
 Planning needs no numpy: the bake's modules are imported where a job is baked, so that a batch's
-parent plans and forks its workers (parallel.py) before any of them is imported.
+parent plans and starts its worker processes (parallel.py) before any of them is imported.
 """
 
 from __future__ import annotations
@@ -13,14 +13,15 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import export, interrupts, resources
+from . import export, interrupts
 from .errors import QuadbakeError
 from .files import check_folder
+from .inputs import resources
 from .settings import Settings
 
 if TYPE_CHECKING:
-    from .clip import Clip
-    from .skeleton import Skeleton
+    from .rig.clip import Clip
+    from .rig.skeleton import Skeleton
 
 
 @dataclass(frozen=True)
@@ -37,22 +38,25 @@ class Job:
 
 @dataclass(frozen=True)
 class Outcome:
+    """What became of a job: the files written, (name, keys) of each clip baked, what each bake
+    measured (where asked), and each error (the bake's, or each failed output's)."""
+
     job: Job
     written: tuple[Path, ...]
-    clips: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
-    reports: tuple[dict, ...]  # what each bake measured, where asked
-    errors: tuple[str, ...]  # one line each: the bake's, or each output's that failed
+    clips: tuple[tuple[str, int], ...]
+    reports: tuple[dict, ...]
+    errors: tuple[QuadbakeError, ...]
 
 
 def expand_gaits(names: list[str]) -> list[Path]:
-    """Each --gait: a folder (every *.yaml in it, sorted), a spec file, or a preset name."""
+    """Each gait: a folder (every *.yaml in it, sorted), a spec file, or a preset name."""
     paths: list[Path] = []
     for name in names:
         path = Path(name)
         if path.is_dir():
             found = sorted(path.glob("*.yaml"))
             if not found:
-                raise QuadbakeError("holds no .yaml gait specs", file=name, key="--gait")
+                raise QuadbakeError("holds no .yaml gait specs", file=name, argument="gait")
             paths.extend(found)
         else:
             paths.append(resources.find_gait(name))
@@ -66,22 +70,23 @@ def is_folder_output(output: str) -> bool:
 def plan(gait_names: list[str], output: str, formats: list[str] | None,
          plot: str | None = None, speed_m_s: float | None = None,
          skeleton_name: str = "horse", base_layer: bool = False) -> list[Job]:
-    """The jobs for one command line; every usage problem is a QuadbakeError before any bake.
+    """The jobs for one batch; every usage problem is a QuadbakeError before any bake.
 
     A folder output gets `<folder>/<gait>.<format>` for each gait and format, one job per gait.
-    A file output gets one job: the format from --format or the suffix; several gaits only where
-    the format holds several clips (glTF), one animation each. A plot folder gets
+    A file output gets one job: the format from `formats` or the suffix; several gaits only
+    where the format holds several clips (glTF), one animation each. A plot folder gets
     `<folder>/<gait>.png` for each gait; a plot file takes one gait. With a speed and no gait,
     the gait is the one a horse uses at that speed.
     """
     if speed_m_s is not None:
-        from . import speed
+        from .model import speed
         if gait_names:
             speed.check(speed_m_s)
         else:  # one gait: a bake in this process
-            from . import skeleton
-            rig = skeleton.load(resources.find_skeleton(skeleton_name))
-            gait_names = [speed.gait_for(speed_m_s, skeleton.hip_height(rig))]
+            from .inputs import skeleton_file
+            from .rig.skeleton import hip_height
+            rig = skeleton_file.load(resources.find_skeleton(skeleton_name))
+            gait_names = [speed.gait_for(speed_m_s, hip_height(rig))]
     gaits = expand_gaits(gait_names)
     plots = _plots(plot, gaits)
     jobs = _outputs(gaits, output, formats)
@@ -89,9 +94,9 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
         single = sorted({name for job in jobs for _, name in job.outputs
                          if not export.FORMATS[name].several_clips})
         if single:
-            raise QuadbakeError(f"--layers writes the base as a second animation, which "
+            raise QuadbakeError(f"the base layer is written as a second animation, which "
                                 f"{', '.join(single)} cannot hold; expected glTF (glb, gltf)",
-                                key="--layers")
+                                argument="layers")
     return [replace(job, plots=tuple(plots[gaits.index(gait)] for gait in job.gaits),
                     speed=speed_m_s) for job in jobs]
 
@@ -103,13 +108,13 @@ def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
         folder = Path(plot)
         if not folder.parent.is_dir():
             raise QuadbakeError(f"folder {str(folder.parent)!r} does not exist", file=plot,
-                                key="--plot")
+                                argument="plot")
         return [folder / f"{gait.stem}.png" for gait in gaits]
     if len(gaits) > 1:
-        raise QuadbakeError(f"one plot file for {len(gaits)} gaits; give a folder (--plot out/)",
-                            file=plot, key="--plot")
+        raise QuadbakeError(f"one plot file for {len(gaits)} gaits; give a folder (out/)",
+                            file=plot, argument="plot")
     if Path(plot).suffix.lower() != ".png":
-        raise QuadbakeError("expected a .png file or a folder", file=plot, key="--plot")
+        raise QuadbakeError("expected a .png file or a folder", file=plot, argument="plot")
     check_folder(Path(plot))
     return [Path(plot)]
 
@@ -118,7 +123,7 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
     names = [format_name.strip() for format_name in formats or [] if format_name.strip()]
     chosen = [export.check_format(name) for name in names]
     if len(set(chosen)) != len(chosen):
-        raise QuadbakeError(f"--format names a format twice: {','.join(names)}")
+        raise QuadbakeError(f"names a format twice: {','.join(names)}", argument="formats")
     if is_folder_output(output):
         folder = Path(output)
         if folder.exists() and not folder.is_dir():
@@ -129,69 +134,71 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
         twice = sorted({stem for stem in stems if stems.count(stem) > 1})
         if twice:
             raise QuadbakeError(f"two gaits would write the same files: {', '.join(twice)}",
-                                key="--gait")
+                                argument="gait")
         chosen = chosen or ["glb"]
         return [Job((gait,), tuple((folder / f"{gait.stem}.{name}", name) for name in chosen))
                 for gait in gaits]
     path = Path(output)
     if len(chosen) > 1:
-        raise QuadbakeError(f"several formats ({', '.join(chosen)}) need a folder: -o out/",
+        raise QuadbakeError(f"several formats ({', '.join(chosen)}) need a folder (out/)",
                             file=output)
     name = chosen[0] if chosen else export.format_of(path)
     if len(gaits) > 1 and not export.FORMATS[name].several_clips:
-        raise QuadbakeError(f"{name} holds one clip per file; give a folder (-o out/) for "
+        raise QuadbakeError(f"{name} holds one clip per file; give a folder (out/) for "
                             f"{len(gaits)} gaits", file=output)
     check_folder(path)
     return [Job(tuple(gaits), ((path, name),))]
 
 
 @dataclass(frozen=True)
-class Baked:
+class BakedJob:
     """A job's clips, baked, measured where asked and plotted: all that writing any of its
-    outputs needs, in this process or another (parallel.py)."""
+    outputs needs."""
 
     job: Job
-    rig: Skeleton | None  # None when the bake failed
+    skeleton: Skeleton | None  # None when the bake failed
     clips: tuple[Clip, ...]
-    # The same clips with glTF's keys reduced (--tolerance), where a glTF output asks for them.
+    # The same clips with glTF's keys reduced (tolerance), where a glTF output asks for them.
     reduced: tuple[Clip, ...] | None
-    baked: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
+    clip_keys: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
     reports: tuple[dict, ...]
     plots: tuple[Path, ...]  # drawn
-    error: str | None  # one line, when the bake failed
+    error: QuadbakeError | None  # when the bake failed
 
 
 def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = False,
-             tolerance_m: float | None = None) -> Baked:
+             tolerance_m: float | None = None) -> BakedJob:
     """Bake a job's clips, measure each where asked, draw its plots and reduce the keys for its
-    glTF outputs where a tolerance asks; a QuadbakeError becomes the error line."""
+    glTF outputs where a tolerance asks; a QuadbakeError is kept as the job's error."""
     with interrupts.held():  # Python's import machinery, like usd-core's, loses a Ctrl-C
-        from . import bake, skeleton, spec, speed
+        from . import pipeline
+        from .inputs import gait_file, skeleton_file
+        from .model import speed
+        from .model.spec import GaitSpec
+        from .rig.skeleton import hip_height
     reports: list[dict] = []
-    baked: list[tuple[str, int]] = []
+    clip_keys: list[tuple[str, int]] = []
     clips: list[Clip] = []
     plots: list[Path] = []
     try:
-        rig = skeleton.load(resources.find_skeleton(skeleton_name))
+        skeleton = skeleton_file.load(resources.find_skeleton(skeleton_name))
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
-            gait_spec = spec.load(gait)
+            gait_spec = gait_file.load(gait)
             if job.speed is not None:
-                if not (isinstance(gait_spec, spec.GaitSpec) and gait_spec.is_steady):
-                    raise QuadbakeError("--speed moves a steady gait; this is a sequence or has "
-                                        "animated values", file=str(gait))
-                gait_spec = speed.at_speed(gait_spec, job.speed, skeleton.hip_height(rig))
-            result = bake.bake(gait_spec, rig, settings)
-            clips.append(result.clip)
-            baked.append((result.clip.name, result.clip.frame_count))
-            if result.base is not None:
-                clips.append(result.base)
+                if not (isinstance(gait_spec, GaitSpec) and gait_spec.is_steady):
+                    raise QuadbakeError("a speed moves a steady gait; this is a sequence or has "
+                                        "animated values", file=str(gait), argument="speed")
+                gait_spec = speed.at_speed(gait_spec, job.speed, hip_height(skeleton))
+            result = pipeline.bake(gait_spec, skeleton, settings)
+            clips.extend(result.clips)
+            clip_keys.append((result.clip.name, result.clip.frame_count))
             if measure:
                 reports.append(result.report)
             if plot_path is not None:
                 with interrupts.held():
-                    from . import plot  # matplotlib: only for plots
+                    from .analysis import plot  # matplotlib: only for plots
                 plot_path.parent.mkdir(exist_ok=True)
-                plot.write(plot_path, result.clip, rig)
+                plot.write(plot_path, result.clip, skeleton)
                 plots.append(plot_path)
         reduced = None
         if tolerance_m is not None and any(export.FORMATS[name].several_clips
@@ -199,44 +206,39 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
             # Only glTF keeps keys per channel; the other formats key every frame.
             with interrupts.held():
                 from .reduce import reduce_keys
-            reduced = tuple(reduce_keys(clip, rig, tolerance_m) for clip in clips)
+            reduced = tuple(reduce_keys(clip, skeleton, tolerance_m) for clip in clips)
     except QuadbakeError as error:
-        return Baked(job, None, (), None, tuple(baked), tuple(reports), tuple(plots),
-                     error.one_line())
-    return Baked(job, rig, tuple(clips), reduced, tuple(baked), tuple(reports), tuple(plots),
-                 None)
+        return BakedJob(job, None, (), None, tuple(clip_keys), tuple(reports), tuple(plots),
+                        error)
+    return BakedJob(job, skeleton, tuple(clips), reduced, tuple(clip_keys), tuple(reports),
+                    tuple(plots), None)
 
 
-def write_output(baked: Baked, output: tuple[Path, str], options: export.Options) -> str | None:
-    """Write one output of a baked job; its error line, or None once it is in place."""
+def write_output(baked: BakedJob, output: tuple[Path, str],
+                 options: export.Options) -> QuadbakeError | None:
+    """Write one output of a baked job; its error, or None once it is in place."""
     path, name = output
     clips = baked.reduced if baked.reduced is not None and export.FORMATS[name].several_clips \
         else baked.clips
     try:
         path.parent.mkdir(exist_ok=True)
-        export.write(path, baked.rig, list(clips), name, options)
+        export.write(path, baked.skeleton, list(clips), name, options)
     except QuadbakeError as error:
-        return error.one_line()
+        return error
     return None
-
-
-def outcome(baked: Baked, errors: tuple[str | None, ...]) -> Outcome:
-    """A job's outcome from its bake and each output's error (None: written), in the job's
-    order of outputs; every output is tried whatever became of the others."""
-    if baked.error is not None:
-        return Outcome(baked.job, baked.plots, baked.baked, baked.reports, (baked.error,))
-    written = tuple(path for (path, _), error in zip(baked.job.outputs, errors) if error is None)
-    return Outcome(baked.job, baked.plots + written, baked.baked, baked.reports,
-                   tuple(error for error in errors if error is not None))
 
 
 def run(job: Job, skeleton_name: str, settings: Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None) -> Outcome:
-    """Bake one job and write each of its outputs."""
+    """Bake one job and write each of its outputs; every output is tried whatever became of
+    the others."""
     baked = bake_job(job, skeleton_name, settings, measure, tolerance_m)
     if baked.error is not None:
-        return outcome(baked, ())
-    return outcome(baked, tuple(write_output(baked, output, options) for output in job.outputs))
+        return Outcome(job, baked.plots, baked.clip_keys, baked.reports, (baked.error,))
+    errors = [write_output(baked, output, options) for output in job.outputs]
+    written = tuple(path for (path, _), error in zip(job.outputs, errors) if error is None)
+    return Outcome(job, baked.plots + written, baked.clip_keys, baked.reports,
+                   tuple(error for error in errors if error is not None))
 
 
 def run_all(jobs: list[Job], skeleton_name: str, settings: Settings,
@@ -257,19 +259,20 @@ def run_all(jobs: list[Job], skeleton_name: str, settings: Settings,
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
     """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
     (one clip) or a folder (`<folder>/<file>_<clip>.png`)."""
-    from . import metrics, plot
+    from .analysis import metrics
     from .export import gltf
     measured = []
     read = [(path, *gltf.read(path)) for path in paths]
     clip_count = sum(len(clips) for _, _, clips in read)
     if plot_to is not None and not is_folder_output(plot_to) and clip_count > 1:
-        raise QuadbakeError(f"one plot file for {clip_count} clips; give a folder "
-                            "(--plot out/)", file=plot_to, key="--plot")
+        raise QuadbakeError(f"one plot file for {clip_count} clips; give a folder (out/)",
+                            file=plot_to, argument="plot")
     for path, rig, clips in read:
         for clip in clips:
             measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
                              "frames": clip.frame_count, **metrics.measure(clip, rig)})
             if plot_to is not None:
+                from .analysis import plot
                 target = (Path(plot_to) / f"{path.stem}_{clip.name}.png"
                           if is_folder_output(plot_to) else Path(plot_to))
                 target.parent.mkdir(exist_ok=True)

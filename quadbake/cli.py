@@ -16,10 +16,18 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import click  # noqa: E402
 
 # None of these imports numpy or the bake: a batch's parent forks its workers before them.
-from . import __version__, batch, export, files, interrupts, resources  # noqa: E402
+from . import __version__, api, export, interrupts  # noqa: E402
 from .errors import QuadbakeError  # noqa: E402
-from .files import write_bytes  # noqa: E402
-from .settings import Settings  # noqa: E402
+from .files import check_folder, write_bytes  # noqa: E402
+from .inputs import resources  # noqa: E402
+from .settings import CYCLES_RANGE, FPS_RANGE, LONGEST_S  # noqa: E402
+
+# The library's argument names as this command's flags, for its error messages.
+FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": "--format",
+         "fps": "--fps", "cycles": "--cycles", "seconds": "--seconds",
+         "root_motion": "--root-motion", "layers": "--layers", "tolerance_mm": "--tolerance",
+         "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "report": "--report",
+         "plot": "--plot", "measure": "--measure"}
 
 EXAMPLES = """
 \b
@@ -33,6 +41,7 @@ Examples:
   quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
   quadbake --measure horse.glb                           (measure any glTF clip)
   quadbake --print-spec-reference > my_gait.yaml
+  quadbake --print-json-schema > gait.schema.json        (editor completion and checking)
 """
 
 
@@ -50,7 +59,7 @@ class _OneLineErrors(click.Command):
         except click.exceptions.Exit as done:
             sys.exit(done.exit_code)
         except QuadbakeError as error:
-            _fail(error.one_line())
+            _fail(error.one_line(FLAGS))
         except click.ClickException as error:
             _fail(error.format_message())
         except click.exceptions.Abort:
@@ -95,30 +104,29 @@ def _fail(message: str) -> None:
                    "which gets <gait>.<format> for each gait and format.")
 @click.option("--format", "formats", metavar="LIST",
               help=f"Format(s), comma-separated, overriding the suffix: {export.known()}.")
-@click.option("--fps", type=click.IntRange(1, 1000), default=30, show_default=True,
-              help="Keys per second.")
-@click.option("--cycles", type=click.IntRange(1, 100000), default=1, show_default=True,
-              help="Strides in the clip (it loops either way).")
+@click.option("--fps", type=int, default=30, show_default=True,
+              help=f"Keys per second ({FPS_RANGE[0]} to {FPS_RANGE[1]}).")
+@click.option("--cycles", type=int, default=1, show_default=True,
+              help=f"Strides in the clip, up to {CYCLES_RANGE[1]} (it loops either way).")
 @click.option("--root-motion", type=click.Choice(["travel", "in-place", "pelvis"]),
               default="travel", show_default=True,
               help="Where the forward motion goes: the root joint (Unity, Unreal), nowhere "
                    "(the speed goes in the file's metadata), or the pelvis.")
 @click.option("--in-place", is_flag=True, help="Short for --root-motion in-place.")
-@click.option("--seconds", type=click.FloatRange(0.0, 86400.0, min_open=True), metavar="S",
-              help="Clip length: a steady gait loops over the whole strides nearest it "
-                   "(instead of --cycles); a sequence or animated gait plays that long.")
+@click.option("--seconds", type=float, metavar="S",
+              help=f"Clip length, up to {LONGEST_S:g} s: a steady gait loops over the whole "
+                   "strides nearest it (instead of --cycles); a sequence or animated gait "
+                   "plays that long.")
 @click.option("--layers", is_flag=True,
               help="Also write the procedural base alone, as a second animation <name>_base "
                    "(glTF).")
-# Below a micrometre the glTF's float32 keys could not hold the bound (they resolve about
-# 0.5 um at 10 m from the origin).
-@click.option("--tolerance", "tolerance_mm", type=click.FloatRange(0.001, 1000.0),
-              metavar="MM", help="glTF: keep only the keys linear interpolation needs to hold "
-                                 "every joint's world position within MM millimetres.")
-@click.option("--jobs", type=click.IntRange(1, 256), metavar="N",
+@click.option("--tolerance", "tolerance_mm", type=float, metavar="MM",
+              help="glTF: keep only the keys linear interpolation needs to hold every joint's "
+                   "world position within MM millimetres (0.001 to 1000).")
+@click.option("--jobs", type=int, metavar="N",
               help="Processes for a batch of gaits (default: the machine's cores).")
-@click.option("--bvh-units", type=click.Choice(["m", "cm"]), default="m", show_default=True,
-              help="Length unit of BVH files.")
+@click.option("--bvh-units", type=click.Choice(list(export.BVH_UNITS)), default="m",
+              show_default=True, help="Length unit of BVH files.")
 @click.option("--speed", "speed_m_s", type=float, metavar="M/S",
               help="Forward speed; without --gait, bake the gait a horse uses at that speed, "
                    "with its stride set by dynamic similarity.")
@@ -130,66 +138,117 @@ def _fail(message: str) -> None:
 @click.option("--measure", "measure_paths", metavar="FILE.glb", multiple=True,
               type=click.Path(dir_okay=False, path_type=Path),
               help="Measure the animations of an existing glTF file (quadbake's joint names) "
-                   "and print the report; --plot draws them.")
+                   "and print the report (or write it to --report); --plot draws them.")
 @click.option("--print-spec-reference", is_flag=True,
               help="Print every gait spec key with its default, unit and meaning, and exit.")
+@click.option("--print-json-schema", "json_schema", type=click.Choice(["gait", "skeleton"]),
+              is_flag=False, flag_value="gait",
+              help="Print the JSON Schema of gait specs (or of skeleton templates: "
+                   "--print-json-schema skeleton), and exit.")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
 @click.option("--preset-table", is_flag=True,
               help="Bake and measure every bundled gait; print a Markdown table of the figures "
                    "beside the published ones.")
 @click.version_option(__version__, prog_name="quadbake")
-def main(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, in_place, seconds,
-         layers, tolerance_mm, jobs, bvh_units,
-         speed_m_s, report, plot_to, measure_paths, print_spec_reference, list_presets,
-         preset_table):
+@click.pass_context
+def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_motion,
+         in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to,
+         measure_paths, print_spec_reference, json_schema, list_presets, preset_table):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
-    if print_spec_reference:
-        from . import spec
-        click.echo(spec.reference_text(), nl=False)
-        return
-    if preset_table:
-        from . import gaitbook  # bakes every preset: imported only when asked
-        click.echo(gaitbook.markdown(), nl=False)
-        return
-    if list_presets:
+    mode = _mode(context)
+    if mode == "print_spec_reference":
+        from .inputs import gait_file
+        click.echo(gait_file.reference_text(), nl=False)
+    elif mode == "json_schema":
+        from .inputs import json_schema as schemas
+        click.echo(schemas.text(json_schema), nl=False)
+    elif mode == "preset_table":
+        from .analysis import preset_table  # bakes every preset: imported only when asked
+        click.echo(preset_table.markdown(), nl=False)
+    elif mode == "list_presets":
         click.echo("gaits: " + " ".join(resources.names(resources.gaits_folder())))
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
-        return
+    elif mode == "measure_paths":
+        _check_report(report)
+        _write_report(report, [entry for path in measure_paths for entry in api.measure(path)]
+                      if plot_to is None else _measure_and_plot(measure_paths, plot_to))
+    else:
+        _bake(gait_names, skeleton_name, output, formats, fps, cycles,
+              "in_place" if in_place else root_motion, seconds, layers, tolerance_mm, jobs,
+              bvh_units, speed_m_s, report, plot_to)
+
+
+# Each mode but baking, with the options it takes beside it.
+MODES = {
+    "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table": (),
+    "measure_paths": ("report", "plot_to"),
+}
+
+
+def _mode(context: click.Context) -> str:
+    """The one mode the options ask for ("bake" by default); a mode beside another, or beside
+    an option it takes no notice of, is a usage error."""
+    def flag(name: str) -> str:
+        option = next(p for p in context.command.params if p.name == name)
+        return option.opts[-1] if option.opts[-1].startswith("--") else option.opts[0]
+
+    given = [name for name in context.params
+             if context.get_parameter_source(name) is not click.core.ParameterSource.DEFAULT]
+    modes = [name for name in given if name in MODES]
+    if len(modes) > 1:
+        raise click.UsageError(f"{flag(modes[0])} and {flag(modes[1])} are separate commands; "
+                               "give one")
+    if not modes:
+        return "bake"
+    ignored = [name for name in given if name not in modes and name not in MODES[modes[0]]]
+    if ignored:
+        raise click.UsageError(f"{flag(modes[0])} takes no {flag(ignored[0])}")
+    return modes[0]
+
+
+def _check_report(report: Path | None) -> None:
+    """Before any bake, not after: the report's name and folder."""
     if report is not None:
         if report.suffix.lower() != ".json":
-            raise click.UsageError(f"--report {report}: expected a .json file")
-        files.check_folder(report)  # before any bake, not after
-    if measure_paths:
-        _write_report(report, batch.measure_files(list(measure_paths), plot_to))
-        return
+            raise QuadbakeError("expected a .json file", file=str(report), argument="report")
+        check_folder(report)
+
+
+def _measure_and_plot(paths, plot_to: str) -> list[dict]:
+    from . import batch
+    return batch.measure_files(list(paths), plot_to)
+
+
+def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, seconds, layers,
+          tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to) -> None:
     if not gait_names and speed_m_s is None:
         raise click.UsageError("missing --gait (a preset name, a YAML file or a folder) or "
                                "--speed")
     if output is None:
         raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
+    _check_report(report)
+    bars = []  # a batch's progress bar on stderr, made when its first gait is done
 
-    workers = jobs or os.cpu_count() or 1
-    planned = batch.plan(list(gait_names), output, formats.split(",") if formats else None,
-                         plot=plot_to, speed_m_s=speed_m_s, skeleton_name=skeleton_name,
-                         base_layer=layers)
-    settings = Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
-                        root_motion="in_place" if in_place else root_motion.replace("-", "_"))
-    options = export.Options(bvh_units_per_metre=100.0 if bvh_units == "cm" else 1.0)
-    measure = report is not None
-    tolerance_m = None if tolerance_mm is None else tolerance_mm / 1000.0
-    # Closed on any way out, so that a batch's workers stop with the command.
-    with closing(batch.run_all(planned, skeleton_name, settings, options, measure, workers,
-                               tolerance_m)) as results:
-        if len(planned) == 1:
-            outcomes = list(results)
-        else:
-            with click.progressbar(results, length=len(planned), label="baking",
-                                   file=sys.stderr, item_show_func=lambda done:
-                                   done.job.gaits[0].stem if done else "") as bar:
-                outcomes = list(bar)
+    def show(outcome, finished: int, total: int) -> None:
+        if total == 1:
+            return
+        if not bars:
+            bars.append(click.progressbar(length=total, label="baking", file=sys.stderr,
+                                          item_show_func=lambda stem: stem or ""))
+            bars[0].__enter__()
+        bars[0].update(1, outcome.job.gaits[0].stem)
+        if finished == total:
+            bars[0].__exit__(None, None, None)
+
+    outcomes = api.bake_batch(
+        list(gait_names), output, formats=formats.split(",") if formats else None,
+        skeleton=skeleton_name, fps=fps, cycles=cycles, seconds=seconds,
+        root_motion=root_motion, speed=speed_m_s, layers=layers, tolerance_mm=tolerance_mm,
+        bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
+        on_outcome=show)
     failed = [outcome for outcome in outcomes if outcome.errors]
     for error in (error for outcome in failed for error in outcome.errors):
-        click.echo(f"quadbake: error: {error}", err=True)
+        click.echo(f"quadbake: error: {error.one_line(FLAGS)}", err=True)
     if report is not None:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]

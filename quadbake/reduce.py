@@ -25,10 +25,10 @@ from dataclasses import replace
 
 import numpy as np
 
-from . import quat
-from .clip import Clip, frozen
-from .kinematics import forward_kinematics
-from .skeleton import Rig, rest_model_transforms
+from .rig import quat
+from .rig.clip import Clip, frozen
+from .rig.kinematics import forward_kinematics
+from .rig.skeleton import Rig, rest_model_transforms
 
 # Each channel is selected alone within this many tolerances: the fit brings its error down,
 # and the repair pays where a chain's errors add up. Measured on the 10 s, 60 fps trot at 1 mm:

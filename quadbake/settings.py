@@ -1,21 +1,30 @@
-"""What the user chose for every bake: sampling and where the forward motion goes. A module of
-its own, free of numpy, so that the command line parses and plans before it imports the bake."""
+"""What the user chose for every bake: sampling and where the forward motion goes, checked here
+once for the library and the command line alike. A module of its own, free of numpy, so that
+the command line parses and plans before it imports the bake."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+from .errors import QuadbakeError
+
 ROOT_MOTIONS = ("travel", "in_place", "pelvis")
+# (lowest, highest) of each whole-number setting.
+FPS_RANGE = (1, 1000)
+CYCLES_RANGE = (1, 100000)
+LONGEST_S = 86400.0  # a day: the longest clip asked for by seconds
 
 
 @dataclass(frozen=True)
 class Settings:
     """How to sample and where the forward motion goes.
 
+    fps: keys per second. cycles: strides of a steady gait's clip. seconds: the clip's length
+    (a steady gait: the whole strides nearest it, looping), None for the gait's own.
     root_motion: "travel" (the root joint carries it), "in_place" (nothing does; the speed goes
     in the metadata) or "pelvis" (the pelvis carries it, for tools that expect motion on the
-    hips). seconds: the clip's length (a steady gait: whole strides nearest it, looping).
-    base_layer: also return the procedural base alone.
+    hips). base_layer: also bake the procedural base alone.
     """
 
     fps: int = 30
@@ -25,5 +34,28 @@ class Settings:
     base_layer: bool = False
 
     def __post_init__(self) -> None:
+        whole_number("fps", self.fps, *FPS_RANGE)
+        whole_number("cycles", self.cycles, *CYCLES_RANGE)
+        if self.seconds is not None:
+            number("seconds", self.seconds, 0.0, LONGEST_S, low_open=True, unit="s")
         if self.root_motion not in ROOT_MOTIONS:
-            raise ValueError(f"root_motion {self.root_motion!r}; expected one of {ROOT_MOTIONS}")
+            raise QuadbakeError(f"{self.root_motion!r} is not a root motion; expected one of "
+                                f"{', '.join(ROOT_MOTIONS)}", argument="root_motion")
+
+
+def whole_number(argument: str, value, low: int, high: int) -> None:
+    """A QuadbakeError naming `argument` unless value is a whole number in [low, high]."""
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise QuadbakeError(f"{value!r} is out of range; expected a whole number in "
+                            f"[{low}, {high}]", argument=argument)
+
+
+def number(argument: str, value, low: float, high: float, low_open: bool = False,
+           unit: str = "") -> None:
+    """A QuadbakeError naming `argument` unless value is a finite number in its range."""
+    is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if not is_number or not math.isfinite(value) or value > high or \
+            (value <= low if low_open else value < low):
+        raise QuadbakeError(f"{value!r} is out of range; expected a number in "
+                            f"{'(' if low_open else '['}{low:g}, {high:g}]"
+                            + (f" ({unit})" if unit else ""), argument=argument)

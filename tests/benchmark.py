@@ -75,7 +75,14 @@ def median_run(command: list[str], repeats: int) -> tuple[float, int]:
 def in_process_stages(repeats: int) -> dict:
     """Median seconds of each stage of a 10 s, 60 fps trot inside one process."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import bake, export, resources, skeleton, spec
+    from quadbake import pipeline
+    from quadbake.settings import Settings
+    from quadbake import export
+    from quadbake.inputs import resources
+    from quadbake.inputs import skeleton_file
+    from quadbake.rig import skeleton
+    from quadbake.inputs import gait_file
+    from quadbake.model import spec
     stages: dict[str, list[float]] = {}
 
     def timed(name, function):
@@ -106,9 +113,16 @@ def key_reduction(out: Path) -> dict:
     """File sizes and keys of a 10 s, 60 fps trot: every key, --tolerance 1 (mm), and gltfpack's
     animation output (-noq: float keys, so its error can be measured the same way)."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import bake, reduce, resources, skeleton, spec
+    from quadbake import pipeline
+    from quadbake.settings import Settings
+    from quadbake import reduce
+    from quadbake.inputs import resources
+    from quadbake.inputs import skeleton_file
+    from quadbake.rig import skeleton
+    from quadbake.inputs import gait_file
+    from quadbake.model import spec
     from quadbake.export import gltf
-    from quadbake.kinematics import forward_kinematics
+    from quadbake.rig.kinematics import forward_kinematics
     full, reduced = out / "trot_full.glb", out / "trot_reduced.glb"
     base = [QUADBAKE, "--gait", "trot", "--fps", "60", "--seconds", "10"]
     seconds_full, _ = median_run(base + ["-o", str(full)], 3)
@@ -172,7 +186,14 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
     """Median seconds inside one process to load, bake and write a trot of `clip_seconds` at
     60 fps: the bake's work, without the interpreter's start and the imports."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import bake, export, resources, skeleton, spec
+    from quadbake import pipeline
+    from quadbake.settings import Settings
+    from quadbake import export
+    from quadbake.inputs import resources
+    from quadbake.inputs import skeleton_file
+    from quadbake.rig import skeleton
+    from quadbake.inputs import gait_file
+    from quadbake.model import spec
     measured = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(repeats):

@@ -11,7 +11,13 @@ from pathlib import Path
 import pytest
 import yaml
 
-from quadbake import bake, resources, skeleton, spec
+from quadbake import pipeline
+from quadbake.settings import Settings
+from quadbake.inputs import resources
+from quadbake.inputs import skeleton_file
+from quadbake.rig import skeleton
+from quadbake.inputs import gait_file
+from quadbake.model import spec
 
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = Path(__file__).resolve().parent / "tools"
@@ -19,20 +25,20 @@ REFERENCE = yaml.safe_load((ROOT / "quadbake" / "reference" / "horse_gaits.yaml"
 ALL_PRESETS = resources.names(resources.gaits_folder())
 # The steady locomotion presets (each loops); the others are sequences and the standing horse.
 PRESETS = [name for name in ALL_PRESETS
-           if isinstance(gait := spec.load(resources.find_gait(name)), spec.GaitSpec)
+           if isinstance(gait := gait_file.load(resources.find_gait(name)), spec.GaitSpec)
            and gait.is_steady and gait.speed > 0]
 
 
 @cache
 def horse() -> skeleton.Skeleton:
-    return skeleton.load(resources.find_skeleton("horse"))
+    return skeleton_file.load(resources.find_skeleton("horse"))
 
 
 @cache
 def baked(gait: str, fps: int = 30, cycles: int = 1, root_motion: str = "travel",
-          base_layer: bool = False) -> bake.Bake:
-    return bake.bake(spec.load(resources.find_gait(gait)), horse(),
-                     bake.Settings(fps=fps, cycles=cycles, root_motion=root_motion,
+          base_layer: bool = False) -> pipeline.BakeResult:
+    return pipeline.bake(gait_file.load(resources.find_gait(gait)), horse(),
+                     Settings(fps=fps, cycles=cycles, root_motion=root_motion,
                                    base_layer=base_layer))
 
 

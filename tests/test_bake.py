@@ -6,7 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from quadbake import bake, clip, kinematics, metrics, resources, spec
+from quadbake import pipeline
+from quadbake.settings import Settings
+from quadbake.rig import clip
+from quadbake.rig import kinematics
+from quadbake.analysis import metrics
+from quadbake.inputs import resources
+from quadbake.inputs import gait_file
 
 from conftest import PRESETS, REFERENCE, baked, horse
 
@@ -58,16 +64,16 @@ def test_the_clip_loops_exactly(preset):
 
 
 def quat_angle(a, b):
-    from quadbake import quat
+    from quadbake.rig import quat
     return quat.angle_between(a, b)
 
 
 def test_frames_computed_one_at_a_time_equal_all_at_once(preset):
-    gait = spec.load(resources.find_gait(preset))
-    track, times, _ = bake.sampling(gait, bake.Settings())
-    together = bake.pose(track, horse(), times)
+    gait = gait_file.load(resources.find_gait(preset))
+    track, times, _ = pipeline.sampling(gait, Settings())
+    together = pipeline.pose(track, horse(), times)
     for index in (0, 3, len(times) // 2, len(times) - 1):
-        alone = bake.pose(track, horse(), times[index:index + 1])
+        alone = pipeline.pose(track, horse(), times[index:index + 1])
         assert np.allclose(alone.local_rotations[0], together.local_rotations[index],
                            atol=1e-12)
         assert np.allclose(alone.local_translations[0], together.local_translations[index],
@@ -81,7 +87,7 @@ def test_in_place_keeps_the_root_and_the_pose(preset):
     assert np.array_equal(in_place.clip.local_translations[:, 1:],
                           travelling.clip.local_translations[:, 1:])
     assert in_place.clip.metadata["root_motion"] == "in_place"
-    assert in_place.clip.metadata["speed_m_s"] == spec.load(resources.find_gait(preset)).speed
+    assert in_place.clip.metadata["speed_m_s"] == gait_file.load(resources.find_gait(preset)).speed
     # Measured in the world the metadata describes, in place still plants its hooves.
     for name in LEGS:
         assert in_place.report["legs"][name]["max_stance_slip_m"] < 1e-3
@@ -131,7 +137,7 @@ def test_the_stride_is_rounded_to_whole_frames():
 
 def test_an_unreachable_gait_is_counted_not_hidden(write_yaml):
     text = resources.find_gait("trot").read_text().replace("speed_m_s: 3.25", "speed_m_s: 9.0")
-    result = bake.bake(spec.load(write_yaml(text)), horse(), bake.Settings())
+    result = pipeline.bake(gait_file.load(write_yaml(text)), horse(), Settings())
     unreached = [result.report["legs"][name]["unreached_ik_frames"] for name in LEGS]
     assert sum(unreached) > 0
     assert np.all(np.isfinite(result.clip.local_rotations))

@@ -9,7 +9,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from quadbake import export, kinematics
+from quadbake import export
+from quadbake.rig import kinematics
 
 from conftest import ROOT, TOOLS, baked, horse
 
@@ -72,9 +73,12 @@ def test_blender_makes_one_action_per_clip_of_a_gltf(tmp_path):
 def test_blender_plays_the_walk_trot_canter_sequence(tmp_path):
     """The sequence preset, dropped into Blender: one action over the whole 12 s, poses matching
     quadbake's through both gait changes."""
-    from quadbake import bake, resources, spec
-    result = bake.bake(spec.load(resources.find_gait("walk_trot_canter")), horse(),
-                       bake.Settings())
+    from quadbake import pipeline
+    from quadbake.settings import Settings
+    from quadbake.inputs import resources
+    from quadbake.inputs import gait_file
+    result = pipeline.bake(gait_file.load(resources.find_gait("walk_trot_canter")), horse(),
+                       Settings())
     clip = result.clip
     path = tmp_path / "walk_trot_canter.glb"
     export.write(path, horse(), [clip])

@@ -8,7 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from quadbake import export, kinematics, quat
+from quadbake import export
+from quadbake.rig import kinematics
+from quadbake.rig import quat
 from quadbake.export.bvh import ROTATION_CHANNELS
 
 from conftest import PRESETS, baked, horse

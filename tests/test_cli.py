@@ -12,7 +12,8 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from quadbake import cli, spec
+from quadbake import cli
+from quadbake.inputs import gait_file
 
 from conftest import ROOT
 
@@ -158,7 +159,7 @@ def test_the_installed_entry_point_bakes_and_fails_cleanly(tmp_path):
     assert "Traceback" not in failed.stderr
     # The command ends without the interpreter's clean-up: what it printed must still arrive.
     printed = entry_point("--print-spec-reference", cwd=tmp_path)
-    assert printed.returncode == 0 and printed.stdout == spec.reference_text()
+    assert printed.returncode == 0 and printed.stdout == gait_file.reference_text()
     module = subprocess.run([sys.executable, "-m", "quadbake", "--list-presets"],
                             capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert module.returncode == 0 and "amble" in module.stdout and "horse" in module.stdout

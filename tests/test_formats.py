@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from quadbake import cli, export
+from quadbake import cli
+from quadbake import export
 
 from conftest import ALL_PRESETS, PRESETS, ROOT, baked, horse, validate_gltf
 from readers import bvh_joint_paths, gltf_joint_paths, read_bvh, usd_joint_paths

@@ -8,7 +8,9 @@ import re
 
 import pytest
 
-from quadbake import gaitbook, reference
+from quadbake.analysis import preset_table
+from quadbake.analysis import reference
+from quadbake.model import speed
 
 from conftest import PRESETS, ROOT, baked
 
@@ -100,10 +102,10 @@ def test_the_readme_table_is_the_generated_one():
     readme = (ROOT / "README.md").read_text()
     found = re.search(r"<!-- preset-table -->\n(.*?)<!-- /preset-table -->", readme, re.S)
     assert found, "README.md lacks the preset table markers"
-    assert found.group(1) == gaitbook.markdown(), "run `make readme` to regenerate the table"
+    assert found.group(1) == preset_table.markdown(), "run `make readme` to regenerate the table"
 
 
 def test_the_stride_law_matches_the_reference_text():
     law = reference.published()["scaling"]["stride_vs_speed"]
     gain, power = map(float, re.search(r"=\s*([\d.]+)\s*\*\s*Froude\^([\d.]+)", law).groups())
-    assert (gain, power) == (reference.STRIDE_LAW_GAIN, reference.STRIDE_LAW_POWER)
+    assert (gain, power) == (speed.STRIDE_LAW_GAIN, speed.STRIDE_LAW_POWER)

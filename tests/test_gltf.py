@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from quadbake import export, kinematics
+from quadbake import export
+from quadbake.rig import kinematics
 
 from conftest import PRESETS, baked, horse, validate_gltf
 from readers import gltf_document, gltf_joint_paths, node_globals, trs_matrix

@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from quadbake import kinematics, quat
+from quadbake.rig import kinematics
+from quadbake.rig import quat
 
 RNG = np.random.default_rng(7)
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from quadbake import metrics
-from quadbake.clip import Clip
-from quadbake.skeleton import Rig
+from quadbake.analysis import metrics
+from quadbake.rig.clip import Clip
+from quadbake.rig.skeleton import Rig
 
 NAMES = ("root", "pelvis", "head", "front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
 PARENTS = np.array([-1, 0, 1, 0, 0, 0, 0])

@@ -15,7 +15,13 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
-from quadbake import bake, batch, cli, export, forked, interrupts, parallel
+from quadbake import pipeline
+from quadbake.settings import Settings
+from quadbake import batch
+from quadbake import cli
+from quadbake import export
+from quadbake import interrupts
+from quadbake import parallel
 from quadbake.errors import QuadbakeError
 from quadbake.export import gltf, usd
 
@@ -128,7 +134,7 @@ def board_for(tmp_path, formats=("glb", "usdc", "bvh")):
     (tmp_path / "out").mkdir()
     job = batch.Job((ROOT / "gaits" / "trot.yaml",),
                     tuple((tmp_path / "out" / f"trot.{name}", name) for name in formats))
-    board = parallel._board([job], 2, "horse", bake.Settings(), export.Options(), False, None,
+    board = parallel._board([job], 2, "horse", Settings(), export.Options(), False, None,
                             tmp_path)
     return job, board
 
@@ -138,7 +144,7 @@ def files_at_home(tmp_path, job):
     home = tmp_path / "home"
     home.mkdir()
     batch.run(batch.Job(job.gaits, tuple((home / path.name, name) for path, name in job.outputs)),
-              "horse", bake.Settings(), export.Options())
+              "horse", Settings(), export.Options())
     return files_of(home)
 
 

@@ -10,7 +10,14 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from quadbake import bake, cli, kinematics, quat, reduce, resources, spec
+from quadbake import pipeline
+from quadbake.settings import Settings
+from quadbake import cli
+from quadbake.rig import kinematics
+from quadbake.rig import quat
+from quadbake import reduce
+from quadbake.inputs import resources
+from quadbake.inputs import gait_file
 from quadbake.export import bvh
 
 from conftest import baked, horse, validate_gltf
@@ -22,17 +29,17 @@ def run(*args: str):
 
 
 def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():
-    result = bake.bake(spec.load(resources.find_gait("trot")), horse(),
-                       bake.Settings(fps=60, seconds=10.0))
+    result = pipeline.bake(gait_file.load(resources.find_gait("trot")), horse(),
+                       Settings(fps=60, seconds=10.0))
     assert result.frames_per_stride == 40 and result.clip.frame_count == 15 * 40 + 1
 
 
 def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
-    gait = spec.load(resources.find_gait("walk_trot_canter"))
-    track, times, _ = bake.sampling(gait, bake.Settings())
-    whole = bake.pose_in_chunks(track, horse(), times)
-    monkeypatch.setattr(bake, "CHUNK_FRAMES", 37)
-    pieces = bake.pose_in_chunks(track, horse(), times)
+    gait = gait_file.load(resources.find_gait("walk_trot_canter"))
+    track, times, _ = pipeline.sampling(gait, Settings())
+    whole = pipeline.pose_in_chunks(track, horse(), times)
+    monkeypatch.setattr(pipeline, "CHUNK_FRAMES", 37)
+    pieces = pipeline.pose_in_chunks(track, horse(), times)
     assert np.allclose(pieces.local_translations, whole.local_translations, atol=1e-12)
     assert np.allclose(pieces.local_rotations, whole.local_rotations, atol=1e-12)
     assert np.all(np.sum(pieces.local_rotations[1:] * pieces.local_rotations[:-1], -1) > 0)

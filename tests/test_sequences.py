@@ -9,17 +9,24 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from quadbake import bake, cli, kinematics, metrics, quat, resources, spec
-from quadbake.clip import Clip
+from quadbake import pipeline
+from quadbake.settings import Settings
+from quadbake import cli
+from quadbake.rig import kinematics
+from quadbake.analysis import metrics
+from quadbake.rig import quat
+from quadbake.inputs import resources
+from quadbake.inputs import gait_file
+from quadbake.rig.clip import Clip
 from quadbake.errors import QuadbakeError
 
 from conftest import horse, validate_gltf
 from readers import gltf_document
 
 
-def baked_spec(path_or_name, **settings) -> bake.Bake:
-    gait = spec.load(resources.find_gait(str(path_or_name)))
-    return bake.bake(gait, horse(), bake.Settings(**settings))
+def baked_spec(path_or_name, **settings) -> pipeline.BakeResult:
+    gait = gait_file.load(resources.find_gait(str(path_or_name)))
+    return pipeline.bake(gait, horse(), Settings(**settings))
 
 
 def window(clip: Clip, start: float, end: float) -> Clip:
@@ -120,7 +127,7 @@ user_layer:
 
 def test_the_layer_changes_only_its_joints_by_the_amount_asked(write_yaml):
     text = LAYERED.format(walk=resources.find_gait("walk").read_text())
-    result = bake.bake(spec.load(write_yaml(text)), horse(), bake.Settings(base_layer=True))
+    result = pipeline.bake(gait_file.load(write_yaml(text)), horse(), Settings(base_layer=True))
     clip, base = result.clip, result.base
     assert base.name == "walk_base" and clip.frame_count == 4 * 30 + 1
     head, pelvis = horse().index("head"), horse().index("pelvis")
@@ -156,7 +163,7 @@ def test_each_gait_of_a_sequence_keeps_its_own_layer(write_yaml):
                       "  - gait: tail_up.yaml\n    seconds: 5\n    blend: 1\n"
                       "user_layer:\n  - joint: pelvis\n    translate_m: [0, -0.05, 0]\n",
                       "sequence.yaml")
-    result = bake.bake(spec.load(path), horse(), bake.Settings(fps=30, base_layer=True))
+    result = pipeline.bake(gait_file.load(path), horse(), Settings(fps=30, base_layer=True))
     clip, base, seconds = result.clip, result.base, result.clip.times
 
     def turned(joint: str) -> np.ndarray:
@@ -180,7 +187,7 @@ def test_an_unknown_joint_in_a_sequenced_gaits_layer_names_that_gait(write_yaml)
     gait = write_yaml(text, "low.yaml")
     path = write_yaml("sequence:\n  - gait: low.yaml\n    seconds: 3\n", "sequence.yaml")
     with pytest.raises(QuadbakeError) as caught:
-        bake.bake(spec.load(path), horse(), bake.Settings())
+        pipeline.bake(gait_file.load(path), horse(), Settings())
     assert caught.value.one_line().startswith(
         f"{gait}:{len(text.splitlines())}: user_layer[0].joint: 'heed' is not a joint")
 
@@ -188,7 +195,7 @@ def test_an_unknown_joint_in_a_sequenced_gaits_layer_names_that_gait(write_yaml)
 def test_a_replacing_layer_takes_the_joint_over(write_yaml):
     text = resources.find_gait("trot").read_text() + (
         "user_layer:\n  - joint: tail_1\n    rotate_deg: [40, 0, 0]\n    mode: replace\n")
-    result = bake.bake(spec.load(write_yaml(text)), horse(), bake.Settings(seconds=2))
+    result = pipeline.bake(gait_file.load(write_yaml(text)), horse(), Settings(seconds=2))
     tail = horse().index("tail_1")
     assert np.allclose(np.abs(np.sum(result.clip.local_rotations[:, tail]
                                      * quat.about_x(np.radians(40.0)), axis=-1)), 1.0)
@@ -228,7 +235,7 @@ def test_the_standing_horse_keeps_all_four_hooves_down():
 
 @pytest.mark.parametrize("text, key, words", [
     ("sequence:\n  - gait: walk\n    seconds: 2\n  - gait: gallopp\n    seconds: 2\n",
-     "--gait", "no bundled gait"),
+     "sequence[1].gait", "no bundled gait"),
     ("sequence:\n  - gait: walk\n    seconds: 2\n  - gait: trot\n    seconds: 1\n    blend: 2\n",
      "sequence[1].blend", "longer than"),
     ("sequence:\n  - gait: walk\n    seconds: 2\n    blend: 1\n", "sequence[0].blend",
@@ -240,7 +247,7 @@ def test_the_standing_horse_keeps_all_four_hooves_down():
 ])
 def test_bad_sequences(write_yaml, text, key, words):
     with pytest.raises(QuadbakeError) as caught:
-        spec.load(write_yaml(text))
+        gait_file.load(write_yaml(text))
     assert caught.value.key == key and words in caught.value.message
 
 
@@ -253,7 +260,7 @@ def test_bad_sequences(write_yaml, text, key, words):
 def test_bad_layers_and_keys(write_yaml, addition, key, words):
     text = resources.find_gait("walk").read_text() + addition
     with pytest.raises(QuadbakeError) as caught:
-        spec.load(write_yaml(text))
+        gait_file.load(write_yaml(text))
     assert caught.value.key == key and words in caught.value.message
 
 
@@ -267,7 +274,7 @@ def test_bad_animated_values(write_yaml, old, new, key, words):
     text = resources.find_gait("walk").read_text()
     assert old in text
     with pytest.raises(QuadbakeError) as caught:
-        spec.load(write_yaml(text.replace(old, new)))
+        gait_file.load(write_yaml(text.replace(old, new)))
     assert caught.value.key == key and words in caught.value.message
 
 

@@ -8,7 +8,11 @@ import re
 import numpy as np
 import pytest
 
-from quadbake import proxy, resources, skeleton
+from quadbake.rig import proxy
+from quadbake.inputs import resources
+from quadbake.inputs import skeleton_file
+from quadbake.rig import skeleton
+from quadbake.rig import legs
 from quadbake.errors import QuadbakeError
 
 from conftest import horse
@@ -30,7 +34,7 @@ def test_horse_hierarchy_follows_the_paper():
                     "front_cannon_l", "front_pastern_l", "front_hoof_l"]
     assert hind == ["hind_femur_l", "hind_tibia_l", "hind_hock_l", "hind_cannon_l",
                     "hind_pastern_l", "hind_hoof_l"]
-    assert [names[j] for j in rig.hoof_joints] == list(skeleton.HOOF_JOINTS)
+    assert [names[j] for j in rig.hoof_joints] == list(legs.HOOF_JOINTS)
     assert all(re.fullmatch(r"[A-Za-z0-9_]+", name) for name in names)
     assert len(set(names)) == len(names)
     sided = [name for name in names if name.endswith(("_l", "_r"))]
@@ -66,7 +70,7 @@ def _broken(write_yaml, old: str, new: str):
     assert old in HORSE_TEXT
     path = write_yaml(HORSE_TEXT.replace(old, new, 1), "rig.yaml")
     with pytest.raises(QuadbakeError) as caught:
-        skeleton.load(path)
+        skeleton_file.load(path)
     return caught.value
 
 

@@ -8,9 +8,11 @@ import math
 import pytest
 import yaml
 
-from quadbake import resources, spec
+from quadbake.inputs import resources
+from quadbake.inputs import gait_file
+from quadbake.model import spec
 from quadbake.errors import QuadbakeError
-from quadbake.schema import Field, Section
+from quadbake.inputs.yaml_reader import Field, Section
 
 LEGS = """legs:
   front_left: {impact_phase: 0.5, impact_duration: 0.4}
@@ -23,12 +25,12 @@ GOOD = "stride_frequency_hz: 1.5\nspeed_m_s: 3.0\n" + LEGS
 
 def error_of(path) -> QuadbakeError:
     with pytest.raises(QuadbakeError) as caught:
-        spec.load(path)
+        gait_file.load(path)
     return caught.value
 
 
 def test_the_papers_amble_reads_verbatim_in_eighths():
-    amble = spec.load(resources.find_gait("amble"))
+    amble = gait_file.load(resources.find_gait("amble"))
     phases = {name: leg.impact_phase for name, leg in
               zip(("front_left", "front_right", "hind_left", "hind_right"), amble.legs)}
     assert phases == {"front_right": 1 / 8, "front_left": 5 / 8, "hind_right": 7 / 8,
@@ -40,7 +42,7 @@ def test_the_papers_amble_reads_verbatim_in_eighths():
 
 
 def test_a_minimal_spec_takes_the_defaults(write_yaml):
-    gait = spec.load(write_yaml(GOOD))
+    gait = gait_file.load(write_yaml(GOOD))
     assert gait.name == "gait"
     assert gait.stride_length == pytest.approx(2.0)
     assert gait.legs[0].lift == 0.10
@@ -99,7 +101,7 @@ def test_unreadable_files(tmp_path, make, words):
 
 def test_every_preset_loads():
     for name in resources.names(resources.gaits_folder()):
-        assert spec.load(resources.find_gait(name)).name == name
+        assert gait_file.load(resources.find_gait(name)).name == name
 
 
 def _fields(section: Section, prefix: str = ""):
@@ -112,9 +114,9 @@ def _fields(section: Section, prefix: str = ""):
 
 
 def test_the_reference_lists_every_key_with_default_and_unit():
-    text = spec.reference_text()
+    text = gait_file.reference_text()
     document = yaml.safe_load(text)
-    for path, field in _fields(spec.SCHEMA):
+    for path, field in _fields(gait_file.SCHEMA):
         value = document
         for part in path.split("."):
             value = value[part]
@@ -129,19 +131,19 @@ def test_the_reference_lists_every_key_with_default_and_unit():
 
 
 def test_the_reference_is_a_usable_template(write_yaml):
-    text = spec.reference_text().replace("stride_frequency_hz: (optional)",
+    text = gait_file.reference_text().replace("stride_frequency_hz: (optional)",
                                          "stride_frequency_hz: 1.2")
     text = text.replace("paper_motion_frequency: (optional)", "")
     text = text.replace("name: (optional)", "name: template")
     text = text.replace("speed_m_s: (required)", "speed_m_s: 2.0")
     text = text.replace("impact_phase: (required)", "impact_phase: 0.25")
     text = text.replace("impact_duration: (required)", "impact_duration: 0.5")
-    gait = spec.load(write_yaml(text))
+    gait = gait_file.load(write_yaml(text))
     assert gait.name == "template" and gait.legs[3].impact_phase == 0.25
 
 
 def test_field_ranges_are_reported_with_units():
-    from quadbake.schema import expectation
+    from quadbake.inputs.yaml_reader import expectation
     assert expectation(Field("x", "number", 0.0, "m", "", 0.0, 0.5)) == "a number in [0, 0.5] (m)"
     assert expectation(Field("x", "number", 0.0, "", "", 0.0, 1.0, low_open=True,
                              high_open=True)) == "a number in (0, 1)"

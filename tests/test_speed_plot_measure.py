@@ -8,7 +8,12 @@ import sys
 import pytest
 from click.testing import CliRunner
 
-from quadbake import cli, export, metrics, skeleton, speed
+from quadbake import cli
+from quadbake import export
+from quadbake.analysis import metrics
+from quadbake.inputs import skeleton_file
+from quadbake.rig import skeleton
+from quadbake.model import speed
 from quadbake.export import gltf
 
 from conftest import REFERENCE, baked, horse
@@ -52,8 +57,9 @@ def test_the_bands_follow_the_reference_walk_to_trot_froude():
 def test_duty_factor_falls_with_speed_as_measured_at_the_trot():
     """J Exp Biol 209:455: trot duty factor 0.47 at Froude 0.5 to 0.39 at Froude 1.0."""
     hip = skeleton.hip_height(horse())
-    from quadbake import resources, spec
-    trot = spec.load(resources.find_gait("trot"))
+    from quadbake.inputs import resources
+    from quadbake.inputs import gait_file
+    trot = gait_file.load(resources.find_gait("trot"))
     duties = [speed.at_speed(trot, (fr * metrics.GRAVITY * hip) ** 0.5, hip).legs[0].duty_factor
               for fr in (0.5, 1.0)]
     assert duties[1] / duties[0] == pytest.approx(0.39 / 0.47, rel=0.03)

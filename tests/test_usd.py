@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 from pxr import Usd, UsdGeom, UsdSkel, UsdValidation
 
-from quadbake import export, kinematics
+from quadbake import export
+from quadbake.rig import kinematics
 
 from conftest import PRESETS, baked, horse
 from readers import usd_joint_paths

@@ -14,8 +14,8 @@ from .. import interrupts
 from ..errors import QuadbakeError
 
 if TYPE_CHECKING:  # numpy and the skeleton's YAML come with the writers, not with the formats
-    from ..clip import Clip
-    from ..skeleton import Skeleton
+    from ..rig.clip import Clip
+    from ..rig.skeleton import Skeleton
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,10 @@ FORMATS = {
     "usdz": Format("quadbake.export.usd", False, slow_start=True),
     "bvh": Format("quadbake.export.bvh", False),
 }
+
+
+# Length units of BVH files, in file units per metre.
+BVH_UNITS = {"m": 1.0, "cm": 100.0}
 
 
 @dataclass(frozen=True)
@@ -81,6 +85,6 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     format its suffix names."""
     name = format_name or format_of(path)
     if len(clips) > 1 and not FORMATS[name].several_clips:
-        raise QuadbakeError(f"{name} holds one clip per file; give a folder (-o out/) for "
-                            f"{len(clips)} clips", file=str(path))
+        raise QuadbakeError(f"{name} holds one clip per file; {len(clips)} clips need a file "
+                            "each, or glTF", file=str(path))
     import_writer(name).write(path, skeleton, clips, name, options)

@@ -17,10 +17,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import quat
-from ..clip import Clip
 from ..files import write_atomically
-from ..skeleton import Skeleton
+from ..rig import quat
+from ..rig.clip import Clip
+from ..rig.skeleton import Skeleton
 
 ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
 POSITION_CHANNELS = "Xposition Yposition Zposition"

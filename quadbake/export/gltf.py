@@ -22,12 +22,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import __version__, quat
-from ..clip import Clip
+from .. import __version__
 from ..errors import QuadbakeError
 from ..files import write_atomically
-from ..proxy import proxy_mesh
-from ..skeleton import HOOF_JOINTS, Rig, Skeleton, rest_model_transforms
+from ..rig import quat
+from ..rig.clip import Clip
+from ..rig.legs import HOOF_JOINTS
+from ..rig.proxy import proxy_mesh
+from ..rig.skeleton import Rig, Skeleton, rest_model_transforms
 
 _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963

@@ -20,11 +20,11 @@ from pathlib import Path
 import numpy as np
 from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt, Work
 
-from .. import quat
-from ..clip import Clip
 from ..files import write_atomically
-from ..proxy import proxy_mesh
-from ..skeleton import Skeleton, rest_model_transforms
+from ..rig import quat
+from ..rig.clip import Clip
+from ..rig.proxy import proxy_mesh
+from ..rig.skeleton import Skeleton, rest_model_transforms
 
 # One thread: a clip's stage is too small for usd-core to share out, and the thread pool it
 # starts at the first stage (one per core) spins after each use, taking the other core's time

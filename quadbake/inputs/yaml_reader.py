@@ -1,4 +1,4 @@
-"""Strict YAML reading shared by the gait spec and the skeleton template.
+"""Strict YAML reading shared by the gait spec and the skeleton template files.
 
 YAML is composed into nodes (so every value keeps its line), then checked against a declared
 schema: unknown keys fail with a "did you mean", wrong types and out-of-range values fail with the
@@ -16,19 +16,9 @@ from typing import Any
 
 import yaml
 
-from .errors import QuadbakeError
-
-
-@dataclass(frozen=True)
-class Keys:
-    """An animated value: values at times (s, increasing), eased between keys and held beyond
-    the first and last. Any number field of a gait spec may be given so: `{0: 1.4, 6: 1.8}`."""
-
-    times: tuple[float, ...]
-    values: tuple[float, ...]
-
-    def map(self, function) -> "Keys":
-        return Keys(self.times, tuple(function(value) for value in self.values))
+from ..errors import QuadbakeError
+from ..model.parameters import REQUIRED
+from ..model.spec import Keys
 
 
 @dataclass(frozen=True)
@@ -96,7 +86,6 @@ def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None)
     return Located(_SCALARS.construct_object(node), line)
 
 
-REQUIRED = "(required)"
 
 
 @dataclass(frozen=True)

@@ -1,133 +1,26 @@
-"""Skeleton templates: YAML -> a frozen Skeleton (joints flat, parents first) and its leg chains.
+"""Skeleton templates: YAML -> a validated rig.Skeleton (joints flat, parents first).
 
 A template lists joints (name, parent, rest offset in metres in the parent's space, optional rest
-rotation) and tags the body parts and leg chains the model drives. See
-`quadbake/skeletons/horse.yaml` for the bundled horse.
+rotation, optional `tip` for a leaf's bone end) and tags the body parts and leg chains the model
+drives. It is checked as strictly as a gait spec.
 """
 
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from . import quat
-from .clip import frozen
-from .errors import QuadbakeError
-from .schema import REQUIRED, Field, Located, Reader, read_yaml
-
-# The fixed leg order used in every (..., L, ...) array.
-LEG_NAMES = ("front_left", "front_right", "hind_left", "hind_right")
-HOOF_JOINTS = ("front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
-# A rig read from a file, with no template, finds its hips by these names (else the pelvis).
-HIP_JOINTS = ("hind_femur_l", "hind_femur_r")
-
-# A fore leg chain: scapula (the girdle, swung by the model), humerus (the IK root, at the point
-# of shoulder), radius (elbow), carpus (knee), cannon, pastern (fetlock), hoof (the toe).
-FORE_CHAIN = ("scapula", "humerus", "radius", "carpus", "cannon", "pastern", "hoof")
-# A hind leg chain: femur (the IK root, at the hip), tibia (stifle), hock, cannon, pastern, hoof.
-HIND_CHAIN = ("femur", "tibia", "hock", "cannon", "pastern", "hoof")
+from ..errors import QuadbakeError
+from ..rig import quat
+from ..rig.clip import frozen
+from ..rig.legs import FORE_CHAIN, HIND_CHAIN, HOOF_JOINTS, LEG_NAMES
+from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
+from .yaml_reader import REQUIRED, Field, Located, Reader, read_yaml
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _ON_GROUND_M = 1e-9
-
-
-@dataclass(frozen=True)
-class LegChain:
-    """One leg's joint indices, proximal to distal, and whether it is a fore leg."""
-
-    name: str
-    is_fore: bool
-    joints: tuple[int, ...]
-
-    def joint(self, role: str) -> int:
-        roles = FORE_CHAIN if self.is_fore else HIND_CHAIN
-        return self.joints[roles.index(role)]
-
-
-@dataclass(frozen=True)
-class Rig:
-    """A joint hierarchy in its rest pose: all a clip needs to be played or measured (a glTF
-    file read back gives one). Arrays are read-only.
-
-    parents: (J,) int, -1 for the root; every parent comes before its children.
-    rest_translations: (J, 3) metres, local (the joint's offset in its parent's space).
-    rest_rotations: (J, 4) local, (x, y, z, w).
-    """
-
-    name: str
-    joint_names: tuple[str, ...]
-    parents: np.ndarray
-    rest_translations: np.ndarray
-    rest_rotations: np.ndarray
-
-    @property
-    def joint_count(self) -> int:
-        return len(self.joint_names)
-
-    def index(self, name: str) -> int:
-        return self.joint_names.index(name)
-
-    def children(self, joint: int) -> list[int]:
-        return [child for child, parent in enumerate(self.parents) if parent == joint]
-
-    def find(self, *names: str) -> list[int]:
-        """Indices of those of `names` the rig has."""
-        return [self.index(name) for name in names if name in self.joint_names]
-
-    @property
-    def hoof_joints(self) -> np.ndarray:
-        """(L,) joint indices of the hooves in LEG_NAMES order (every rig names them so)."""
-        return np.array([self.index(name) for name in HOOF_JOINTS])
-
-    def hip_joints(self) -> list[int]:
-        return self.find(*HIP_JOINTS) or self.find("pelvis")
-
-
-@dataclass(frozen=True)
-class Skeleton(Rig):
-    """A Rig from a template, with the body parts and leg chains the model drives.
-
-    tips: (J, 3) metres, local: where each joint's bone ends (its main child, or the template's
-        `tip` for leaves); used for proxy meshes and BVH end sites.
-    """
-
-    source: str
-    tips: np.ndarray
-    pelvis: int
-    spine: tuple[int, ...]
-    neck: tuple[int, ...]
-    head: int
-    tail: tuple[int, ...]
-    legs: tuple[LegChain, ...]
-
-    def hip_joints(self) -> list[int]:
-        return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
-
-
-def rest_model_transforms(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
-    """Model-space rest positions (J, 3) and rotations (J, 4)."""
-    positions = np.zeros((skeleton.joint_count, 3))
-    rotations = np.zeros((skeleton.joint_count, 4))
-    for joint, parent in enumerate(skeleton.parents):
-        if parent < 0:
-            positions[joint] = skeleton.rest_translations[joint]
-            rotations[joint] = skeleton.rest_rotations[joint]
-        else:
-            positions[joint] = positions[parent] + quat.rotate(rotations[parent],
-                                                               skeleton.rest_translations[joint])
-            rotations[joint] = quat.multiply(rotations[parent], skeleton.rest_rotations[joint])
-    return positions, rotations
-
-
-def hip_height(rig: Rig) -> float:
-    """Rest height (m) of the hip joints: the leg length of Froude numbers and stride laws."""
-    positions, _ = rest_model_transforms(rig)
-    hips = rig.hip_joints()
-    return float(np.mean(positions[hips, 1])) if hips else float("nan")
-
 
 _VECTOR = Field("offset", "vector3", REQUIRED, "m", "")
 _ROTATION = Field("rest_rotation_deg", "vector3", (0.0, 0.0, 0.0), "deg", "")

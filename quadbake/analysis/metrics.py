@@ -13,10 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .clip import Clip
-from .reference import GRAVITY
-from .kinematics import forward_kinematics
-from .skeleton import LEG_NAMES, Rig, hip_height
+from ..model.speed import GRAVITY
+from ..rig.clip import Clip
+from ..rig.kinematics import forward_kinematics
+from ..rig.legs import LEG_NAMES
+from ..rig.skeleton import Rig, hip_height
 
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
 # a frame of lift-off.

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from .errors import QuadbakeError
+from ..errors import QuadbakeError
 
-_PACKAGE = Path(__file__).resolve().parent
+_PACKAGE = Path(__file__).resolve().parent.parent
 
 
 def gaits_folder() -> Path:
@@ -24,7 +24,7 @@ def names(folder: Path) -> list[str]:
     return sorted(path.stem for path in folder.glob("*.yaml"))
 
 
-def find(name_or_path: str, folder: Path, what: str, option: str) -> Path:
+def find(name_or_path: str, folder: Path, what: str) -> Path:
     """A path as given if it exists, else the bundled `<name>.yaml` in `folder`."""
     path = Path(name_or_path)
     if path.exists():
@@ -33,12 +33,13 @@ def find(name_or_path: str, folder: Path, what: str, option: str) -> Path:
     if path.name == name_or_path and bundled.is_file():
         return bundled
     raise QuadbakeError(f"no such file, and no bundled {what} of that name; bundled: "
-                        f"{', '.join(names(folder)) or '(none)'}", file=name_or_path, key=option)
+                        f"{', '.join(names(folder)) or '(none)'}", file=name_or_path,
+                        argument=what)
 
 
 def find_gait(name_or_path: str) -> Path:
-    return find(name_or_path, gaits_folder(), "gait", "--gait")
+    return find(name_or_path, gaits_folder(), "gait")
 
 
 def find_skeleton(name_or_path: str) -> Path:
-    return find(name_or_path, skeletons_folder(), "skeleton", "--skeleton")
+    return find(name_or_path, skeletons_folder(), "skeleton")

@@ -11,9 +11,9 @@ import difflib
 
 import numpy as np
 
-from . import quat
-from .errors import QuadbakeError
-from .skeleton import Skeleton
+from ..errors import QuadbakeError
+from ..rig import quat
+from ..rig.skeleton import Skeleton
 from .spec import LayerEntry
 
 

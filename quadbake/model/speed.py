@@ -14,9 +14,13 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from . import reference
-from .errors import QuadbakeError
-from .reference import GRAVITY
+from ..errors import QuadbakeError
+
+GRAVITY = 9.81  # m/s^2, for Froude numbers
+# Stride length from the Froude number (Alexander 1976, the bundled reference's
+# scaling.stride_vs_speed): stride / hip height = 2.3 * Froude^0.3.
+STRIDE_LAW_GAIN = 2.3
+STRIDE_LAW_POWER = 0.3
 
 if TYPE_CHECKING:  # a batch's parent checks --speed without numpy (see batch.py)
     from .spec import GaitSpec
@@ -30,6 +34,11 @@ SLOWEST, FASTEST = 0.3, 17.0  # m/s: the reference's gallop tops out at 17
 
 def froude(speed: float, hip_height: float) -> float:
     return speed ** 2 / (GRAVITY * hip_height)
+
+
+def stride_length(froude_number: float, hip_height: float) -> float:
+    """Metres per stride at a Froude number, by the stride-length law."""
+    return STRIDE_LAW_GAIN * hip_height * froude_number ** STRIDE_LAW_POWER
 
 
 def gait_for(speed: float, hip_height: float) -> str:
@@ -57,7 +66,7 @@ LOWEST_EXTRA_DROP = 0.08  # m
 def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
     """The gait moved to `speed`: stride length by the Froude law, stance lengths kept."""
     check(speed)
-    stride = reference.stride_length(froude(speed, hip_height), hip_height)
+    stride = stride_length(froude(speed, hip_height), hip_height)
 
     def duty(leg) -> float:
         low, high = WALKING_DUTY if leg.duty_factor > 0.5 else RUNNING_DUTY

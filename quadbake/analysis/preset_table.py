@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
-from . import bake, reference, resources, skeleton, spec
+from .. import pipeline
+from ..inputs import gait_file, resources, skeleton_file
+from ..model.spec import GaitSpec
+from ..settings import Settings
+from . import reference
 
 # Columns: heading, the measured value (from a bake report), the published key.
 _FPS = 60
@@ -32,13 +36,13 @@ def _sequence(value) -> str:
 
 def rows() -> list[dict]:
     """One row per preset: its measured figures and the published ones, as text."""
-    rig = skeleton.load(resources.find_skeleton("horse"))
+    rig = skeleton_file.load(resources.find_skeleton("horse"))
     table = []
     for name in resources.names(resources.gaits_folder()):
-        gait = spec.load(resources.find_gait(name))
-        if not (isinstance(gait, spec.GaitSpec) and gait.is_steady and gait.speed > 0):
+        gait = gait_file.load(resources.find_gait(name))
+        if not (isinstance(gait, GaitSpec) and gait.is_steady and gait.speed > 0):
             continue  # sequences and the standing horse are not gaits to measure against
-        report = bake.bake(gait, rig, bake.Settings(fps=_FPS, cycles=2)).report
+        report = pipeline.bake(gait, rig, Settings(fps=_FPS, cycles=2)).report
         published = reference.gait(name)
         duty = published.get("duty_factor")
         lateral = report["lateral_phase"]

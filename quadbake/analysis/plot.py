@@ -8,11 +8,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .clip import Clip
-from .errors import QuadbakeError
-from .files import write_atomically
+from ..errors import QuadbakeError
+from ..files import write_atomically
+from ..rig.clip import Clip
+from ..rig.legs import LEG_NAMES
+from ..rig.skeleton import Rig
 from .metrics import SHORT_NAMES, hoof_events
-from .skeleton import LEG_NAMES, Rig
 
 # Top to bottom, as footfall diagrams are drawn: fores above hinds, left above right.
 ROWS = ("front_left", "front_right", "hind_left", "hind_right")

@@ -10,25 +10,17 @@ pose depends only on its time, never on which other frames are sampled.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
 
-from .schema import Keys
-from .spec import GaitSpec, LayerEntry, Sequence
+from .parameters import GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES
+from .spec import GaitSpec, Keys, LayerEntry, Sequence, numbers
 
 # Samples per second of the integration grid: phases interpolate exactly for steady gaits and to
 # micro-strides for changing ones.
 GRID_RATE = 240
-# Values that are phases (stride fractions) blend the short way round the circle.
-PHASES = {"bounce_phase", "pitch_phase", "spine_flex_phase", "nod_phase", "impact_phase"}
-# Oscillators counted per stride: each runs on its own integrated cycle count.
-HARMONICS = ("spine_c_error", "head_oscillation", "tail_swing", "bounces_per_stride",
-             "pitches_per_stride", "spine_flexes_per_stride")
-_NUMBERS = [f.name for f in fields(GaitSpec)
-            if f.name not in ("name", "source", "legs", "user_layer")]
-_LEG_NUMBERS = ("impact_phase", "duty_factor", "lift")
 
 
 def ease_between_keys(keys: Keys, times: np.ndarray) -> np.ndarray:
@@ -130,11 +122,11 @@ class Track:
             return result
 
         numbers = {name: blended(lambda segment, n=name: getattr(segment.spec, n),
-                                 name in PHASES) for name in names or _NUMBERS}
+                                 name in PHASES) for name in names or GAIT_ATTRIBUTES}
         legs = tuple(
             replace(self.segments[0].spec.legs[leg], **{
                 name: blended(lambda segment, n=name, l=leg: getattr(segment.spec.legs[l], n),
-                              name in PHASES) for name in _LEG_NUMBERS})
+                              name in PHASES) for name in LEG_ATTRIBUTES})
             for leg in range(len(self.segments[0].spec.legs)))
         return replace(self.segments[0].spec, name=self.name, source=self.source, legs=legs,
                        **numbers)
@@ -147,7 +139,7 @@ class Track:
         pad = 2.0 / max(slowest, 0.05) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
         times = -pad + np.arange(count) / GRID_RATE
-        values = self.values(times, ("stride_frequency", "speed") + HARMONICS)
+        values = self.values(times, ("stride_frequency", "speed") + PER_STRIDE)
 
         def integral(rate: np.ndarray) -> np.ndarray:
             steps = 0.5 * (rate[1:] + rate[:-1]) / GRID_RATE
@@ -157,7 +149,7 @@ class Track:
         frequency = values.stride_frequency
         grid = {"times": times, "stride_phase": integral(frequency),
                 "travel": integral(values.speed)}
-        for name in HARMONICS:
+        for name in PER_STRIDE:
             grid[name] = integral(getattr(values, name) * frequency)
         touchdowns, liftoffs = [], []
         for leg in values.legs:
@@ -211,14 +203,8 @@ def track_of(gait: GaitSpec | Sequence, seconds: float | None = None) -> Track:
             segments.append(Segment(item.spec, start, item.seconds, item.blend))
             start += item.seconds
         return Track(gait.name, gait.source, tuple(segments), seconds or start, gait.user_layer)
-    last_key = max((max(value.times) for value in _all_values(gait) if isinstance(value, Keys)),
+    last_key = max((max(value.times) for value in numbers(gait) if isinstance(value, Keys)),
                    default=0.0)
     duration = seconds or max(1.0, last_key)
     return Track(gait.name, gait.source, (Segment(gait, 0.0, duration, 0.0),), duration, ())
 
-
-def _all_values(gait: GaitSpec) -> list:
-    values = [getattr(gait, name) for name in _NUMBERS]
-    values += [getattr(leg, name) for leg in gait.legs for name in _LEG_NUMBERS]
-    values += [entry.weight for entry in gait.user_layer]
-    return values

@@ -1,9 +1,10 @@
 """The pipeline: a gait (or a sequence of gaits) + skeleton + settings -> clips and what the bake
 measured.
 
-    track of values over time (timeline.py) -> stride phase, travel, oscillator cycles
-    -> body oscillations (gait.py, eq. 1, 2, 4) -> the animator's layer on the body (layers.py)
-    -> body FK -> leg cycle and toe targets (gait.py) -> leg IK and hoof FK (kinematics.py)
+    track of values over time (model/timeline.py) -> stride phase, travel, oscillator cycles
+    -> body oscillations (model/gait.py, eq. 1, 2, 4) -> the animator's layer on the body
+    (model/layers.py) -> body FK -> leg cycle and toe targets (model/gait.py) -> leg IK and hoof
+    FK (rig/kinematics.py)
     -> the animator's layer on the legs -> root motion mode -> Clip
 """
 
@@ -11,16 +12,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import cached_property
+from pathlib import Path
 
 import numpy as np
 
-from . import gait, layers, quat
-from .clip import Clip, frozen, loop_timing
-from .kinematics import forward_kinematics, solve_legs
+from .errors import QuadbakeError
+from .model import gait, layers
+from .model.spec import GaitSpec, Sequence
+from .model.timeline import Track, track_of
+from .rig import quat
+from .rig.clip import Clip, frozen, loop_timing
+from .rig.kinematics import forward_kinematics, solve_legs
+from .rig.skeleton import Skeleton, rest_model_transforms
 from .settings import Settings
-from .skeleton import LEG_NAMES, Skeleton, rest_model_transforms
-from .spec import GaitSpec, Sequence
-from .timeline import Track, track_of
 
 
 @dataclass(frozen=True)
@@ -90,9 +94,15 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
 
 
 @dataclass(frozen=True)
-class Bake:
-    """A baked clip, the procedural base alone where Settings.base_layer asked, and what the
-    bake measured (`report`, worked out when first read: measuring costs more than baking)."""
+class BakeResult:
+    """What a bake made: the clip, the procedural base alone (where Settings.base_layer asked),
+    and what the bake measured of them.
+
+    clip, base: Clip (times (F,) s, local translations (F, J, 3) m, local rotations (F, J, 4)
+    (x, y, z, w)). skeleton: the Skeleton they animate. track: the gait's values over time.
+    frames_per_stride: of a looping clip, else None. unreached: (F, L) bool, the frames whose
+    hoof target a leg could not reach (clamped, never NaN).
+    """
 
     clip: Clip
     base: Clip | None
@@ -103,8 +113,39 @@ class Bake:
 
     @cached_property
     def report(self) -> dict:
-        return _report(self.track, self.skeleton, self.clip, self.frames_per_stride,
-                       self.unreached)
+        """The `--report` entry of this clip: asked beside measured (analysis/report.py).
+        Measured when first read: measuring costs more than baking."""
+        from .analysis.report import bake_report
+        return bake_report(self)
+
+    @property
+    def clips(self) -> list[Clip]:
+        """The clip, and the base beside it where there is one."""
+        return [self.clip] + ([self.base] if self.base is not None else [])
+
+    def save(self, path: str | Path, format: str | None = None, *,
+             tolerance_mm: float | None = None, bvh_units: str = "m") -> Path:
+        """Write the clip (and the base, as a second animation `<name>_base`, where there is
+        one) to `path`, the format from its suffix unless named: glb, gltf, usda, usdc, usdz,
+        bvh. tolerance_mm (glTF only): keep only the keys linear interpolation needs to hold
+        every joint within that many millimetres. bvh_units: "m" or "cm". Written to a
+        temporary file and renamed: a failure leaves no file. Returns the path."""
+        from . import export
+        path = Path(path)
+        name = export.check_format(format) if format else export.format_of(path)
+        clips = self.clips
+        if bvh_units not in export.BVH_UNITS:
+            raise QuadbakeError(f"bvh_units {bvh_units!r}; expected one of "
+                                f"{', '.join(export.BVH_UNITS)}", file=str(path))
+        if tolerance_mm is not None:
+            if not export.FORMATS[name].several_clips:
+                raise QuadbakeError(f"tolerance_mm reduces glTF keys; {name} keys every frame",
+                                    file=str(path))
+            from .reduce import reduce_keys
+            clips = [reduce_keys(clip, self.skeleton, tolerance_mm / 1000.0) for clip in clips]
+        export.write(path, self.skeleton, clips, name,
+                     export.Options(bvh_units_per_metre=export.BVH_UNITS[bvh_units]))
+        return path
 
 
 def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.ndarray, int | None]:
@@ -154,7 +195,7 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
     return Pose(translations, rotations, unreached)
 
 
-def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> Bake:
+def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> BakeResult:
     """Sample the gait into a clip; its report measures what came out."""
     track, times, frames_per_stride = sampling(gait, settings)
     result = pose_in_chunks(track, skeleton, times)
@@ -164,7 +205,7 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
         base_pose = pose_in_chunks(track, skeleton, times, with_layer=False)
         base = replace(_clip(track, skeleton, times, base_pose, settings),
                        name=f"{track.name}_base")
-    return Bake(clip, base, track, skeleton, frames_per_stride, result.unreached)
+    return BakeResult(clip, base, track, skeleton, frames_per_stride, result.unreached)
 
 
 def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
@@ -200,27 +241,3 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
                 local_rotations=frozen(result.local_rotations),
                 metadata=metadata)
 
-
-def _report(track: Track, skeleton: Skeleton, clip: Clip, frames_per_stride: int | None,
-            unreached: np.ndarray) -> dict:
-    """What the bake asked for, beside what metrics measured of the clip it made."""
-    from . import metrics
-    measured = metrics.measure(clip, skeleton, looping=frames_per_stride is not None)
-    for index, name in enumerate(LEG_NAMES):
-        measured["legs"][name]["unreached_ik_frames"] = int(unreached[:, index].sum())
-    asked = {}
-    if track.is_steady:
-        spec = track.segments[0].spec
-        asked = {"stride_frequency_hz": spec.stride_frequency, "speed_m_s": spec.speed,
-                 "stride_length_m": spec.stride_length}
-    return {
-        "gait": track.name,
-        "source": track.source,
-        "skeleton": skeleton.name,
-        "fps": clip.fps,
-        "frames": clip.frame_count,
-        "frames_per_stride": frames_per_stride,
-        "root_motion": clip.metadata["root_motion"],
-        "asked": asked,
-        **measured,
-    }

@@ -1,0 +1,137 @@
+"""quadbake's Python API: what the command line does, as functions.
+
+    import quadbake
+    result = quadbake.bake("trot", skeleton="horse", fps=60, cycles=2)
+    result.report            # what --report writes for the clip, measured on first read
+    result.save("trot.glb")  # any format, by suffix: glb, gltf, usda, usdc, usdz, bvh
+    quadbake.measure("trot.glb")
+
+Every problem with an argument or a file is a QuadbakeError naming the file, line and key, or
+the argument (`gait`, `fps`, ...). Units: metres, seconds; speeds in m/s.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from . import batch, export
+from .errors import QuadbakeError
+from .inputs import resources
+from .settings import Settings, number, whole_number
+
+if TYPE_CHECKING:
+    from .model.spec import GaitSpec, Sequence
+    from .pipeline import BakeResult
+    from .rig.skeleton import Skeleton
+
+# Below a micrometre the glTF's float32 keys could not hold the bound (they resolve about
+# 0.5 um at 10 m from the origin).
+TOLERANCE_MM_RANGE = (0.001, 1000.0)
+JOBS_RANGE = (1, 256)
+
+
+def load_gait(gait: str | os.PathLike) -> GaitSpec | Sequence:
+    """A gait spec or a sequence, validated, in code units (m, s, rad, stride fractions): a
+    bundled preset's name (`"trot"`) or a YAML file's path."""
+    from .inputs import gait_file
+    return gait_file.load(resources.find_gait(os.fspath(gait)))
+
+
+def load_skeleton(skeleton: str | os.PathLike = "horse") -> Skeleton:
+    """A skeleton template, validated: a bundled name (`"horse"`) or a YAML file's path."""
+    from .inputs import skeleton_file
+    return skeleton_file.load(resources.find_skeleton(os.fspath(skeleton)))
+
+
+def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
+         skeleton: str | os.PathLike | Skeleton = "horse", *, fps: int = 30, cycles: int = 1,
+         seconds: float | None = None, root_motion: str = "travel",
+         speed: float | None = None, layers: bool = False) -> BakeResult:
+    """Bake one gait into a clip.
+
+    gait: a preset name, a spec file, or a spec from load_gait; None with a `speed`: the gait a
+    horse uses at that speed. skeleton: a bundled name, a template file, or a Skeleton. fps:
+    keys per second. cycles: strides of a steady gait's clip (it loops). seconds: the clip's
+    length (a steady gait: the whole strides nearest it). root_motion: "travel", "in_place"
+    (or "in-place") or "pelvis". speed (m/s): move the gait there by dynamic similarity.
+    layers: also bake the procedural base alone (`result.base`), to compare with a user_layer.
+    Returns a BakeResult: `.clip`, `.base`, `.report`, `.save(path)`.
+    """
+    from . import pipeline
+    from .model import speed as speeds
+    from .model.spec import GaitSpec, Sequence
+    from .rig.skeleton import Skeleton, hip_height
+    settings = Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
+                        root_motion=str(root_motion).replace("-", "_"))
+    rig = skeleton if isinstance(skeleton, Skeleton) else load_skeleton(skeleton)
+    if gait is None:
+        if speed is None:
+            raise QuadbakeError("missing; expected a preset name, a spec file or a spec, or a "
+                                "speed", argument="gait")
+        gait = speeds.gait_for(speed, hip_height(rig))
+    spec = gait if isinstance(gait, (GaitSpec, Sequence)) else load_gait(gait)
+    if speed is not None:
+        if not (isinstance(spec, GaitSpec) and spec.is_steady):
+            raise QuadbakeError("a speed moves a steady gait; this is a sequence or has animated "
+                                "values", file=spec.source, argument="speed")
+        spec = speeds.at_speed(spec, speed, hip_height(rig))
+    return pipeline.bake(spec, rig, settings)
+
+
+def measure(path: str | os.PathLike) -> list[dict]:
+    """What `--measure` reports of a glTF file: one entry per animation (duty factors, phases,
+    footfalls, slip, speed, Froude), read from the file alone by forward kinematics."""
+    return batch.measure_files([Path(path)])
+
+
+def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, output: str,
+               *, formats: Iterable[str] | None = None, skeleton: str = "horse",
+               fps: int = 30, cycles: int = 1, seconds: float | None = None,
+               root_motion: str = "travel", speed: float | None = None, layers: bool = False,
+               tolerance_mm: float | None = None, bvh_units: str = "m", report: bool = False,
+               plot: str | None = None, jobs: int | None = 1,
+               on_outcome: Callable[[batch.Outcome, int, int], None] | None = None
+               ) -> list[batch.Outcome]:
+    """Bake gaits and write them, as the command line does.
+
+    gaits: preset names, spec files or folders of them (None with a `speed`: the gait for it).
+    output: a file (its suffix picks the format; several gaits go into one glTF as one
+    animation each) or a folder ending in "/" (`<folder>/<gait>.<format>` for each format in
+    `formats`, default glb). tolerance_mm: glTF key reduction. report: measure each clip (the
+    Outcome's `reports`). plot: a PNG file or a folder for footfall diagrams. jobs: processes
+    (None: the machine's cores); the files are byte-identical either way. on_outcome: called
+    as each job finishes, in order, with its Outcome, the jobs finished and the jobs in all
+    (one job per gait for a folder, one for a file). A failing gait or file is an error line
+    in its Outcome; the others are still written. Returns every Outcome, in order.
+    """
+    settings = Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
+                        root_motion=str(root_motion).replace("-", "_"))
+    if tolerance_mm is not None:
+        number("tolerance_mm", tolerance_mm, *TOLERANCE_MM_RANGE, unit="mm")
+    workers = (os.cpu_count() or 1) if jobs is None else jobs
+    whole_number("jobs", workers, *JOBS_RANGE)
+    if bvh_units not in export.BVH_UNITS:
+        raise QuadbakeError(f"{bvh_units!r}; expected one of {', '.join(export.BVH_UNITS)}",
+                            argument="bvh_units")
+    names = [] if gaits is None else [os.fspath(gaits)] if isinstance(
+        gaits, (str, os.PathLike)) else [os.fspath(gait) for gait in gaits]
+    if not names and speed is None:
+        raise QuadbakeError("missing; expected a preset name, a spec file or a folder, or a "
+                            "speed", argument="gait")
+    planned = batch.plan(names, os.fspath(output), list(formats) if formats else None,
+                         plot=plot, speed_m_s=speed, skeleton_name=skeleton, base_layer=layers)
+    options = export.Options(bvh_units_per_metre=export.BVH_UNITS[bvh_units])
+    outcomes = []
+    results = batch.run_all(planned, skeleton, settings, options, report, workers,
+                            None if tolerance_mm is None else tolerance_mm / 1000.0)
+    try:
+        for outcome in results:
+            outcomes.append(outcome)
+            if on_outcome is not None:
+                on_outcome(outcome, len(outcomes), len(planned))
+    finally:
+        results.close()  # a batch's workers stop with it, however it ends
+    return outcomes

@@ -1,0 +1,197 @@
+"""Gait spec files: YAML -> a validated model.spec.GaitSpec or Sequence in code units.
+
+The file's schema is made from model/parameters.py (every number, its key, unit and range) plus
+what only the file has: the clip's `name` and the `cycle` that phases and durations are counted
+in. `quadbake --print-spec-reference` prints it as commented YAML.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from ..errors import QuadbakeError
+from ..model.parameters import CYCLE, GAIT_ATTRIBUTES, PARAMETERS, SECTIONS, in_section
+from ..model.spec import GaitSpec, Keys, LayerEntry, LegTiming, Sequence, SequenceItem
+from ..rig.legs import LEG_NAMES
+from .yaml_reader import REQUIRED, Field, Located, Reader, Section, read_yaml, reference
+
+NAME = Field("name", "string", None, "", "the clip's name (default: the file's name)")
+CYCLE_FIELD = Field("cycle", "number", 1.0, "",
+                    "the unit of every phase and duration: 1 = stride fractions, 8 = the "
+                    "paper's eighths, 100 = percent", 0.0, 1000.0, low_open=True,
+                    animatable=False)
+# The file: name and cycle, the top-level parameters, a section of parameters each, and a
+# mapping of the leg parameters for each leg.
+SCHEMA = Section("", "", (
+    NAME, CYCLE_FIELD, *in_section(""),
+    *(Section(name, meaning, in_section(name)) for name, meaning in SECTIONS.items()
+      if name not in ("", "legs")),
+    Section("legs", SECTIONS["legs"],
+            tuple(Section(leg, "", in_section("legs"), optional=False) for leg in LEG_NAMES),
+            optional=False),
+))
+
+_LAYER_FIELDS = {
+    "joint": Field("joint", "string", REQUIRED, "", "the joint's name in the skeleton"),
+    "rotate_deg": Field("rotate_deg", "vector3", (0.0, 0.0, 0.0), "deg",
+                        "local rotation about X, then Y, then Z"),
+    "translate_m": Field("translate_m", "vector3", (0.0, 0.0, 0.0), "m",
+                         "translation in the parent's space"),
+    "weight": Field("weight", "number", 1.0, "", "how much of the layer applies", 0.0, 1.0),
+}
+_SEQUENCE_FIELDS = {
+    "gait": Field("gait", "string", REQUIRED, "", "a preset name or a gait spec file"),
+    "seconds": Field("seconds", "number", REQUIRED, "s", "how long the gait lasts", 0.0, 3600.0,
+                     low_open=True, animatable=False),
+    "blend": Field("blend", "number", 0.0, "s", "seconds spent changing from the gait before",
+                   0.0, 60.0, animatable=False),
+}
+
+
+def load(path: Path) -> GaitSpec | Sequence:
+    """Read and validate a gait spec or a sequence of them; every problem is a QuadbakeError
+    naming file and line."""
+    root = read_yaml(path)
+    if isinstance(root.value, dict) and "sequence" in root.value:
+        return _load_sequence(path, root)
+    return _load_gait(path, root)
+
+
+def _convert(value, function):
+    """function applied to a constant, or to every value of Keys."""
+    return value.map(function) if isinstance(value, Keys) else function(value)
+
+
+def _each(value) -> tuple:
+    return value.values if isinstance(value, Keys) else (value,)
+
+
+def _load_gait(path: Path, root: Located) -> GaitSpec:
+    reader = Reader(str(path))
+    entries = reader.mapping(root, "", [member.key for member in SCHEMA.members] + ["user_layer"])
+    values = reader.section(Located({k: v for k, v in entries.items() if k != "user_layer"},
+                                    root.line), SCHEMA, "")
+    cycle = values["cycle"]
+
+    def read(parameter, section: dict, nodes: dict, where: str):
+        """The parameter's value in code units, None where an optional one is not given."""
+        value = section[parameter.key]
+        if value is not None and parameter.conversion == CYCLE:
+            for number in _each(value):
+                if number > cycle if parameter.low_open else number >= cycle:
+                    bound = (f"(0, {cycle:g}], {cycle:g} for a hoof that never lifts"
+                             if parameter.low_open else f"[0, {cycle:g})")
+                    raise reader.fail(f"{number!r} is out of range; expected a number in "
+                                      f"{bound} (cycle units, cycle = {cycle:g})",
+                                      nodes[parameter.key], f"{where}{parameter.key}")
+        return None if value is None else _convert(
+            value, lambda number: parameter.to_code(number, cycle))
+
+    numbers: dict = {}
+    given: dict[str, str] = {}  # attribute -> the key it was given by
+    for parameter in PARAMETERS:
+        if parameter.per_leg:
+            continue
+        section = values if not parameter.section else values[parameter.section]
+        nodes = entries if not parameter.section else \
+            entries.get(parameter.section, Located({}, root.line)).value
+        where = f"{parameter.section}." if parameter.section else ""
+        value = read(parameter, section, nodes, where)
+        if value is None:
+            continue
+        if parameter.attribute in given:  # two keys for one number: alternatives
+            raise reader.fail(f"is given beside {given[parameter.attribute]}; expected only one "
+                              "of the two", nodes[parameter.key], f"{where}{parameter.key}")
+        numbers[parameter.attribute] = value
+        given[parameter.attribute] = parameter.key
+    for attribute in GAIT_ATTRIBUTES:
+        if attribute not in numbers:
+            keys = [f"{p.key} ({p.unit})" for p in PARAMETERS if p.attribute == attribute]
+            raise reader.fail(f"missing; give {' or '.join(keys)}", root,
+                              keys[0].split(" ")[0])
+    legs = []
+    for leg_name in LEG_NAMES:
+        nodes = entries["legs"].value[leg_name].value
+        legs.append(LegTiming(**{
+            parameter.attribute: read(parameter, values["legs"][leg_name], nodes,
+                                      f"legs.{leg_name}.")
+            for parameter in in_section("legs")}))
+    never_lifts = [name for name, leg in zip(LEG_NAMES, legs) if max(_each(leg.duty_factor)) >= 1]
+    if never_lifts and max(_each(numbers["speed"])) > 0:
+        raise reader.fail(f"a hoof that never lifts ({never_lifts[0]}) needs speed_m_s 0",
+                          entries["speed_m_s"], "speed_m_s")
+    return GaitSpec(name=values["name"] or path.stem, source=str(path), **numbers,
+                    legs=tuple(legs), user_layer=_load_layer(reader, entries.get("user_layer")))
+
+
+def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
+    if node is None:
+        return ()
+    layer = []
+    for key, item, entries, values in reader.records(node, "user_layer", _LAYER_FIELDS,
+                                                     ("mode",), "joints to layer"):
+        mode_node = entries.get("mode")
+        mode = "add" if mode_node is None else mode_node.value
+        if mode not in ("add", "replace"):
+            raise reader.fail(f"{mode!r} is not a mode; expected add or replace", mode_node,
+                              f"{key}.mode")
+        layer.append(LayerEntry(values["joint"], tuple(math.radians(v) for v in
+                                                       values["rotate_deg"]),
+                                values["translate_m"], mode, values["weight"],
+                                (reader.file, item.line), key))
+    return tuple(layer)
+
+
+def _load_sequence(path: Path, root: Located) -> Sequence:
+    from .resources import find_gait
+    reader = Reader(str(path))
+    entries = reader.mapping(root, "", ["name", "sequence", "user_layer"])
+    items = []
+    records = reader.records(entries["sequence"], "sequence", _SEQUENCE_FIELDS,
+                             what="{gait, seconds, blend}")
+    for index, (key, item, fields_, values) in enumerate(records):
+        if index == 0 and values["blend"] > 0:
+            raise reader.fail("the first gait has nothing to blend from; expected no blend",
+                              fields_["blend"], f"{key}.blend")
+        if values["blend"] > values["seconds"]:
+            raise reader.fail(f"{values['blend']:g} s is longer than the gait's "
+                              f"{values['seconds']:g} s", fields_["blend"], f"{key}.blend")
+        beside = path.parent / values["gait"]
+        try:
+            gait_path = beside if beside.is_file() else find_gait(values["gait"])
+        except QuadbakeError as error:  # named where the sequence names it
+            raise reader.fail(f"{values['gait']!r}: {error.message}", fields_["gait"],
+                              f"{key}.gait") from None
+        gait = load(gait_path)
+        if isinstance(gait, Sequence):
+            raise reader.fail(f"{values['gait']!r} is a sequence; expected a single gait",
+                              fields_["gait"], f"{key}.gait")
+        items.append(SequenceItem(gait, values["seconds"], values["blend"]))
+    name_node = entries.get("name")
+    return Sequence(name=name_node.value if name_node else path.stem, source=str(path),
+                    items=tuple(items), user_layer=_load_layer(reader, entries.get("user_layer")))
+
+
+def reference_text() -> str:
+    """Every key of a gait spec with its default, unit and meaning, as commented YAML."""
+    header = ["# quadbake gait spec: every key, its default, unit and meaning.",
+              "# Phases and durations are in units of `cycle` (1 = stride fractions, 8 = eighths).",
+              "# legs.* need impact_phase and impact_duration; everything else has a default.",
+              "# Give exactly one of stride_frequency_hz and paper_motion_frequency."]
+    layer = ["", "# The animator's layer, over the procedural pose (a gait spec or a sequence):",
+             "user_layer:",
+             "  - joint: head                 # a joint of the skeleton",
+             "    rotate_deg: [0, 0, 0]       # local rotation about X, then Y, then Z (deg)",
+             "    translate_m: [0, 0, 0]      # translation in the parent's space (m)",
+             "    mode: add                   # add (on top of the procedural pose) or replace",
+             "    weight: 1                   # 0..1, or keys: {0: 0, 1: 1, 3: 1, 4: 0}"]
+    sequence = ["", "# A sequence instead of a single gait: one continuous clip.",
+                "# sequence:",
+                "#   - gait: walk                # a preset name or a gait spec file",
+                "#     seconds: 4                # how long it lasts (s)",
+                "#   - gait: trot",
+                "#     seconds: 4",
+                "#     blend: 1.0                # seconds spent changing from the gait before",
+                "# Any number above may also be keys over time, {seconds: value}, eased between."]
+    return "\n".join(header + reference(SCHEMA) + layer + sequence) + "\n"

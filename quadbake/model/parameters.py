@@ -1,0 +1,209 @@
+"""Every gait parameter, declared once.
+
+Each declaration names the spec type's attribute (code units: m, s, rad, stride fractions), the
+YAML section and key (the file's unit in the key's name), the file's unit, range and default, the
+conversion between the two, and how the timeline treats it: a phase blends the short way round
+the circle, an oscillator counted per stride runs on its own integrated cycle count. The spec
+types (model/spec.py), the YAML loader (inputs/gait_file.py), the timeline's blending
+(model/timeline.py), the commented spec reference and the JSON Schema (inputs/json_schema.py)
+are all made from this list; none of them names a parameter again.
+
+The key names keep the paper's controls recognisable (§V eq. 1, 2, 4 and the GUI of §VI, fig. 6).
+Phases and durations are written in units of the file's `cycle`, so the paper's amble reads
+verbatim in eighths. Numbers know no YAML: this module is the model's.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+REQUIRED = "(required)"
+
+# The conversions from the file's unit to the code's.
+DEGREES = "deg"  # degrees -> radians
+# Units of the spec's `cycle` -> stride fractions. Such a value lies in [0, cycle) (a phase or a
+# lag: a whole cycle is none), or in (0, cycle] where it is a duration (low_open: never 0).
+CYCLE = "cycle units"
+PAPER_FREQUENCY = "rad/s"  # the paper's M_freq -> strides per second
+
+
+def strides_per_second(paper_motion_frequency: float) -> float:
+    """The paper's "motion frequency" M_freq is the rate of the argument tf * M_freq of its
+    expressions (tf in seconds, the argument in radians). One stride is one 2 pi of that
+    argument (the spine, with C_error = 1, swings once per stride), so strides per second =
+    M_freq / (2 pi): the paper's amble, M_freq = 4, is 0.637 strides/s."""
+    return paper_motion_frequency / (2.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One number of a gait spec.
+
+    attribute: the GaitSpec (or, per leg, LegTiming) attribute, in code units. section, key:
+    where it stands in the file ("legs" for each leg's mapping). Two declarations of one
+    attribute are alternatives: exactly one of the two is given. unit, default, low, high:
+    the file's (REQUIRED: must be given; None: optional). conversion: DEGREES, CYCLE,
+    PAPER_FREQUENCY or "" (none). circular: a phase, in [0, cycle), blended the short way
+    round. per_stride: an oscillator counted per stride, integrated over the changing
+    frequency. animatable: may be keys over time. kind, low, high, low_open, high_open, key,
+    default, unit, meaning: what a file reader checks a value against (inputs/yaml_reader.py).
+    """
+
+    attribute: str
+    section: str
+    key: str
+    default: Any
+    unit: str
+    meaning: str
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    kind: str = "number"  # or "integer"
+    conversion: str = ""
+    circular: bool = False
+    per_stride: bool = False
+    animatable: bool = True
+
+    @property
+    def per_leg(self) -> bool:
+        return self.section == "legs"
+
+    def to_code(self, value: float, cycle: float) -> float:
+        """A file value (a constant or one key's value) in the code's unit."""
+        if self.conversion == DEGREES:
+            return math.radians(value)
+        if self.conversion == CYCLE:
+            return value / cycle
+        if self.conversion == PAPER_FREQUENCY:
+            return strides_per_second(value)
+        return value
+
+
+def _phase(attribute: str, section: str, key: str, meaning: str) -> Parameter:
+    return Parameter(attribute, section, key, 0.0, CYCLE, meaning, 0.0, conversion=CYCLE,
+                     circular=True)
+
+
+def _degrees(attribute: str, section: str, key: str, default: float, meaning: str, low: float,
+             high: float) -> Parameter:
+    return Parameter(attribute, section, key, default, "deg", meaning, low, high,
+                     conversion=DEGREES)
+
+
+def _per_stride(attribute: str, section: str, key: str, default: float, meaning: str,
+                high: float, kind: str = "number") -> Parameter:
+    return Parameter(attribute, section, key, default, "", meaning, 0, high, kind=kind,
+                     per_stride=True)
+
+
+# The sections of a spec, in the file's order, with what each holds.
+SECTIONS = {
+    "": "",
+    "body": "the trunk",
+    "spine": "spine swing, eq. (1): S_sw = sin(tf * M_freq * C_error) * M_osc",
+    "sternum": "front leg frame, eq. (4): tZ = cos(tf * M_freq - pi/4) * L_osc * C_error + "
+               "J_error",
+    "head": "head and neck nod, eq. (2): sin(tf * M_freq * J_error)",
+    "tail": "tail swing, eq. (2): sin(tf * M_freq * J_error)",
+    "leg_action": "how the legs fold, shared by all four",
+    "legs": "per leg: the paper's impact phase and impact duration, plus hoof lift",
+}
+
+PARAMETERS = (
+    Parameter("stride_frequency", "", "stride_frequency_hz", None, "strides/s",
+              "motion frequency, the GUI's 'Speed'; give this or paper_motion_frequency",
+              0.0, 5.0, low_open=True),
+    Parameter("stride_frequency", "", "paper_motion_frequency", None, "rad/s",
+              "the paper's M_freq (the argument rate of its expressions); strides/s = "
+              "M_freq / 2pi", 0.0, 30.0, low_open=True, conversion=PAPER_FREQUENCY),
+    Parameter("speed", "", "speed_m_s", REQUIRED, "m/s",
+              "forward speed; stride length = speed / stride frequency", 0.0, 20.0),
+
+    Parameter("trunk_height", "body", "height_m", 0.0, "m",
+              "raises (+) or lowers (-) the trunk from its rest height", -0.3, 0.1),
+    Parameter("bounce", "body", "bounce_m", 0.02, "m", "Bounce: vertical amplitude of the trunk",
+              0.0, 0.3),
+    _per_stride("bounces_per_stride", "body", "bounces_per_stride", 2, "trunk lows per stride",
+                4, kind="integer"),
+    _phase("bounce_phase", "body", "bounce_phase", "when the trunk is lowest"),
+    _degrees("pitch", "body", "pitch_deg", 1.0, "trunk pitch amplitude (nose down positive)",
+             0.0, 20.0),
+    _per_stride("pitches_per_stride", "body", "pitches_per_stride", 2, "pitch cycles per stride",
+                4, kind="integer"),
+    _phase("pitch_phase", "body", "pitch_phase", "when the trunk is pitched furthest nose down"),
+    _degrees("high", "body", "high_deg", 0.0,
+             "High: raises head, neck and tail relative to the spine and hips", -30.0, 30.0),
+
+    _degrees("spine_swing", "spine", "m_osc_deg", 1.5, "M_osc: lateral swing of each spine joint",
+             0.0, 20.0),
+    _per_stride("spine_c_error", "spine", "c_error", 1.0, "C_error: spine swings per stride",
+                8.0),
+    Parameter("spine_wave_lag", "spine", "wave_lag", 0.0, CYCLE,
+              "delay of the swing from one spine joint to the next: a travelling wave", 0.0,
+              conversion=CYCLE),
+    _degrees("spine_flex", "spine", "flex_deg", 0.0,
+             "flexion (back rounded) and extension of each spine joint, as eq. (1) in the "
+             "sagittal plane", 0.0, 20.0),
+    _per_stride("spine_flexes_per_stride", "spine", "flexes_per_stride", 1.0,
+                "flexions per stride", 4.0),
+    _phase("spine_flex_phase", "spine", "flex_phase", "when the back is most rounded"),
+
+    Parameter("sternum_l_osc", "sternum", "l_osc_m", 0.01, "m",
+              "L_osc: fore-aft oscillation of the sternum", 0.0, 0.2),
+    Parameter("sternum_c_error", "sternum", "c_error", 1.0, "", "C_error: gain on L_osc", 0.0,
+              10.0),
+    Parameter("sternum_j_error", "sternum", "j_error_m", 0.0, "m",
+              "J_error: constant fore-aft offset", -0.1, 0.1),
+
+    _degrees("head_high", "head", "head_high_deg", 0.0, "Head High: raises the neck (up positive)",
+             -45.0, 45.0),
+    _degrees("head_pos", "head", "head_pos_deg", 0.0,
+             "Head Pos: the head's angle on the neck (nose up positive)", -45.0, 45.0),
+    _degrees("nod", "head", "nod_deg", 3.0, "nod amplitude, spread over the neck joints", 0.0,
+             30.0),
+    _per_stride("head_oscillation", "head", "head_oscillation", 2.0,
+                "Head Oscillation: J_error of eq. (2) for the head, nods per stride", 8.0),
+    _phase("nod_phase", "head", "nod_phase", "when the head is lowest"),
+
+    _degrees("tail_swing_amplitude", "tail", "swing_deg", 4.0, "lateral swing of each tail joint",
+             0.0, 45.0),
+    _per_stride("tail_swing", "tail", "tail_swing", 1.0,
+                "Tail Swing: J_error of eq. (2) for the tail, swings per stride", 8.0),
+    Parameter("tail_wave_lag", "tail", "wave_lag", 0.0, CYCLE,
+              "delay of the swing from one tail joint to the next", 0.0, conversion=CYCLE),
+
+    _degrees("carpus_flex", "leg_action", "carpus_flex_deg", 70.0,
+             "fore knee flexion at mid-swing", 0.0, 150.0),
+    _degrees("hoof_flex", "leg_action", "hoof_flex_deg", 60.0,
+             "pastern and hoof flexion (toe back) at mid-swing", 0.0, 120.0),
+    _degrees("breakover", "leg_action", "breakover_deg", 25.0,
+             "heel lift reached at lift-off, rolling over the toe", 0.0, 80.0),
+    Parameter("breakover_share", "leg_action", "breakover_share", 0.2, "",
+              "last share of the stance spent breaking over", 0.0, 0.5),
+
+    Parameter("impact_phase", "legs", "impact_phase", REQUIRED, CYCLE,
+              "when the hoof lands (the paper's L_ip), measured from the stride's start", 0.0,
+              conversion=CYCLE, circular=True),
+    Parameter("duty_factor", "legs", "impact_duration", REQUIRED, CYCLE,
+              "how long the hoof stays planted (L_dp); impact_duration / cycle is the duty "
+              "factor; equal to cycle: never lifts (speed 0)", 0.0, low_open=True,
+              conversion=CYCLE),
+    Parameter("lift", "legs", "lift_m", 0.10, "m", "hoof lift at the top of its swing arc", 0.0,
+              0.5),
+)
+
+# The attributes, each once, in declaration order: of the gait and of each leg.
+GAIT_ATTRIBUTES = tuple(dict.fromkeys(p.attribute for p in PARAMETERS if not p.per_leg))
+LEG_ATTRIBUTES = tuple(dict.fromkeys(p.attribute for p in PARAMETERS if p.per_leg))
+# Phases (stride fractions) blend the short way round the circle.
+PHASES = frozenset(p.attribute for p in PARAMETERS if p.circular)
+# Oscillators counted per stride: each runs on its own integrated cycle count.
+PER_STRIDE = tuple(p.attribute for p in PARAMETERS if p.per_stride)
+
+
+def in_section(section: str) -> tuple[Parameter, ...]:
+    return tuple(p for p in PARAMETERS if p.section == section)
+

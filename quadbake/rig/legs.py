@@ -1,0 +1,14 @@
+"""The names every leg array and template follows: numpy-free, so the spec and the command line
+can use them before any bake."""
+
+# The fixed leg order used in every (..., L, ...) array.
+LEG_NAMES = ("front_left", "front_right", "hind_left", "hind_right")
+HOOF_JOINTS = ("front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
+# A rig read from a file, with no template, finds its hips by these names (else the pelvis).
+HIP_JOINTS = ("hind_femur_l", "hind_femur_r")
+
+# A fore leg chain: scapula (the girdle, swung by the model), humerus (the IK root, at the point
+# of shoulder), radius (elbow), carpus (knee), cannon, pastern (fetlock), hoof (the toe).
+FORE_CHAIN = ("scapula", "humerus", "radius", "carpus", "cannon", "pastern", "hoof")
+# A hind leg chain: femur (the IK root, at the hip), tibia (stifle), hock, cannon, pastern, hoof.
+HIND_CHAIN = ("femur", "tibia", "hock", "cannon", "pastern", "hoof")

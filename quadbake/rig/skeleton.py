@@ -1,0 +1,106 @@
+"""The skeleton: a frozen joint hierarchy (flat, parents first) and the leg chains the model
+drives. Templates are read by inputs/skeleton_file.py; see `quadbake/skeletons/horse.yaml`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import quat
+from .legs import FORE_CHAIN, HIND_CHAIN, HIP_JOINTS, HOOF_JOINTS
+
+
+@dataclass(frozen=True)
+class LegChain:
+    """One leg's joint indices, proximal to distal, and whether it is a fore leg."""
+
+    name: str
+    is_fore: bool
+    joints: tuple[int, ...]
+
+    def joint(self, role: str) -> int:
+        roles = FORE_CHAIN if self.is_fore else HIND_CHAIN
+        return self.joints[roles.index(role)]
+
+
+@dataclass(frozen=True)
+class Rig:
+    """A joint hierarchy in its rest pose: all a clip needs to be played or measured (a glTF
+    file read back gives one). Arrays are read-only.
+
+    parents: (J,) int, -1 for the root; every parent comes before its children.
+    rest_translations: (J, 3) metres, local (the joint's offset in its parent's space).
+    rest_rotations: (J, 4) local, (x, y, z, w).
+    """
+
+    name: str
+    joint_names: tuple[str, ...]
+    parents: np.ndarray
+    rest_translations: np.ndarray
+    rest_rotations: np.ndarray
+
+    @property
+    def joint_count(self) -> int:
+        return len(self.joint_names)
+
+    def index(self, name: str) -> int:
+        return self.joint_names.index(name)
+
+    def children(self, joint: int) -> list[int]:
+        return [child for child, parent in enumerate(self.parents) if parent == joint]
+
+    def find(self, *names: str) -> list[int]:
+        """Indices of those of `names` the rig has."""
+        return [self.index(name) for name in names if name in self.joint_names]
+
+    @property
+    def hoof_joints(self) -> np.ndarray:
+        """(L,) joint indices of the hooves in LEG_NAMES order (every rig names them so)."""
+        return np.array([self.index(name) for name in HOOF_JOINTS])
+
+    def hip_joints(self) -> list[int]:
+        return self.find(*HIP_JOINTS) or self.find("pelvis")
+
+
+@dataclass(frozen=True)
+class Skeleton(Rig):
+    """A Rig from a template, with the body parts and leg chains the model drives.
+
+    tips: (J, 3) metres, local: where each joint's bone ends (its main child, or the template's
+        `tip` for leaves); used for proxy meshes and BVH end sites.
+    """
+
+    source: str
+    tips: np.ndarray
+    pelvis: int
+    spine: tuple[int, ...]
+    neck: tuple[int, ...]
+    head: int
+    tail: tuple[int, ...]
+    legs: tuple[LegChain, ...]
+
+    def hip_joints(self) -> list[int]:
+        return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
+
+
+def rest_model_transforms(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
+    """Model-space rest positions (J, 3) and rotations (J, 4)."""
+    positions = np.zeros((skeleton.joint_count, 3))
+    rotations = np.zeros((skeleton.joint_count, 4))
+    for joint, parent in enumerate(skeleton.parents):
+        if parent < 0:
+            positions[joint] = skeleton.rest_translations[joint]
+            rotations[joint] = skeleton.rest_rotations[joint]
+        else:
+            positions[joint] = positions[parent] + quat.rotate(rotations[parent],
+                                                               skeleton.rest_translations[joint])
+            rotations[joint] = quat.multiply(rotations[parent], skeleton.rest_rotations[joint])
+    return positions, rotations
+
+
+def hip_height(rig: Rig) -> float:
+    """Rest height (m) of the hip joints: the leg length of Froude numbers and stride laws."""
+    positions, _ = rest_model_transforms(rig)
+    hips = rig.hip_joints()
+    return float(np.mean(positions[hips, 1])) if hips else float("nan")
