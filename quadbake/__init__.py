@@ -13,8 +13,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .errors import QuadbakeError
-
-__version__ = "0.1.0"
+from .version import __version__
 
 # Each public name and the module it lives in, imported when first used.
 _LAZY = {

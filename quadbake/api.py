@@ -17,7 +17,7 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from . import batch, export
+from . import batch, export, interrupts
 from .errors import QuadbakeError
 from .inputs import resources
 from .settings import Settings, number, whole_number
@@ -125,8 +125,10 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
                          plot=plot, speed_m_s=speed, skeleton_name=skeleton, base_layer=layers)
     options = export.Options(bvh_units_per_metre=export.BVH_UNITS[bvh_units])
     outcomes = []
-    results = batch.run_all(planned, skeleton, settings, options, report, workers,
-                            None if tolerance_mm is None else tolerance_mm / 1000.0)
+    with interrupts.held():
+        from . import parallel
+    results = parallel.run_all(planned, workers, skeleton, settings, options, report,
+                               None if tolerance_mm is None else tolerance_mm / 1000.0)
     try:
         for outcome in results:
             outcomes.append(outcome)

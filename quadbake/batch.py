@@ -3,7 +3,8 @@ running them. A job bakes its gaits and writes each of its outputs; a failing ba
 reports its error and leaves the other jobs, and the job's other outputs, to be written.
 
 Planning needs no numpy: the bake's modules are imported where a job is baked, so that a batch's
-parent plans and starts its worker processes (parallel.py) before any of them is imported.
+parent plans and starts its worker processes (parallel.py runs the jobs) before any of them is
+imported.
 """
 
 from __future__ import annotations
@@ -239,21 +240,6 @@ def run(job: Job, skeleton_name: str, settings: Settings, options: export.Option
     written = tuple(path for (path, _), error in zip(job.outputs, errors) if error is None)
     return Outcome(job, baked.plots + written, baked.clip_keys, baked.reports,
                    tuple(error for error in errors if error is not None))
-
-
-def run_all(jobs: list[Job], skeleton_name: str, settings: Settings,
-            options: export.Options, measure: bool = False, workers: int = 1,
-            tolerance_m: float | None = None):
-    """Outcomes of every job, in order, as they finish; on `workers` processes where more than
-    one (each job is independent and deterministic, so the files are the same either way)."""
-    if workers <= 1 or len(jobs) <= 1:
-        for job in jobs:
-            yield run(job, skeleton_name, settings, options, measure, tolerance_m)
-        return
-    with interrupts.held():
-        from . import parallel
-    yield from parallel.run_all(jobs, min(workers, len(jobs)), skeleton_name, settings, options,
-                                measure, tolerance_m)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:

@@ -16,11 +16,12 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import click  # noqa: E402
 
 # None of these imports numpy or the bake: a batch's parent forks its workers before them.
-from . import __version__, api, export, interrupts  # noqa: E402
+from . import api, export, interrupts  # noqa: E402
 from .errors import QuadbakeError  # noqa: E402
 from .files import check_folder, write_bytes  # noqa: E402
 from .inputs import resources  # noqa: E402
 from .settings import CYCLES_RANGE, FPS_RANGE, LONGEST_S  # noqa: E402
+from .version import __version__  # noqa: E402
 
 # The library's argument names as this command's flags, for its error messages.
 FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": "--format",

@@ -14,27 +14,39 @@ import multiprocessing
 import os
 import signal
 import time
-from concurrent.futures import Future, ProcessPoolExecutor
-from concurrent.futures.process import BrokenProcessPool
 from functools import partial
+from typing import TYPE_CHECKING
 
 from . import batch, export, interrupts
 from .errors import QuadbakeError
 from .settings import Settings
 
+if TYPE_CHECKING:
+    from concurrent.futures import Future, ProcessPoolExecutor
+
 STOP_WAIT_S = 10.0  # for stopped workers to unwind before they are killed
 
 
 def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: Settings,
-            options: export.Options, measure: bool, tolerance_m: float | None):
-    """Outcomes of every job in order, as they finish, on `workers` (>= 2) processes."""
+            options: export.Options, measure: bool = False, tolerance_m: float | None = None):
+    """Outcomes of every job, in order, as they finish; on `workers` processes where more than
+    one (each job is independent and deterministic, so the files are the same either way)."""
+    run = partial(batch.run, skeleton_name=skeleton_name, settings=settings, options=options,
+                  measure=measure, tolerance_m=tolerance_m)
+    if workers <= 1 or len(jobs) <= 1:
+        yield from map(run, jobs)
+        return
+    yield from _run_on_pool(jobs, min(workers, len(jobs)), run)
+
+
+def _run_on_pool(jobs: list[batch.Job], workers: int, run):
+    with interrupts.held():  # 7 ms to import: only for a pool
+        from concurrent.futures import ProcessPoolExecutor
     formats = sorted({name for job in jobs for _, name in job.outputs})
     can_fork = "fork" in multiprocessing.get_all_start_methods()
     pool = ProcessPoolExecutor(
         max_workers=workers, mp_context=multiprocessing.get_context("fork") if can_fork else None,
         initializer=_start_worker, initargs=(os.getpid(), formats))
-    run = partial(batch.run, skeleton_name=skeleton_name, settings=settings, options=options,
-                  measure=measure, tolerance_m=tolerance_m)
     finished = False
     try:
         with interrupts.held():  # the pool forks on the first submit; fork's hooks lose a Ctrl-C
@@ -48,6 +60,7 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: S
 
 
 def _outcome(future: Future, unfinished: int, count: int) -> batch.Outcome:
+    from concurrent.futures.process import BrokenProcessPool
     try:
         return future.result()
     except BrokenProcessPool:

@@ -2,9 +2,9 @@
 measured.
 
     track of values over time (model/timeline.py) -> stride phase, travel, oscillator cycles
-    -> body oscillations (model/gait.py, eq. 1, 2, 4) -> the animator's layer on the body
-    (model/layers.py) -> body FK -> leg cycle and toe targets (model/gait.py) -> leg IK and hoof
-    FK (rig/kinematics.py)
+    -> body oscillations (model/procedural.py, eq. 1, 2, 4)
+    -> the animator's layer on the body (model/layers.py) -> body FK
+    -> leg cycle and toe targets (model/procedural.py) -> leg IK and hoof FK (rig/kinematics.py)
     -> the animator's layer on the legs -> root motion mode -> Clip
 """
 
@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import QuadbakeError
-from .model import gait, layers
+from .model import layers, procedural
 from .model.spec import GaitSpec, Sequence
 from .model.timeline import Track, track_of
 from .rig import quat
@@ -55,23 +55,24 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         return track.cycles(harmonic, times)
 
     translations[:, 0, 2] += track.travel(times)
-    translations[:, skeleton.pelvis, 1] += values.trunk_height + gait.trunk_bounce(
+    translations[:, skeleton.pelvis, 1] += values.trunk_height + procedural.trunk_bounce(
         values, cycles("bounces_per_stride"))
-    turn(skeleton.pelvis, quat.about_x(gait.trunk_pitch(values, cycles("pitches_per_stride"))))
-    flex = quat.about_x(gait.spine_flex(values, cycles("spine_flexes_per_stride")))
-    swing = gait.spine_swing(values, cycles("spine_c_error"), len(skeleton.spine))
+    turn(skeleton.pelvis,
+         quat.about_x(procedural.trunk_pitch(values, cycles("pitches_per_stride"))))
+    flex = quat.about_x(procedural.spine_flex(values, cycles("spine_flexes_per_stride")))
+    swing = procedural.spine_swing(values, cycles("spine_c_error"), len(skeleton.spine))
     for joint, yaw in zip(skeleton.spine, swing.T):
         turn(joint, quat.multiply(flex, quat.about_y(yaw)))
-    translations[:, skeleton.spine[-1], 2] += gait.sternum_offset(values, stride_phase)
+    translations[:, skeleton.spine[-1], 2] += procedural.sternum_offset(values, stride_phase)
     # Positive about X tips a joint's forward-pointing bone down: the neck rises by minus its
     # angle, the tail (pointing back) by plus.
     turn(skeleton.neck[0], quat.about_x(-(values.high + values.head_high)))
-    nod = gait.head_nod(values, cycles("head_oscillation")) / len(skeleton.neck)
+    nod = procedural.head_nod(values, cycles("head_oscillation")) / len(skeleton.neck)
     for joint in skeleton.neck:
         turn(joint, quat.about_x(nod))
     turn(skeleton.head, quat.about_x(-values.head_pos))
     turn(skeleton.tail[0], quat.about_x(values.high))
-    tail = gait.tail_swing(values, cycles("tail_swing"), len(skeleton.tail))
+    tail = procedural.tail_swing(values, cycles("tail_swing"), len(skeleton.tail))
     for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
 
@@ -79,14 +80,14 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     layers.compose(body_layer, skeleton, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
     rest_positions, _ = rest_model_transforms(skeleton)
-    cycle = gait.leg_cycle(track.events, track.travel, times)
+    cycle = procedural.leg_cycle(track.events, track.travel, times)
     is_fore = np.array([leg.is_fore for leg in skeleton.legs])
     leg_rotations, unreached = solve_legs(
         skeleton, body_positions, body_rotations,
-        toe_targets=gait.toe_targets(values, cycle, rest_positions[skeleton.hoof_joints]),
-        hoof_pitch=gait.hoof_pitch(values, cycle),
-        carpus_flex=gait.carpus_flex(values, cycle, is_fore),
-        coffin_flex=gait.coffin_flex(values, cycle))
+        toe_targets=procedural.toe_targets(values, cycle, rest_positions[skeleton.hoof_joints]),
+        hoof_pitch=procedural.hoof_pitch(values, cycle),
+        carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
+        coffin_flex=procedural.coffin_flex(values, cycle))
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
@@ -116,7 +117,8 @@ class BakeResult:
         """The `--report` entry of this clip: asked beside measured (analysis/report.py).
         Measured when first read: measuring costs more than baking."""
         from .analysis.report import bake_report
-        return bake_report(self)
+        return bake_report(self.track, self.skeleton, self.clip, self.frames_per_stride,
+                           self.unreached)
 
     @property
     def clips(self) -> list[Clip]:

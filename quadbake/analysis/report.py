@@ -2,22 +2,23 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+import numpy as np
 
+from ..model.timeline import Track
+from ..rig.clip import Clip
 from ..rig.legs import LEG_NAMES
+from ..rig.skeleton import Skeleton
 from . import metrics
 
-if TYPE_CHECKING:
-    from ..pipeline import BakeResult
 
-
-def bake_report(result: BakeResult) -> dict:
+def bake_report(track: Track, skeleton: Skeleton, clip: Clip, frames_per_stride: int | None,
+                unreached: np.ndarray) -> dict:
     """The `--report` entry of a bake: its gait, sampling and asked figures, and the clip as
-    measured (duty factors, phases, footfalls, slip, unreached IK frames per leg)."""
-    track, clip = result.track, result.clip
-    measured = metrics.measure(clip, result.skeleton, looping=result.frames_per_stride is not None)
+    measured (duty factors, phases, footfalls, slip, and per leg the frames whose hoof target
+    could not be reached, from `unreached` (F, L) bool)."""
+    measured = metrics.measure(clip, skeleton, looping=frames_per_stride is not None)
     for index, name in enumerate(LEG_NAMES):
-        measured["legs"][name]["unreached_ik_frames"] = int(result.unreached[:, index].sum())
+        measured["legs"][name]["unreached_ik_frames"] = int(unreached[:, index].sum())
     asked = {}
     if track.is_steady:
         spec = track.segments[0].spec
@@ -26,10 +27,10 @@ def bake_report(result: BakeResult) -> dict:
     return {
         "gait": track.name,
         "source": track.source,
-        "skeleton": result.skeleton.name,
+        "skeleton": skeleton.name,
         "fps": clip.fps,
         "frames": clip.frame_count,
-        "frames_per_stride": result.frames_per_stride,
+        "frames_per_stride": frames_per_stride,
         "root_motion": clip.metadata["root_motion"],
         "asked": asked,
         **measured,

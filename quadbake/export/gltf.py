@@ -22,7 +22,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
 from ..errors import QuadbakeError
 from ..files import write_atomically
 from ..rig import quat
@@ -30,6 +29,7 @@ from ..rig.clip import Clip
 from ..rig.legs import HOOF_JOINTS
 from ..rig.proxy import proxy_mesh
 from ..rig.skeleton import Rig, Skeleton, rest_model_transforms
+from ..version import __version__
 
 _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963

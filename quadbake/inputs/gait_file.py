@@ -32,15 +32,18 @@ SCHEMA = Section("", "", (
             optional=False),
 ))
 
-_LAYER_FIELDS = {
+LAYER_FIELDS = {
     "joint": Field("joint", "string", REQUIRED, "", "the joint's name in the skeleton"),
     "rotate_deg": Field("rotate_deg", "vector3", (0.0, 0.0, 0.0), "deg",
                         "local rotation about X, then Y, then Z"),
     "translate_m": Field("translate_m", "vector3", (0.0, 0.0, 0.0), "m",
                          "translation in the parent's space"),
+    "mode": Field("mode", "string", "add", "",
+                  "add (on top of the procedural pose) or replace (instead of it)",
+                  choices=("add", "replace")),
     "weight": Field("weight", "number", 1.0, "", "how much of the layer applies", 0.0, 1.0),
 }
-_SEQUENCE_FIELDS = {
+SEQUENCE_FIELDS = {
     "gait": Field("gait", "string", REQUIRED, "", "a preset name or a gait spec file"),
     "seconds": Field("seconds", "number", REQUIRED, "s", "how long the gait lasts", 0.0, 3600.0,
                      low_open=True, animatable=False),
@@ -129,16 +132,11 @@ def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
     if node is None:
         return ()
     layer = []
-    for key, item, entries, values in reader.records(node, "user_layer", _LAYER_FIELDS,
-                                                     ("mode",), "joints to layer"):
-        mode_node = entries.get("mode")
-        mode = "add" if mode_node is None else mode_node.value
-        if mode not in ("add", "replace"):
-            raise reader.fail(f"{mode!r} is not a mode; expected add or replace", mode_node,
-                              f"{key}.mode")
+    for key, item, _, values in reader.records(node, "user_layer", LAYER_FIELDS,
+                                               what="joints to layer"):
         layer.append(LayerEntry(values["joint"], tuple(math.radians(v) for v in
                                                        values["rotate_deg"]),
-                                values["translate_m"], mode, values["weight"],
+                                values["translate_m"], values["mode"], values["weight"],
                                 (reader.file, item.line), key))
     return tuple(layer)
 
@@ -148,7 +146,7 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
     reader = Reader(str(path))
     entries = reader.mapping(root, "", ["name", "sequence", "user_layer"])
     items = []
-    records = reader.records(entries["sequence"], "sequence", _SEQUENCE_FIELDS,
+    records = reader.records(entries["sequence"], "sequence", SEQUENCE_FIELDS,
                              what="{gait, seconds, blend}")
     for index, (key, item, fields_, values) in enumerate(records):
         if index == 0 and values["blend"] > 0:

@@ -22,13 +22,24 @@ from .yaml_reader import REQUIRED, Field, Located, Reader, read_yaml
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _ON_GROUND_M = 1e-9
 
-_VECTOR = Field("offset", "vector3", REQUIRED, "m", "")
-_ROTATION = Field("rest_rotation_deg", "vector3", (0.0, 0.0, 0.0), "deg", "")
-_TIP = Field("tip", "vector3", REQUIRED, "m", "")
-_NAME_FIELD = Field("name", "string", REQUIRED, "", "")
+_NAME_FIELD = Field("name", "string", REQUIRED, "",
+                    "ASCII letters, digits and _; sides end in _l / _r")
+# Each joint's keys, in a template's joints list.
+JOINT_FIELDS = (
+    _NAME_FIELD,
+    Field("parent", "string", None, "", "a joint listed before this one (none for root)"),
+    Field("offset", "vector3", REQUIRED, "m", "rest offset in the parent's space"),
+    Field("rest_rotation_deg", "vector3", (0.0, 0.0, 0.0), "deg",
+          "rest rotation about X, then Y, then Z"),
+    Field("tip", "vector3", None, "m", "where a leaf's bone ends, in its own space"),
+)
+_VECTOR, _ROTATION, _TIP = JOINT_FIELDS[2], JOINT_FIELDS[3], JOINT_FIELDS[4]
 _TOP_KEYS = ["name", "joints", "body", "legs"]
-_JOINT_KEYS = ["name", "parent", "offset", "rest_rotation_deg", "tip"]
-_BODY_KEYS = ["pelvis", "spine", "neck", "head", "tail"]
+_JOINT_KEYS = [field.key for field in JOINT_FIELDS]
+# The body parts a template tags: a joint's name, or a chain of them from parent to child.
+BODY_PARTS = {"pelvis": "joint", "spine": "chain", "neck": "chain", "head": "joint",
+              "tail": "chain"}
+_BODY_KEYS = list(BODY_PARTS)
 
 
 def load(path: Path) -> Skeleton:

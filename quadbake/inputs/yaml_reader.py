@@ -102,6 +102,7 @@ class Field:
     low_open: bool = False  # True: value must be > low, not >=
     high_open: bool = False
     animatable: bool = True  # a number field may be given as keys over time
+    choices: tuple[str, ...] = ()  # a string field's only allowed values, where it has them
 
 
 @dataclass(frozen=True)
@@ -166,6 +167,9 @@ class Reader:
             if not isinstance(value, str) or not value:
                 raise self.fail(f"{describe(value)} is not a name; expected {expectation(field)}",
                                 node, path)
+            if field.choices and value not in field.choices:
+                raise self.fail(f"{value!r} is not a {field.key}; expected "
+                                f"{' or '.join(field.choices)}", node, path)
             return value
         if field.kind == "number" and isinstance(value, dict) and field.animatable:
             return self.keys(node, field, path)

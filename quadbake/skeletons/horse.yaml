@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/skeleton.schema.json
 # quadbake skeleton template: a light riding horse, withers about 1.6 m (paper §IV, fig. 1 and 5).
 #
 # Axes: +Y up, the horse faces and walks toward +Z, its left side is +X. Units: metres.

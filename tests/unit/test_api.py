@@ -1,0 +1,135 @@
+"""The public Python API (quadbake/api.py, quadbake/__init__.py) and its documentation."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+import quadbake
+from quadbake import cli
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
+
+
+def python_blocks(path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(), re.S)
+
+
+@pytest.mark.parametrize("document", ["README.md", "docs/api.md"])
+def test_the_documented_examples_run(tmp_path, document):
+    blocks = python_blocks(ROOT / document)
+    assert blocks, f"{document} shows no Python example"
+    for block in blocks:
+        done = subprocess.run([sys.executable, "-c", block], cwd=tmp_path, capture_output=True,
+                              text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+    assert (tmp_path / "trot.glb").stat().st_size > 0
+
+
+def test_import_quadbake_is_light():
+    code = ("import sys, quadbake; heavy = [m for m in ('numpy', 'yaml', 'pxr', 'click', "
+            "'quadbake.pipeline') if m in sys.modules]; print(heavy)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True)
+    assert done.stdout.strip() == "[]"
+
+
+def test_every_public_name_is_documented_and_has_a_docstring():
+    documented = (ROOT / "docs" / "api.md").read_text()
+    for name in quadbake.__all__:
+        assert re.search(rf"^### `(quadbake\.)?{re.escape(name)}\b", documented, re.M), name
+        if name != "__version__":
+            assert getattr(quadbake, name).__doc__, name
+    assert sorted(dir(quadbake)) == sorted(set(dir(quadbake)))
+    with pytest.raises(AttributeError):
+        quadbake.no_such_name  # noqa: B018
+
+
+def test_a_bake_saved_from_the_api_is_the_file_the_command_writes(tmp_path):
+    quadbake.bake("trot", fps=60, cycles=2).save(tmp_path / "api.glb")
+    quadbake.bake("walk", root_motion="in-place").save(tmp_path / "api.bvh", bvh_units="cm")
+    runner = CliRunner()
+    for arguments, name in ((["--gait", "trot", "--fps", "60", "--cycles", "2"], "api.glb"),
+                            (["--gait", "walk", "--in-place", "--bvh-units", "cm"], "api.bvh")):
+        target = tmp_path / f"cli{name[3:]}"
+        assert runner.invoke(cli.main, arguments + ["-o", str(target)]).exit_code == 0
+        assert target.read_bytes() == (tmp_path / name).read_bytes()
+
+
+def test_the_report_is_the_one_the_command_writes(tmp_path):
+    result = quadbake.bake("canter", fps=30)
+    report = tmp_path / "report.json"
+    CliRunner().invoke(cli.main, ["--gait", "canter", "-o", str(tmp_path / "c.glb"),
+                                  "--report", str(report)])
+    import json
+    assert json.loads(report.read_text())["clips"] == [json.loads(json.dumps(result.report))]
+    assert quadbake.measure(tmp_path / "c.glb")[0]["footfall_order"] == \
+        result.report["footfall_order"]
+
+
+def test_a_spec_object_and_a_speed_bake_as_their_names_do():
+    walk = quadbake.load_gait("walk")
+    assert isinstance(walk, quadbake.GaitSpec)
+    by_object = quadbake.bake(walk, skeleton=quadbake.load_skeleton("horse"))
+    by_name = quadbake.bake("walk")
+    assert (by_object.clip.local_rotations == by_name.clip.local_rotations).all()
+    faster = quadbake.bake(walk, speed=1.8)
+    assert faster.clip.metadata["speed_m_s"] == pytest.approx(1.8)
+    assert quadbake.bake(speed=7.0).clip.name == "canter"
+
+
+def test_the_librarys_errors_name_files_lines_keys_and_arguments_never_flags(write_yaml):
+    sequence = write_yaml("sequence:\n  - gait: walk\n    seconds: 2\n  - gait: trott\n"
+                          "    seconds: 2\n", "sequence.yaml")
+    cases = [
+        (lambda: quadbake.bake(sequence), f"{sequence}:4: sequence[1].gait: 'trott': no such"),
+        (lambda: quadbake.bake("trott"), "trott: gait: no such file"),
+        (lambda: quadbake.bake("trot", fps=0), "fps: 0 is out of range"),
+        (lambda: quadbake.bake("trot", seconds=float("nan")), "seconds: nan is out of range"),
+        (lambda: quadbake.bake("trot", root_motion="sideways"), "root_motion: 'sideways'"),
+        (lambda: quadbake.bake("trot", skeleton="pony"), "pony: skeleton: no such file"),
+        (lambda: quadbake.bake_batch("trot", "x.glb", jobs=0), "jobs: 0 is out of range"),
+        (lambda: quadbake.bake_batch(["walk", "trot"], "x.bvh"), "x.bvh: bvh holds one clip"),
+    ]
+    for call, start in cases:
+        with pytest.raises(quadbake.QuadbakeError) as caught:
+            call()
+        assert str(caught.value).startswith(start), str(caught.value)
+        assert "--" not in str(caught.value)
+
+
+def test_the_command_words_the_same_errors_as_its_flags(tmp_path):
+    runner = CliRunner()
+    for arguments, start in ((["--gait", "trott"], "trott: --gait: no such file"),
+                             (["--gait", "trot", "--fps", "0"], "--fps: 0 is out of range"),
+                             (["--gait", "trot", "--jobs", "0"], "--jobs: 0 is out of range")):
+        result = runner.invoke(cli.main, arguments + ["-o", str(tmp_path / "x.glb")])
+        assert result.exit_code == 2
+        assert result.output.startswith(f"quadbake: error: {start}"), result.output
+    assert not (tmp_path / "x.glb").exists()
+
+
+def test_save_refuses_what_a_format_cannot_hold_and_writes_nothing(tmp_path):
+    result = quadbake.bake("trot")
+    with pytest.raises(quadbake.QuadbakeError, match="tolerance_mm reduces glTF keys"):
+        result.save(tmp_path / "t.bvh", tolerance_mm=1.0)
+    with pytest.raises(quadbake.QuadbakeError, match="unknown output format"):
+        result.save(tmp_path / "t.fbx")
+    with pytest.raises(quadbake.QuadbakeError, match="bvh_units"):
+        result.save(tmp_path / "t.bvh", bvh_units="inch")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bake_batch_reports_each_outcome_in_order(tmp_path):
+    seen = []
+    outcomes = quadbake.bake_batch(["walk", "trot"], f"{tmp_path}/", formats=["glb", "bvh"],
+                                   report=True, jobs=2,
+                                   on_outcome=lambda *arguments: seen.append(arguments))
+    assert [outcome.job.gaits[0].stem for outcome in outcomes] == ["walk", "trot"]
+    assert [(finished, total) for _, finished, total in seen] == [(1, 2), (2, 2)]
+    assert all(not outcome.errors and len(outcome.written) == 2 and outcome.reports
+               for outcome in outcomes)
