@@ -11,7 +11,7 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test bench setup readme clean
+.PHONY: demo test bench setup readme schemas clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
@@ -24,13 +24,19 @@ setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 # Measures start-up, stages, batches, long clips and file sizes (beside npm's gltfpack, which
 # the tools' npm install brings); writes BENCHMARKS.md and .json.
 bench: $(BIN)/quadbake $(VALIDATOR)
-	$(BIN)/python tests/benchmark.py
+	$(BIN)/python bench/benchmark.py
 
 # Regenerates the README's preset table from the presets themselves (a test checks it).
 readme: $(BIN)/quadbake
 	$(BIN)/quadbake --preset-table > .preset-table.md
 	$(BIN)/python -c "import re, pathlib; p = pathlib.Path('README.md'); t = pathlib.Path('.preset-table.md').read_text(); p.write_text(re.sub(r'(<!-- preset-table -->\n).*?(<!-- /preset-table -->)', lambda m: m.group(1) + t + m.group(2), p.read_text(), flags=re.S))"
 	rm .preset-table.md
+
+# Regenerates the JSON Schemas shipped in quadbake/schemas/ from the loaders' declarations (a
+# test checks them).
+schemas: $(BIN)/quadbake
+	$(BIN)/quadbake --print-json-schema gait > quadbake/schemas/gait.schema.json
+	$(BIN)/quadbake --print-json-schema skeleton > quadbake/schemas/skeleton.schema.json
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml

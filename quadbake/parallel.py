@@ -50,7 +50,7 @@ def _run_on_pool(jobs: list[batch.Job], workers: int, run):
     finished = False
     try:
         with interrupts.held():  # the pool forks on the first submit; fork's hooks lose a Ctrl-C
-            futures = [pool.submit(run, job) for job in jobs]
+            futures = [pool.submit(_in_worker, run, job) for job in jobs]
         for done, future in enumerate(futures):
             yield _outcome(future, len(jobs) - done, len(jobs))
         finished = True
@@ -73,12 +73,25 @@ def _start_worker(parent_pid: int, formats: list[str]) -> None:
     modules imported now, while the other workers start too."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, interrupts.exit_on_terminate)
-    interrupts.release()  # forked with both held
-    interrupts.stop_with_parent(parent_pid)
-    with interrupts.held():
-        from . import pipeline  # noqa: F401
-        for name in formats:
-            export.import_writer(name)
+    try:
+        interrupts.release()  # forked with both held
+        interrupts.stop_with_parent(parent_pid)
+        with interrupts.held():
+            from . import pipeline  # noqa: F401
+            for name in formats:
+                export.import_writer(name)
+    except SystemExit as stop:  # stopped while starting: no traceback from the pool
+        os._exit(interrupts.exit_status(stop))
+
+
+def _in_worker(run, job: batch.Job) -> batch.Outcome:
+    """run(job) in a worker. A SIGTERM unwinds the job as SystemExit (a file it had begun is
+    removed); the pool would send that back as the job's result and take the next job, so the
+    worker ends here instead."""
+    try:
+        return run(job)
+    except SystemExit as stop:
+        os._exit(interrupts.exit_status(stop))
 
 
 def _stop(pool: ProcessPoolExecutor, kill: bool) -> None:

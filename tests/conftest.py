@@ -1,17 +1,20 @@
-"""Shared fixtures: the bundled skeleton, every preset, bakes, and the real glTF-Validator."""
+"""Shared fixtures: the bundled skeleton, every preset, bakes, the real glTF-Validator, and the
+command line (`cli_run`, in this process; SCRIPT, the installed entry point)."""
 
 from __future__ import annotations
 
 import json
 import shutil
 import subprocess
+import sys
 from functools import cache
 from pathlib import Path
 
 import pytest
 import yaml
+from click.testing import CliRunner
 
-from quadbake import pipeline
+from quadbake import cli, pipeline
 from quadbake.settings import Settings
 from quadbake.inputs import resources
 from quadbake.inputs import skeleton_file
@@ -21,6 +24,7 @@ from quadbake.model import spec
 
 ROOT = Path(__file__).resolve().parent.parent
 TOOLS = Path(__file__).resolve().parent / "tools"
+SCRIPT = Path(sys.executable).parent / "quadbake"  # the console script, installed by `make test`
 REFERENCE = yaml.safe_load((ROOT / "quadbake" / "reference" / "horse_gaits.yaml").read_text())
 ALL_PRESETS = resources.names(resources.gaits_folder())
 # The steady locomotion presets (each loops); the others are sequences and the standing horse.
@@ -42,6 +46,12 @@ def baked(gait: str, fps: int = 30, cycles: int = 1, root_motion: str = "travel"
                                    base_layer=base_layer))
 
 
+def baked_spec(gait: str, **settings) -> pipeline.BakeResult:
+    """A bake, not cached, of a preset name or spec file, with Settings(**settings)."""
+    return pipeline.bake(gait_file.load(resources.find_gait(str(gait))), horse(),
+                         Settings(**settings))
+
+
 def validate_gltf(*paths: Path) -> list[dict]:
     """Reports of the Khronos glTF-Validator (installed by the Makefile) for each file."""
     node = shutil.which("node")
@@ -61,3 +71,12 @@ def write_yaml(tmp_path):
         path.write_text(text)
         return path
     return write
+
+
+@pytest.fixture
+def cli_run():
+    """Run the command line in this process with click's runner: cli_run("--gait", "walk",
+    "-o", path) gives click's Result (exit_code, stdout, stderr apart)."""
+    def run(*args: str):
+        return CliRunner().invoke(cli.main, [str(arg) for arg in args])
+    return run

@@ -60,7 +60,8 @@ def about_z(angle: np.ndarray) -> np.ndarray:
 
 
 def from_euler_xyz(angles: np.ndarray) -> np.ndarray:
-    """Rotation about X, then Y, then Z (fixed axes), angles (..., 3) in radians -> (..., 4)."""
+    """Rotation about X, then Y, then Z (fixed axes): R = Rz(z) Ry(y) Rx(x), the inverse of
+    euler_zyx_continuous; angles (..., 3) = (x, y, z) radians -> (..., 4)."""
     angles = np.asarray(angles, dtype=float)
     return multiply(about_z(angles[..., 2]), multiply(about_y(angles[..., 1]),
                                                       about_x(angles[..., 0])))
@@ -149,12 +150,6 @@ def euler_zyx_continuous(q: np.ndarray, previous: np.ndarray | None = None) -> n
     if previous is None:
         return np.unwrap(chosen, axis=0)
     return np.unwrap(chosen, axis=0)[1:]
-
-
-def from_euler_zyx(angles: np.ndarray) -> np.ndarray:
-    """Unit quaternions (..., 4) of R = Rz(z) Ry(y) Rx(x), angles (..., 3) = (x, y, z) radians."""
-    return multiply(about_z(angles[..., 2]), multiply(about_y(angles[..., 1]),
-                                                      about_x(angles[..., 0])))
 
 
 def slerp(a: np.ndarray, b: np.ndarray, weight: np.ndarray) -> np.ndarray:

@@ -1,5 +1,6 @@
-"""Gait spec loading: the presets read as written, and every kind of bad input is a clear error
-naming file, line, dotted key, the value and what was expected."""
+"""Gait spec loading (quadbake/inputs/gait_file.py): the presets read as written, and every kind
+of bad input (specs, sequences, layers, animated values, files) is a clear error naming file,
+line, dotted key, the value and what was expected; the printed reference."""
 
 from __future__ import annotations
 
@@ -8,11 +9,10 @@ import math
 import pytest
 import yaml
 
-from quadbake.inputs import resources
-from quadbake.inputs import gait_file
-from quadbake.model import spec
+from quadbake.inputs import resources, gait_file
 from quadbake.errors import QuadbakeError
-from quadbake.inputs.yaml_reader import Field, Section
+from quadbake.inputs.yaml_reader import Section
+
 
 LEGS = """legs:
   front_left: {impact_phase: 0.5, impact_duration: 0.4}
@@ -20,6 +20,8 @@ LEGS = """legs:
   hind_left: {impact_phase: 0.0, impact_duration: 0.4}
   hind_right: {impact_phase: 0.5, impact_duration: 0.4}
 """
+
+
 GOOD = "stride_frequency_hz: 1.5\nspeed_m_s: 3.0\n" + LEGS
 
 
@@ -142,8 +144,46 @@ def test_the_reference_is_a_usable_template(write_yaml):
     assert gait.name == "template" and gait.legs[3].impact_phase == 0.25
 
 
-def test_field_ranges_are_reported_with_units():
-    from quadbake.inputs.yaml_reader import expectation
-    assert expectation(Field("x", "number", 0.0, "m", "", 0.0, 0.5)) == "a number in [0, 0.5] (m)"
-    assert expectation(Field("x", "number", 0.0, "", "", 0.0, 1.0, low_open=True,
-                             high_open=True)) == "a number in (0, 1)"
+@pytest.mark.parametrize("text, key, words", [
+    ("sequence:\n  - gait: walk\n    seconds: 2\n  - gait: gallopp\n    seconds: 2\n",
+     "sequence[1].gait", "no bundled gait"),
+    ("sequence:\n  - gait: walk\n    seconds: 2\n  - gait: trot\n    seconds: 1\n    blend: 2\n",
+     "sequence[1].blend", "longer than"),
+    ("sequence:\n  - gait: walk\n    seconds: 2\n    blend: 1\n", "sequence[0].blend",
+     "nothing to blend from"),
+    ("sequence:\n  - gait: walk\n    secnds: 2\n", "sequence[0].secnds", "did you mean"),
+    ("sequence:\n  - gait: walk_trot_canter\n    seconds: 2\n", "sequence[0].gait",
+     "is a sequence"),
+    ("sequence: []\n", "sequence", "expected a list"),
+])
+def test_bad_sequences(write_yaml, text, key, words):
+    with pytest.raises(QuadbakeError) as caught:
+        gait_file.load(write_yaml(text))
+    assert caught.value.key == key and words in caught.value.message
+
+
+@pytest.mark.parametrize("addition, key, words", [
+    ("user_layer:\n  - joint: head\n    mode: multiply\n", "user_layer[0].mode", "add or replace"),
+    ("user_layer:\n  - jiont: head\n", "user_layer[0].jiont", "did you mean 'joint'"),
+    ("user_layer:\n  - joint: head\n    weight: {0: 0, 1: 2}\n", "user_layer[0].weight[1]",
+     "out of range"),
+])
+def test_bad_layers_and_keys(write_yaml, addition, key, words):
+    text = resources.find_gait("walk").read_text() + addition
+    with pytest.raises(QuadbakeError) as caught:
+        gait_file.load(write_yaml(text))
+    assert caught.value.key == key and words in caught.value.message
+
+
+@pytest.mark.parametrize("old, new, key, words", [
+    ("speed_m_s: 1.5 ", "speed_m_s: {2: 1.5, 1: 1.6} ", "speed_m_s", "out of order"),
+    ("speed_m_s: 1.5 ", "speed_m_s: {0: 1.5, 4: 30} ", "speed_m_s[4]", "out of range"),
+    ("speed_m_s: 1.5 ", "speed_m_s: {} ", "speed_m_s", "has no keys"),
+    ("cycle: 1 ", "cycle: {0: 1} ", "cycle", "not a number"),
+])
+def test_bad_animated_values(write_yaml, old, new, key, words):
+    text = resources.find_gait("walk").read_text()
+    assert old in text
+    with pytest.raises(QuadbakeError) as caught:
+        gait_file.load(write_yaml(text.replace(old, new)))
+    assert caught.value.key == key and words in caught.value.message

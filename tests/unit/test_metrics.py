@@ -1,6 +1,9 @@
-"""The metrics module on synthetic clips whose answers are known by construction."""
+"""The metrics module (quadbake/analysis/metrics.py) on synthetic clips whose answers are known by
+construction, and on a glTF file read back (`--measure`) against the bake's own figures."""
 
 from __future__ import annotations
+
+import json
 
 import numpy as np
 import pytest
@@ -8,9 +11,18 @@ import pytest
 from quadbake.analysis import metrics
 from quadbake.rig.clip import Clip
 from quadbake.rig.skeleton import Rig
+from quadbake import export
+from quadbake.model import speed
+
+from conftest import baked, horse
+
 
 NAMES = ("root", "pelvis", "head", "front_hoof_l", "front_hoof_r", "hind_hoof_l", "hind_hoof_r")
+
+
 PARENTS = np.array([-1, 0, 1, 0, 0, 0, 0])
+
+
 HOOVES = {"front_left": 3, "front_right": 4, "hind_left": 5, "hind_right": 6}
 
 
@@ -49,7 +61,11 @@ def synthetic(phases: dict, duty: float, speed: float = 2.0, strides: int = 2,
 
 
 TROT = {"hind_left": 0.0, "front_right": 0.0, "hind_right": 0.5, "front_left": 0.5}
+
+
 WALK = {"hind_left": 0.0, "front_left": 0.25, "hind_right": 0.5, "front_right": 0.75}
+
+
 CANTER = {"hind_left": 0.0, "hind_right": 0.2, "front_left": 0.2, "front_right": 0.4}
 
 
@@ -112,3 +128,22 @@ def test_a_standing_clip_has_every_hoof_down():
     measured = metrics.measure(standing, rig)
     assert all(leg["duty_factor"] == 1.0 for leg in measured["legs"].values())
     assert measured["speed_m_s"] == 0.0 and measured["suspension_share"] == 0.0
+
+
+def test_measure_reads_a_gltf_back_and_gives_the_bakes_figures(tmp_path, cli_run):
+    path = tmp_path / "horse.glb"
+    clips = [baked("walk", fps=60).clip, baked("canter", fps=60).clip]
+    export.write(path, horse(), clips)
+    result = cli_run("--measure", str(path))
+    assert result.exit_code == 0, result.stderr
+    measured = json.loads(result.stdout)["clips"]
+    assert [entry["clip"] for entry in measured] == ["walk", "canter"]
+    for entry, name in zip(measured, ("walk", "canter")):
+        expected = baked(name, fps=60).report
+        assert entry["fps"] == 60 and entry["frames"] == expected["frames"]
+        for key in ("stride_frequency_hz", "speed_m_s", "froude", "suspension_share"):
+            assert entry[key] == pytest.approx(expected[key], rel=1e-3, abs=1e-3), key
+        assert entry["footfall_order"] == expected["footfall_order"]
+        for leg in entry["legs"]:
+            assert entry["legs"][leg]["duty_factor"] == pytest.approx(
+                expected["legs"][leg]["duty_factor"], abs=2e-3)

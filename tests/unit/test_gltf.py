@@ -1,5 +1,7 @@
-"""glTF files as importers read them: the Khronos validator, and the document itself decoded
-independently of the writer (node TRS, skin, accessors)."""
+"""The glTF writer and reader (quadbake/export/gltf.py): the document decoded independently of
+the writer (node TRS, skin, accessors), its keys replaying the clip, several clips as one
+animation each, and files read back at their own key spacing. (The Khronos validator over every
+preset: consumers/test_gltf_validator.py.)"""
 
 from __future__ import annotations
 
@@ -8,32 +10,11 @@ import pytest
 
 from quadbake import export
 from quadbake.rig import kinematics
+from quadbake.analysis import metrics
+from quadbake.export import gltf
 
 from conftest import PRESETS, baked, horse, validate_gltf
 from readers import gltf_document, gltf_joint_paths, node_globals, trs_matrix
-
-
-
-@pytest.fixture(scope="module")
-def preset_files(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("gltf")
-    paths = []
-    for name in PRESETS:
-        for suffix in (".glb", ".gltf"):
-            path = folder / f"{name}{suffix}"
-            export.write(path, horse(), [baked(name).clip])
-            paths.append(path)
-    in_place = folder / "walk_in_place.glb"
-    export.write(in_place, horse(), [baked("walk", root_motion="in_place").clip])
-    return paths + [in_place]
-
-
-def test_the_khronos_validator_reports_nothing(preset_files):
-    reports = validate_gltf(*preset_files)
-    assert len(reports) == len(preset_files)
-    for report in reports:
-        assert (report["errors"], report["warnings"]) == (0, 0), report
-        assert report["infos"] == 0 and report["hints"] == 0, report
 
 
 @pytest.mark.parametrize("name", PRESETS)
@@ -123,3 +104,18 @@ def test_several_clips_in_one_file_are_one_animation_each(tmp_path):
         expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
                                                     clip.local_rotations)
         assert np.allclose(positions, expected, atol=1e-5)
+
+
+def test_measure_resamples_a_foreign_layout(tmp_path):
+    """A file keyed at half the frames it was baked at is resampled at its own spacing."""
+    clip = baked("trot", fps=60, cycles=2).clip
+    sparse = type(clip)(clip.name, 30, clip.times[::2], clip.local_translations[::2],
+                        clip.local_rotations[::2])
+    path = tmp_path / "sparse.gltf"
+    export.write(path, horse(), [sparse])
+    rig, (read,) = gltf.read(path)
+    assert read.fps == 30 and read.frame_count == sparse.frame_count
+    assert rig.joint_names == horse().joint_names
+    figures = metrics.measure(read, rig)
+    assert figures["stride_frequency_hz"] == pytest.approx(1.5, rel=1e-3)
+    assert figures["beats"] == 2

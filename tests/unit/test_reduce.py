@@ -1,6 +1,5 @@
-"""What the speed and size work must not change: long clips done in pieces equal clips done at
-once, and key reduction keeps its bound (parallel batches: test_parallel.py). Timings are for
-`make bench`, never asserted here."""
+"""glTF key reduction (quadbake/reduce.py): every joint within the tolerance as a LINEAR
+importer plays the file, the loop kept closed, levers, and fitted keys."""
 
 from __future__ import annotations
 
@@ -8,66 +7,12 @@ import math
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 
-from quadbake import pipeline
-from quadbake.settings import Settings
-from quadbake import cli
-from quadbake.rig import kinematics
-from quadbake.rig import quat
+from quadbake.rig import kinematics, quat
 from quadbake import reduce
-from quadbake.inputs import resources
-from quadbake.inputs import gait_file
-from quadbake.export import bvh
 
 from conftest import baked, horse, validate_gltf
 from readers import gltf_document
-
-
-def run(*args: str):
-    return CliRunner().invoke(cli.main, list(args))
-
-
-def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():
-    result = pipeline.bake(gait_file.load(resources.find_gait("trot")), horse(),
-                       Settings(fps=60, seconds=10.0))
-    assert result.frames_per_stride == 40 and result.clip.frame_count == 15 * 40 + 1
-
-
-def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
-    gait = gait_file.load(resources.find_gait("walk_trot_canter"))
-    track, times, _ = pipeline.sampling(gait, Settings())
-    whole = pipeline.pose_in_chunks(track, horse(), times)
-    monkeypatch.setattr(pipeline, "CHUNK_FRAMES", 37)
-    pieces = pipeline.pose_in_chunks(track, horse(), times)
-    assert np.allclose(pieces.local_translations, whole.local_translations, atol=1e-12)
-    assert np.allclose(pieces.local_rotations, whole.local_rotations, atol=1e-12)
-    assert np.all(np.sum(pieces.local_rotations[1:] * pieces.local_rotations[:-1], -1) > 0)
-
-
-def test_euler_angles_in_pieces_equal_angles_at_once(monkeypatch):
-    spin = quat.from_euler_zyx(np.stack([np.linspace(0, 7, 900), np.linspace(0, 4, 900),
-                                         np.linspace(0, -9, 900)], axis=-1))[:, None]
-    whole = quat.euler_zyx_continuous(spin)
-    pieces = []
-    previous = None
-    for start in range(0, 900, 128):
-        pieces.append(quat.euler_zyx_continuous(spin[start:start + 128], previous))
-        previous = pieces[-1][-1]
-    assert np.allclose(np.concatenate(pieces), whole, atol=1e-9)
-
-
-def test_bvh_blocks_join_seamlessly(tmp_path, monkeypatch):
-    from readers import bvh_joint_paths, read_bvh
-    clip = baked("gallop", fps=60, cycles=3).clip
-    monkeypatch.setattr(bvh, "_BLOCK", 25)
-    path = tmp_path / "gallop.bvh"
-    bvh.write(path, horse(), [clip])
-    names, positions = bvh_joint_paths(read_bvh(path))
-    expected = kinematics.forward_kinematics(horse().parents, clip.local_translations,
-                                             clip.local_rotations)[0]
-    order = [horse().index(name) for name in names]
-    assert np.allclose(positions, expected[:, order], atol=2e-5)
 
 
 def _slerp(a, b, u):
@@ -106,12 +51,12 @@ def played_from_file(path, times):
     return translations, rotations, sum(len(accessor(s.input)) for s in animation.samplers)
 
 
-def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path):
+def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path, cli_run):
     clip = baked("trot", fps=60, cycles=3).clip
     full, reduced = tmp_path / "full.glb", tmp_path / "reduced.glb"
-    assert run("--gait", "trot", "--fps", "60", "--cycles", "3", "-o", str(full)).exit_code == 0
-    result = run("--gait", "trot", "--fps", "60", "--cycles", "3", "--tolerance", "1", "-o",
-                 str(reduced))
+    assert cli_run("--gait", "trot", "--fps", "60", "--cycles", "3", "-o", str(full)).exit_code == 0
+    result = cli_run("--gait", "trot", "--fps", "60", "--cycles", "3", "--tolerance", "1", "-o",
+                     str(reduced))
     assert result.exit_code == 0, result.stderr
     reports = validate_gltf(full, reduced)
     assert all((r["errors"], r["warnings"]) == (0, 0) for r in reports), reports

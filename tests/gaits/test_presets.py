@@ -1,28 +1,29 @@
-"""Every preset, baked and measured from its own clip, against the published horse figures in
-quadbake/reference/horse_gaits.yaml; and the preset table in the README is the one the code
-makes."""
+"""Every bundled preset, baked and measured from its own clip, against the paper and the published
+horse figures in quadbake/reference/horse_gaits.yaml."""
 
 from __future__ import annotations
 
-import re
-
+import numpy as np
 import pytest
 
-from quadbake.analysis import preset_table
-from quadbake.analysis import reference
-from quadbake.model import speed
+from quadbake.analysis import reference, metrics
 
-from conftest import PRESETS, ROOT, baked
+from conftest import PRESETS, REFERENCE, baked, baked_spec, horse
+
 
 # Moments of suspension a stride, as the reference describes each gait: walking gaits and the
 # singlefoot family ("1 and 2 feet down in turn") have none; trot and pace two ("2 moments of
 # suspension a stride", "running gait with suspension"); canter and gallop one.
 SUSPENSIONS = {"walk": 0, "amble": 0, "tolt": 0, "rack": 0, "running_walk": 0, "fox_trot": 0,
                "trot": 2, "pace": 2, "canter": 1, "canter_left": 1, "gallop": 1}
+
+
 # The reference's named sequences as beats.
 NAMED_SEQUENCES = {"lateral": [["LH"], ["LF"], ["RH"], ["RF"]],
                    "diagonal": [["LH", "RF"], ["RH", "LF"]],
                    "lateral_couplets": [["LH", "LF"], ["RH", "RF"]]}
+
+
 SINGLE_VALUE_TOLERANCE = {"duty_factor": 0.01, "lateral_phase": 0.02, "speed_m_s": 0.02,
                           "stride_hz": 0.03, "head_nods_per_stride": 0.0}
 
@@ -98,14 +99,48 @@ def test_suspension_and_rhythm(measured):
     assert all(leg["unreached_ik_frames"] == 0 for leg in report["legs"].values())
 
 
-def test_the_readme_table_is_the_generated_one():
-    readme = (ROOT / "README.md").read_text()
-    found = re.search(r"<!-- preset-table -->\n(.*?)<!-- /preset-table -->", readme, re.S)
-    assert found, "README.md lacks the preset table markers"
-    assert found.group(1) == preset_table.markdown(), "run `make readme` to regenerate the table"
+LEGS = ("front_left", "front_right", "hind_left", "hind_right")
 
 
-def test_the_stride_law_matches_the_reference_text():
-    law = reference.published()["scaling"]["stride_vs_speed"]
-    gain, power = map(float, re.search(r"=\s*([\d.]+)\s*\*\s*Froude\^([\d.]+)", law).groups())
-    assert (gain, power) == (speed.STRIDE_LAW_GAIN, speed.STRIDE_LAW_POWER)
+def lateral_phase(report) -> float:
+    legs = report["legs"]
+    return (legs["front_left"]["touchdown_phase"] - legs["hind_left"]["touchdown_phase"]) % 1.0
+
+
+def test_the_amble_measures_as_the_paper_sets_it():
+    report = baked("amble").report
+    frame = 1.0 / report["frames_per_stride"]
+    for name in LEGS:
+        assert abs(report["legs"][name]["duty_factor"] - 3 / 8) <= frame + 1e-12
+    landings = {name: report["legs"][name]["touchdown_phase"] for name in LEGS}
+    # The paper's impact phases in eighths: FR 1, BL 3, FL 5, BR 7 -> that order, 2/8 apart.
+    order = sorted(LEGS, key=landings.get)
+    assert order == ["front_right", "hind_left", "front_left", "hind_right"]
+    spacing = np.diff([landings[name] for name in order])
+    assert np.all(np.abs(spacing - 2 / 8) <= frame + 1e-12)
+    assert abs(landings["front_right"] - 1 / 8) <= frame + 1e-12
+    assert abs(lateral_phase(report) - REFERENCE["gaits"]["amble"]["lateral_phase"]) <= frame
+
+
+@pytest.mark.parametrize("gait", ["walk", "trot"])
+def test_walk_and_trot_match_the_published_duty_factor_and_lateral_phase(gait):
+    report = baked(gait).report
+    published = REFERENCE["gaits"][gait]
+    frame = 1.0 / report["frames_per_stride"]
+    low, high = published["duty_factor"]
+    for name in LEGS:
+        assert low - frame <= report["legs"][name]["duty_factor"] <= high + frame, name
+    assert abs(lateral_phase(report) - published["lateral_phase"]) <= frame
+    assert (published["stride_hz"][0] <= report["stride_frequency_hz"]
+            <= published["stride_hz"][1])
+    assert published["speed_m_s"][0] <= report["speed_m_s"] <= published["speed_m_s"][1]
+
+
+def test_the_standing_horse_keeps_all_four_hooves_down():
+    result = baked_spec("stand")
+    assert all(leg["duty_factor"] == 1.0 for leg in result.report["legs"].values())
+    assert result.report["speed_m_s"] == pytest.approx(0.0, abs=1e-9)
+    hooves = metrics.joint_world_positions(result.clip, horse())[:, horse().hoof_joints]
+    assert np.abs(hooves - hooves[0]).max() < 1e-9
+    head = metrics.joint_world_positions(result.clip, horse())[:, horse().head, 1]
+    assert np.ptp(head) > 0.01  # breathing and head motion

@@ -1,4 +1,5 @@
-"""Quaternion maths and the leg IK against slow scalar references and degenerate cases."""
+"""Forward kinematics and the two-segment leg IK (quadbake/rig/kinematics.py) against slow
+scalar references and degenerate cases."""
 
 from __future__ import annotations
 
@@ -7,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from quadbake.rig import kinematics
-from quadbake.rig import quat
+from quadbake.rig import kinematics, quat
+
 
 RNG = np.random.default_rng(7)
 
@@ -23,36 +24,6 @@ def matrix_of(q) -> np.ndarray:
     return np.array([[w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
                      [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
                      [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]])
-
-
-def test_multiply_and_rotate_match_matrices():
-    a, b = random_quats(50), random_quats(50)
-    vectors = RNG.normal(size=(50, 3))
-    product = quat.multiply(a, b)
-    for i in range(50):
-        assert np.allclose(matrix_of(product[i]), matrix_of(a[i]) @ matrix_of(b[i]))
-        assert np.allclose(quat.rotate(a[i], vectors[i]), matrix_of(a[i]) @ vectors[i])
-        assert np.allclose(quat.to_matrix(a[i]), matrix_of(a[i]))
-    assert np.allclose(quat.multiply(a, quat.conjugate(a)), quat.IDENTITY)
-
-
-def test_axis_rotations_follow_the_right_hand_rule():
-    quarter = math.pi / 2
-    assert np.allclose(quat.rotate(quat.about_x(quarter), [0, 1, 0]), [0, 0, 1])
-    assert np.allclose(quat.rotate(quat.about_y(quarter), [0, 0, 1]), [1, 0, 0])
-    assert np.allclose(quat.rotate(quat.about_z(quarter), [1, 0, 0]), [0, 1, 0])
-    angles = np.radians([10.0, 20.0, 30.0])
-    expected = (matrix_of(quat.about_z(angles[2])) @ matrix_of(quat.about_y(angles[1]))
-                @ matrix_of(quat.about_x(angles[0])))
-    assert np.allclose(matrix_of(quat.from_euler_xyz(angles)), expected)
-
-
-def test_hemisphere_continuity_keeps_rotations_and_removes_sign_flips():
-    keys = quat.about_y(np.linspace(0, 6 * math.pi, 200))  # wraps past 2 pi: signs flip
-    keys[50:] *= -1
-    continuous = quat.hemisphere_continuous(keys)
-    assert np.all(np.sum(continuous[1:] * continuous[:-1], axis=-1) > 0)
-    assert np.allclose(np.abs(np.sum(continuous * keys, axis=-1)), 1.0)
 
 
 def fk_reference(parents, translations, rotations):

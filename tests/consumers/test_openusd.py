@@ -81,10 +81,3 @@ def test_usdskel_gives_back_the_clips_joints(usd_files, suffix):
     query = cache.GetSkelQuery(UsdSkel.Skeleton(stage.GetDefaultPrim().GetChild("Skeleton")))
     local = np.array(query.ComputeJointLocalTransforms(7))
     assert np.allclose(local[:, 3, :3], clip.local_translations[7], atol=1e-6)
-
-
-def test_usd_holds_one_clip_per_file(tmp_path):
-    from quadbake.errors import QuadbakeError
-    with pytest.raises(QuadbakeError, match="one clip per file"):
-        export.write(tmp_path / "two.usdc", horse(), [baked("walk").clip, baked("trot").clip])
-    assert list(tmp_path.iterdir()) == []

@@ -1,5 +1,6 @@
-"""Invariants of every baked preset, measured from the clip by forward kinematics, and the gaits
-measured against the paper and the published horse figures."""
+"""Bakes (quadbake/pipeline.py): invariants of every baked steady preset, measured from the clip
+by forward kinematics (key times, planted hooves, unit rotations, an exact loop), frames posed
+one at a time, in pieces or all at once, clip lengths and the root motion modes."""
 
 from __future__ import annotations
 
@@ -8,13 +9,12 @@ import pytest
 
 from quadbake import pipeline
 from quadbake.settings import Settings
-from quadbake.rig import clip
-from quadbake.rig import kinematics
+from quadbake.rig import kinematics, quat
 from quadbake.analysis import metrics
-from quadbake.inputs import resources
-from quadbake.inputs import gait_file
+from quadbake.inputs import resources, gait_file
 
-from conftest import PRESETS, REFERENCE, baked, horse
+from conftest import PRESETS, baked, baked_spec, horse
+
 
 LEGS = ("front_left", "front_right", "hind_left", "hind_right")
 
@@ -93,51 +93,48 @@ def test_in_place_keeps_the_root_and_the_pose(preset):
         assert in_place.report["legs"][name]["max_stance_slip_m"] < 1e-3
 
 
-def lateral_phase(report) -> float:
-    legs = report["legs"]
-    return (legs["front_left"]["touchdown_phase"] - legs["hind_left"]["touchdown_phase"]) % 1.0
-
-
-def test_the_amble_measures_as_the_paper_sets_it():
-    report = baked("amble").report
-    frame = 1.0 / report["frames_per_stride"]
-    for name in LEGS:
-        assert abs(report["legs"][name]["duty_factor"] - 3 / 8) <= frame + 1e-12
-    landings = {name: report["legs"][name]["touchdown_phase"] for name in LEGS}
-    # The paper's impact phases in eighths: FR 1, BL 3, FL 5, BR 7 -> that order, 2/8 apart.
-    order = sorted(LEGS, key=landings.get)
-    assert order == ["front_right", "hind_left", "front_left", "hind_right"]
-    spacing = np.diff([landings[name] for name in order])
-    assert np.all(np.abs(spacing - 2 / 8) <= frame + 1e-12)
-    assert abs(landings["front_right"] - 1 / 8) <= frame + 1e-12
-    assert abs(lateral_phase(report) - REFERENCE["gaits"]["amble"]["lateral_phase"]) <= frame
-
-
-@pytest.mark.parametrize("gait", ["walk", "trot"])
-def test_walk_and_trot_match_the_published_duty_factor_and_lateral_phase(gait):
-    report = baked(gait).report
-    published = REFERENCE["gaits"][gait]
-    frame = 1.0 / report["frames_per_stride"]
-    low, high = published["duty_factor"]
-    for name in LEGS:
-        assert low - frame <= report["legs"][name]["duty_factor"] <= high + frame, name
-    assert abs(lateral_phase(report) - published["lateral_phase"]) <= frame
-    assert (published["stride_hz"][0] <= report["stride_frequency_hz"]
-            <= published["stride_hz"][1])
-    assert published["speed_m_s"][0] <= report["speed_m_s"] <= published["speed_m_s"][1]
-
-
-def test_the_stride_is_rounded_to_whole_frames():
-    timing = clip.loop_timing(4 / (2 * np.pi), 30, 2)
-    assert timing.frames_per_stride == 47
-    assert timing.key_count == 95
-    assert timing.stride_frequency == pytest.approx(30 / 47)
-    assert clip.loop_timing(100.0, 30, 1).frames_per_stride == 2
-
-
 def test_an_unreachable_gait_is_counted_not_hidden(write_yaml):
     text = resources.find_gait("trot").read_text().replace("speed_m_s: 3.25", "speed_m_s: 9.0")
     result = pipeline.bake(gait_file.load(write_yaml(text)), horse(), Settings())
     unreached = [result.report["legs"][name]["unreached_ik_frames"] for name in LEGS]
     assert sum(unreached) > 0
     assert np.all(np.isfinite(result.clip.local_rotations))
+
+
+def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():
+    result = pipeline.bake(gait_file.load(resources.find_gait("trot")), horse(),
+                       Settings(fps=60, seconds=10.0))
+    assert result.frames_per_stride == 40 and result.clip.frame_count == 15 * 40 + 1
+
+
+def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
+    gait = gait_file.load(resources.find_gait("walk_trot_canter"))
+    track, times, _ = pipeline.sampling(gait, Settings())
+    whole = pipeline.pose_in_chunks(track, horse(), times)
+    monkeypatch.setattr(pipeline, "CHUNK_FRAMES", 37)
+    pieces = pipeline.pose_in_chunks(track, horse(), times)
+    assert np.allclose(pieces.local_translations, whole.local_translations, atol=1e-12)
+    assert np.allclose(pieces.local_rotations, whole.local_rotations, atol=1e-12)
+    assert np.all(np.sum(pieces.local_rotations[1:] * pieces.local_rotations[:-1], -1) > 0)
+
+
+@pytest.mark.parametrize("gait", ["trot", "walk_trot_canter"])
+def test_every_root_motion_mode_gives_the_same_model_space_pose(gait):
+    poses = {}
+    for mode in ("travel", "in_place", "pelvis"):
+        result = baked_spec(gait, root_motion=mode)
+        positions, _ = kinematics.forward_kinematics(horse().parents,
+                                                     result.clip.local_translations,
+                                                     result.clip.local_rotations)
+        # The forward travel each mode puts where it puts it: root, pelvis, or nowhere.
+        carrier = {"travel": 0, "pelvis": horse().pelvis, "in_place": None}[mode]
+        travel = np.zeros(result.clip.frame_count) if carrier is None else (
+            result.clip.local_translations[:, carrier, 2]
+            - result.clip.local_translations[0, carrier, 2])
+        poses[mode] = positions - travel[:, None, None] * np.array([0.0, 0.0, 1.0])
+        assert result.clip.metadata["root_motion"] == mode
+        if mode != "travel":
+            assert np.all(result.clip.local_translations[:, 0] == 0.0)
+    # Every joint but the root, which in two of the modes stays behind by design.
+    assert np.allclose(poses["travel"][:, 1:], poses["in_place"][:, 1:], atol=1e-9)
+    assert np.allclose(poses["travel"][:, 1:], poses["pelvis"][:, 1:], atol=1e-9)

@@ -75,14 +75,9 @@ def median_run(command: list[str], repeats: int) -> tuple[float, int]:
 def in_process_stages(repeats: int) -> dict:
     """Median seconds of each stage of a 10 s, 60 fps trot inside one process."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import pipeline
+    from quadbake import export, pipeline
+    from quadbake.inputs import gait_file, resources, skeleton_file
     from quadbake.settings import Settings
-    from quadbake import export
-    from quadbake.inputs import resources
-    from quadbake.inputs import skeleton_file
-    from quadbake.rig import skeleton
-    from quadbake.inputs import gait_file
-    from quadbake.model import spec
     stages: dict[str, list[float]] = {}
 
     def timed(name, function):
@@ -93,18 +88,19 @@ def in_process_stages(repeats: int) -> dict:
 
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(repeats):
-            gait = timed("spec and skeleton load", lambda: spec.load(resources.find_gait("trot")))
-            rig = skeleton.load(resources.find_skeleton("horse"))
-            settings = bake.Settings(fps=60, seconds=10.0)
+            gait = timed("spec and skeleton load",
+                         lambda: gait_file.load(resources.find_gait("trot")))
+            rig = skeleton_file.load(resources.find_skeleton("horse"))
+            settings = Settings(fps=60, seconds=10.0)
             track, times, _ = timed("sampling set-up (track, key times)",
-                                    lambda: bake.sampling(gait, settings))
+                                    lambda: pipeline.sampling(gait, settings))
             pose = timed("model, leg IK, hoof FK (pose)",
-                         lambda: bake.pose_in_chunks(track, rig, times))
-            clip = timed("clip assembly", lambda: bake._clip(track, rig, times, pose, settings))
+                         lambda: pipeline.pose_in_chunks(track, rig, times))
+            clip = timed("clip assembly", lambda: pipeline._clip(track, rig, times, pose, settings))
             for suffix in ("glb", "gltf", "usdc", "bvh"):
                 timed(f"write .{suffix}", lambda: export.write(
                     Path(folder) / f"trot.{suffix}", rig, [clip]))
-            result = bake.bake(gait, rig, settings)
+            result = pipeline.bake(gait, rig, settings)
             timed("report (metrics, only with --report)", lambda: result.report)
     return {name: statistics.median(values) for name, values in stages.items()}
 
@@ -113,23 +109,18 @@ def key_reduction(out: Path) -> dict:
     """File sizes and keys of a 10 s, 60 fps trot: every key, --tolerance 1 (mm), and gltfpack's
     animation output (-noq: float keys, so its error can be measured the same way)."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import pipeline
-    from quadbake.settings import Settings
-    from quadbake import reduce
-    from quadbake.inputs import resources
-    from quadbake.inputs import skeleton_file
-    from quadbake.rig import skeleton
-    from quadbake.inputs import gait_file
-    from quadbake.model import spec
+    from quadbake import pipeline, reduce
     from quadbake.export import gltf
+    from quadbake.inputs import gait_file, resources, skeleton_file
     from quadbake.rig.kinematics import forward_kinematics
+    from quadbake.settings import Settings
     full, reduced = out / "trot_full.glb", out / "trot_reduced.glb"
     base = [QUADBAKE, "--gait", "trot", "--fps", "60", "--seconds", "10"]
     seconds_full, _ = median_run(base + ["-o", str(full)], 3)
     seconds_reduced, _ = median_run(base + ["--tolerance", "1", "-o", str(reduced)], 3)
-    rig = skeleton.load(resources.find_skeleton("horse"))
-    clip = bake.bake(spec.load(resources.find_gait("trot")), rig,
-                     bake.Settings(fps=60, seconds=10.0)).clip
+    rig = skeleton_file.load(resources.find_skeleton("horse"))
+    clip = pipeline.bake(gait_file.load(resources.find_gait("trot")), rig,
+                     Settings(fps=60, seconds=10.0)).clip
     document = json.loads(_glb_json(reduced))
     extras = document["animations"][0]["extras"]["key_reduction"]
     result = {"every_key": {"bytes": full.stat().st_size, "keys": extras["keys_before"],
@@ -186,21 +177,16 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
     """Median seconds inside one process to load, bake and write a trot of `clip_seconds` at
     60 fps: the bake's work, without the interpreter's start and the imports."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import pipeline
+    from quadbake import export, pipeline
+    from quadbake.inputs import gait_file, resources, skeleton_file
     from quadbake.settings import Settings
-    from quadbake import export
-    from quadbake.inputs import resources
-    from quadbake.inputs import skeleton_file
-    from quadbake.rig import skeleton
-    from quadbake.inputs import gait_file
-    from quadbake.model import spec
     measured = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(repeats):
             started = time.perf_counter()
-            rig = skeleton.load(resources.find_skeleton("horse"))
-            result = bake.bake(spec.load(resources.find_gait("trot")), rig,
-                               bake.Settings(fps=60, seconds=float(clip_seconds)))
+            rig = skeleton_file.load(resources.find_skeleton("horse"))
+            result = pipeline.bake(gait_file.load(resources.find_gait("trot")), rig,
+                               Settings(fps=60, seconds=float(clip_seconds)))
             export.write(Path(folder) / f"trot.{suffix}", rig, [result.clip])
             measured.append(time.perf_counter() - started)
             del result
@@ -312,7 +298,7 @@ def main() -> None:
 
 def markdown(results: dict) -> str:
     lines = ["# quadbake benchmarks", "",
-             f"Written by `make bench` (tests/benchmark.py) on {results['machine']['cores']} "
+             f"Written by `make bench` (bench/benchmark.py) on {results['machine']['cores']} "
              f"cores, Python {results['machine']['python']}. Medians of several runs taken in "
              "one run of the script; compare only figures from the same run.", "",
              "## Start-up and a 10 s, 60 fps trot, end to end", "",

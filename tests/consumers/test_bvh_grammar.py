@@ -1,0 +1,41 @@
+"""BVH files read by a reader written from the format's grammar (tests/readers.py)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from quadbake import export
+from quadbake.rig import kinematics
+from quadbake.export.bvh import ROTATION_CHANNELS
+
+from conftest import PRESETS, baked, horse
+from readers import bvh_joint_paths, read_bvh
+
+
+def fk(clip):
+    return kinematics.forward_kinematics(horse().parents, clip.local_translations,
+                                         clip.local_rotations)[0]
+
+
+@pytest.mark.parametrize("name", PRESETS)
+@pytest.mark.parametrize("units, scale", [("m", 1.0), ("cm", 100.0)])
+def test_the_file_parses_and_replays_the_clip(tmp_path, name, units, scale):
+    clip = baked(name, cycles=2).clip
+    path = tmp_path / f"{name}.bvh"
+    export.write(path, horse(), [clip], options=export.Options(bvh_units_per_metre=scale))
+    bvh = read_bvh(path)
+    assert bvh.declared_frames == len(bvh.motion) == clip.frame_count
+    channels = sum(len(joint.channels) for joint in bvh.joints)
+    assert set(bvh.line_widths) == {channels}
+    assert bvh.frame_time == pytest.approx(1 / clip.fps, rel=1e-9)
+    assert len(bvh.frame_time_text.replace("0.", "").lstrip("0")) >= 7
+    assert {" ".join(j.channels[-3:]) for j in bvh.joints} == {ROTATION_CHANNELS}
+    assert bvh.joints[0].name == "root" and len(bvh.joints[0].channels) == 6
+    assert all(len(j.channels) in (3, 6) for j in bvh.joints)
+    leaves = [j for i, j in enumerate(bvh.joints) if all(k.parent != i for k in bvh.joints)]
+    assert leaves and all(j.end_site is not None for j in leaves)
+    names, positions = bvh_joint_paths(bvh, scale)
+    order = [horse().index(n) for n in names]
+    assert sorted(order) == list(range(horse().joint_count))
+    assert np.allclose(positions, fk(clip)[:, order], atol=2e-5)

@@ -1,0 +1,31 @@
+"""Every format together: the same clip gives the same hoof paths in glTF, USD (UsdSkel) and
+BVH, each read as a consumer reads it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from quadbake import export
+
+from conftest import PRESETS, baked, horse
+from readers import bvh_joint_paths, gltf_joint_paths, read_bvh, usd_joint_paths
+
+
+@pytest.mark.parametrize("name", PRESETS)
+def test_the_same_gait_has_the_same_hoof_paths_in_every_format(tmp_path, name):
+    clip = baked(name, cycles=2).clip
+    paths = {}
+    for suffix in ("glb", "usdc", "bvh"):
+        paths[suffix] = tmp_path / f"{name}.{suffix}"
+        export.write(paths[suffix], horse(), [clip])
+    hooves = list(horse().hoof_joints)
+    names, gltf_positions = gltf_joint_paths(paths["glb"])
+    gltf_hooves = gltf_positions[:, hooves]
+    usd_names, usd_positions = usd_joint_paths(paths["usdc"])
+    assert usd_names == names
+    bvh_names, bvh_positions = bvh_joint_paths(read_bvh(paths["bvh"]))
+    bvh_hooves = bvh_positions[:, [bvh_names.index(names[h]) for h in hooves]]
+    assert gltf_hooves.shape == (clip.frame_count, 4, 3)
+    assert np.abs(usd_positions[:, hooves] - gltf_hooves).max() < 1e-3
+    assert np.abs(bvh_hooves - gltf_hooves).max() < 1e-3

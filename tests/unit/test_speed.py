@@ -1,0 +1,63 @@
+"""Asking for a speed instead of a gait (quadbake/model/speed.py): the gait a horse uses there,
+its stride by dynamic similarity, and the law and bands as the reference gives them."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from quadbake.analysis import metrics, reference
+from quadbake.rig import skeleton
+from quadbake.model import speed
+
+from conftest import REFERENCE, horse
+
+
+@pytest.mark.parametrize("metres_per_second, gait", [
+    (1.2, "walk"), (2.0, "walk"), (2.5, "trot"), (4.5, "trot"), (6.0, "canter"),
+    (7.5, "canter"), (9.0, "gallop"), (14.0, "gallop")])
+def test_speed_picks_the_gait_and_sets_the_stride_by_dynamic_similarity(
+        tmp_path, cli_run, metres_per_second, gait):
+    report_path = tmp_path / "report.json"
+    result = cli_run("--speed", str(metres_per_second), "-o", str(tmp_path / "horse.glb"),
+                     "--report", str(report_path))
+    assert result.exit_code == 0, result.stderr
+    (report,) = json.loads(report_path.read_text())["clips"]
+    assert report["gait"] == gait
+    hip = skeleton.hip_height(horse())
+    froude = metres_per_second ** 2 / (metrics.GRAVITY * hip)
+    law = 2.3 * hip * froude ** 0.3  # the reference's lambda / h = 2.3 * Froude^0.3
+    assert report["speed_m_s"] == pytest.approx(metres_per_second, rel=1e-6)
+    # The stride rounds to whole frames at 30 fps: the measured stride is within a frame's worth.
+    assert report["stride_length_m"] == pytest.approx(law, rel=1 / 15)
+    assert report["froude"] == pytest.approx(froude, rel=1e-6)
+    assert all(leg["unreached_ik_frames"] == 0 for leg in report["legs"].values())
+    assert report["max_stance_slip_m"] < 1e-3
+    walking = gait == "walk"
+    assert (min(report["duty_factor"].values()) > 0.5) == walking
+
+
+def test_the_bands_follow_the_reference_walk_to_trot_froude():
+    hip = skeleton.hip_height(horse())
+    transition = REFERENCE["gaits"]["walk"]["walk_to_trot_froude"]
+    at = (transition * metrics.GRAVITY * hip) ** 0.5
+    assert speed.gait_for(at * 0.99, hip) == "walk" and speed.gait_for(at * 1.01, hip) == "trot"
+
+
+def test_duty_factor_falls_with_speed_as_measured_at_the_trot():
+    """J Exp Biol 209:455: trot duty factor 0.47 at Froude 0.5 to 0.39 at Froude 1.0."""
+    hip = skeleton.hip_height(horse())
+    from quadbake.inputs import resources
+    from quadbake.inputs import gait_file
+    trot = gait_file.load(resources.find_gait("trot"))
+    duties = [speed.at_speed(trot, (fr * metrics.GRAVITY * hip) ** 0.5, hip).legs[0].duty_factor
+              for fr in (0.5, 1.0)]
+    assert duties[1] / duties[0] == pytest.approx(0.39 / 0.47, rel=0.03)
+
+
+def test_the_stride_law_matches_the_reference_text():
+    law = reference.published()["scaling"]["stride_vs_speed"]
+    gain, power = map(float, re.search(r"=\s*([\d.]+)\s*\*\s*Froude\^([\d.]+)", law).groups())
+    assert (gain, power) == (speed.STRIDE_LAW_GAIN, speed.STRIDE_LAW_POWER)
