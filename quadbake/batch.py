@@ -39,12 +39,12 @@ class Job:
 
 @dataclass(frozen=True)
 class Outcome:
-    """What became of a job: the files written, (name, keys) of each clip baked, what each bake
-    measured (where asked), and each error (the bake's, or each failed output's)."""
+    """What became of a job: the files written, (name, frames, keys) of each clip baked, what
+    each bake measured (where asked), and each error (the bake's, or each failed output's)."""
 
     job: Job
     written: tuple[Path, ...]
-    clips: tuple[tuple[str, int], ...]
+    clips: tuple[tuple[str, int, int], ...]
     reports: tuple[dict, ...]
     errors: tuple[QuadbakeError, ...]
 
@@ -161,7 +161,7 @@ class BakedJob:
     clips: tuple[Clip, ...]
     # The same clips with glTF's keys reduced (tolerance), where a glTF output asks for them.
     reduced: tuple[Clip, ...] | None
-    clip_keys: tuple[tuple[str, int], ...]  # (name, keys) of each clip baked
+    clip_keys: tuple[tuple[str, int, int], ...]  # (name, frames, keys) of each clip baked
     reports: tuple[dict, ...]
     plots: tuple[Path, ...]  # drawn
     error: QuadbakeError | None  # when the bake failed
@@ -178,7 +178,7 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
         from .model.spec import GaitSpec
         from .rig.skeleton import hip_height
     reports: list[dict] = []
-    clip_keys: list[tuple[str, int]] = []
+    clip_keys: list[tuple[str, int, int]] = []
     clips: list[Clip] = []
     plots: list[Path] = []
     try:
@@ -192,7 +192,7 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
                 gait_spec = speed.at_speed(gait_spec, job.speed, hip_height(skeleton))
             result = pipeline.bake(gait_spec, skeleton, settings)
             clips.extend(result.clips)
-            clip_keys.append((result.clip.name, result.clip.frame_count))
+            clip_keys.append((result.clip.name, result.clip.frame_count, result.clip.key_count))
             if measure:
                 reports.append(result.report)
             if plot_path is not None:

@@ -255,9 +255,9 @@ def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, 
     written = [path for outcome in outcomes for path in outcome.written]
     if len(outcomes) == 1 and not failed:
         clips = outcomes[0].clips
-        what = (f"{clips[0][0]}: {clips[0][1]} keys at {fps} fps, "
-                f"{(clips[0][1] - 1) / fps:.3f} s" if len(clips) == 1 else
-                f"{len(clips)} clips: {', '.join(name for name, _ in clips)}")
+        what = (f"{clips[0][0]}: {clips[0][1]} frames at {fps} fps, "
+                f"{(clips[0][1] - 1) / fps:.3f} s, {clips[0][2]} keys" if len(clips) == 1 else
+                f"{len(clips)} clips: {', '.join(name for name, *_ in clips)}")
         click.echo(f"quadbake: wrote {', '.join(map(str, written))} ({what})", err=True)
     elif len(outcomes) > 1:
         click.echo(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "

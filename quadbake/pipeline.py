@@ -23,6 +23,7 @@ from .model.timeline import Track, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
 from .rig.kinematics import forward_kinematics, solve_legs
+from .rig.playback import hoof_strays
 from .rig.skeleton import Skeleton, rest_model_transforms
 from .settings import Settings
 
@@ -197,10 +198,48 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
     return Pose(translations, rotations, unreached)
 
 
+# As an engine plays a clip (linearly between keys), a planted hoof stays within this (m) of
+# its spot and above the ground by as much: spans that would let it stray further get a key at
+# their middle, at most SPLITS times (a frame's span in 2^SPLITS). The limit promised is 1 mm;
+# the check plays each span at three points (rig/playback.py), so it keeps a margin.
+BETWEEN_KEYS_M = 0.6e-3
+SPLITS = 4
+
+
+def with_keys_between(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
+                      with_layer: bool = True) -> tuple[np.ndarray, Pose]:
+    """The key times (K,) and the pose at them: the frames `times`, with a key added at the
+    middle of every span whose hooves would stray more than BETWEEN_KEYS_M between its keys
+    (the pose at travel, so that planted hooves are still in world space). `unreached` stays
+    the frames'."""
+    translations, rotations = keyed.local_translations, keyed.local_rotations
+    check = np.arange(len(times) - 1)
+    for _ in range(SPLITS):
+        strays = [np.max(np.maximum(*hoof_strays(skeleton.parents, skeleton.hoof_joints,
+                                                 translations, rotations, part)), axis=1)
+                  for part in np.array_split(check, 1 + len(check) // CHUNK_FRAMES)]
+        check = check[np.concatenate(strays) > BETWEEN_KEYS_M]
+        if len(check) == 0:
+            break
+        middles = 0.5 * (times[check] + times[check + 1])
+        added = pose_in_chunks(track, skeleton, middles, with_layer)
+        order = np.argsort(np.concatenate([times, middles]), kind="stable")
+        times = np.concatenate([times, middles])[order]
+        translations = np.concatenate([translations, added.local_translations])[order]
+        rotations = quat.hemisphere_continuous(
+            np.concatenate([rotations, added.local_rotations])[order])
+        # The new spans: each split span's two halves, at their new places.
+        placed = np.argsort(order)[len(order) - len(middles):]
+        check = np.sort(np.concatenate([placed - 1, placed]))
+    return times, Pose(translations, rotations, keyed.unreached)
+
+
 def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> BakeResult:
-    """Sample the gait into a clip; its report measures what came out."""
-    track, times, frames_per_stride = sampling(gait, settings)
-    result = pose_in_chunks(track, skeleton, times)
+    """Sample the gait into a clip, keyed at every frame and between frames where a planted
+    hoof needs it; its report measures what came out."""
+    track, frames, frames_per_stride = sampling(gait, settings)
+    times, result = with_keys_between(track, skeleton, frames,
+                                      pose_in_chunks(track, skeleton, frames))
     clip = _clip(track, skeleton, times, result, settings)
     base = None
     if settings.base_layer:

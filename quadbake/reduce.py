@@ -58,15 +58,16 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
     kept_translations, kept_rotations = _select(clip, lever, SELECT_SHARE * tolerance)
     for joint in range(rig.joint_count):
         translations[:, joint] = _fitted_translations(translations[:, joint],
-                                                      kept_translations[:, joint])
-        rotations[:, joint] = _fitted_rotations(rotations[:, joint], kept_rotations[:, joint])
+                                                      kept_translations[:, joint], clip.times)
+        rotations[:, joint] = _fitted_rotations(rotations[:, joint], kept_rotations[:, joint],
+                                                clip.times)
     error = _repair(clip, rig, lever, tolerance, translations, rotations, kept_translations,
                     kept_rotations)
     kept = tuple((np.flatnonzero(kept_translations[:, joint]),
                   np.flatnonzero(kept_rotations[:, joint])) for joint in range(rig.joint_count))
     metadata = {**clip.metadata, "key_reduction": {
         "tolerance_mm": tolerance * 1000.0, "max_error_mm": error * 1000.0,
-        "keys_before": 2 * rig.joint_count * clip.frame_count,
+        "keys_before": 2 * rig.joint_count * clip.key_count,
         "keys_after": int(kept_translations.sum() + kept_rotations.sum())}}
     return replace(clip, local_translations=frozen(translations),
                    local_rotations=frozen(rotations), kept=kept, metadata=metadata)
@@ -74,20 +75,20 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
 
 def _select(clip: Clip, lever: np.ndarray, share: float) -> tuple[np.ndarray, np.ndarray]:
     """Key masks (F, J) of translations and rotations, each channel within `share` (m)."""
-    translations, rotations = clip.local_translations, clip.local_rotations
+    translations, rotations, times = clip.local_translations, clip.local_rotations, clip.times
 
     def translation_error(channel, first, last, frame):
-        along = ((frame - first) / (last - first))[:, None]
+        along = ((times[frame] - times[first]) / (times[last] - times[first]))[:, None]
         start, end = translations[first, channel], translations[last, channel]
         return np.linalg.norm(start + along * (end - start) - translations[frame, channel],
                               axis=-1)
 
     def rotation_error(channel, first, last, frame):
         between = quat.slerp(rotations[first, channel], rotations[last, channel],
-                             (frame - first) / (last - first))
+                             (times[frame] - times[first]) / (times[last] - times[first]))
         return quat.angle_between(between, rotations[frame, channel]) * lever[channel]
 
-    shape = (clip.frame_count, len(lever))
+    shape = (clip.key_count, len(lever))
     return (_douglas_peucker(translation_error, shape, share),
             _douglas_peucker(rotation_error, shape, share))
 
@@ -148,34 +149,34 @@ def _worst_frames(error_at, channel, first, last, inside,
     return split, middle[split]
 
 
-def _spans(kept: np.ndarray, frames: np.ndarray | None = None
+def _spans(kept: np.ndarray, times: np.ndarray, frames: np.ndarray | None = None
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """For a key mask (F,): the key frames (K,), and for each of `frames` (every frame by
-    default) the span it lies in (keys s and s + 1) and how far along it, 0 at key s and 1 at
-    key s + 1."""
+    """For a key mask (F,) over keys at `times` (F,) s: the kept keys (K,), and for each of
+    `frames` (every key by default) the span it lies in (kept keys s and s + 1) and how far
+    along it in time, 0 at key s and 1 at key s + 1."""
     keys = np.flatnonzero(kept)
     frames = np.arange(len(kept)) if frames is None else frames
     span = np.clip(np.searchsorted(keys, frames, side="right") - 1, 0, len(keys) - 2)
-    along = (frames - keys[span]) / (keys[span + 1] - keys[span])
+    along = (times[frames] - times[keys[span]]) / (times[keys[span + 1]] - times[keys[span]])
     return keys, span, along
 
 
-def _played(values: np.ndarray, kept: np.ndarray, rotation: bool,
+def _played(values: np.ndarray, kept: np.ndarray, rotation: bool, times: np.ndarray,
             frames: np.ndarray | None = None) -> np.ndarray:
     """A channel at `frames` (every frame by default), (N, C), interpolated from its values at
     the kept frames."""
-    keys, span, along = _spans(kept, frames)
+    keys, span, along = _spans(kept, times, frames)
     first, last = values[keys[span]], values[keys[span + 1]]
     if rotation:
         return quat.slerp(first, last, along)
     return first + along[:, None] * (last - first)
 
 
-def _offsets(residuals: np.ndarray, kept: np.ndarray) -> np.ndarray:
+def _offsets(residuals: np.ndarray, kept: np.ndarray, times: np.ndarray) -> np.ndarray:
     """(K, 3): the changes to the key values whose linear interpolation best fits `residuals`
     (F, 3), the samples less the chord between the kept samples, in the least-squares sense,
     the first and last key held. The normal equations of the hat basis are tridiagonal."""
-    keys, span, along = _spans(kept)
+    keys, span, along = _spans(kept, times)
     count = len(keys)
     before, after = 1.0 - along, along
     diagonal = (np.bincount(span, before * before, count)
@@ -209,26 +210,26 @@ def _solve_tridiagonal(coupling: np.ndarray, diagonal: np.ndarray,
     return solution
 
 
-def _fitted_translations(values: np.ndarray, kept: np.ndarray) -> np.ndarray:
+def _fitted_translations(values: np.ndarray, kept: np.ndarray, times: np.ndarray) -> np.ndarray:
     """(F, 3) the channel with its kept frames moved to the least-squares fit."""
     if kept.sum() < 3:
         return values
-    residuals = values - _played(values, kept, rotation=False)
+    residuals = values - _played(values, kept, rotation=False, times=times)
     fitted = values.copy()
-    fitted[kept] += _offsets(residuals, kept)
+    fitted[kept] += _offsets(residuals, kept, times)
     return fitted
 
 
-def _fitted_rotations(values: np.ndarray, kept: np.ndarray) -> np.ndarray:
+def _fitted_rotations(values: np.ndarray, kept: np.ndarray, times: np.ndarray) -> np.ndarray:
     """(F, 4) the channel with its kept frames turned to the least-squares fit. The residual of
     a frame is the small rotation (a rotation vector, rad) from the slerped chord to its
     sample; a key turned by a small rotation moves the slerp next to it by about that rotation
     times the hat weight (to first order), so the fit is linear in rotation vectors."""
     if kept.sum() < 3:
         return values
-    chord = _played(values, kept, rotation=True)
+    chord = _played(values, kept, rotation=True, times=times)
     residuals = _rotation_vectors(quat.multiply(quat.conjugate(chord), values))
-    offsets = _offsets(residuals, kept)
+    offsets = _offsets(residuals, kept, times)
     angle = np.linalg.norm(offsets, axis=-1)
     axis = offsets / np.maximum(angle, 1e-300)[:, None]
     fitted = values.copy()
@@ -264,14 +265,14 @@ def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
                 (rotations, kept_rotations, clip.local_rotations, True))
 
     def played_at(frames):
-        return [_played_joints(values, kept, rotation, frames)
+        return [_played_joints(values, kept, rotation, clip.times, frames)
                 for values, kept, _, rotation in channels]
 
     def baked_at(frames):
         return forward_kinematics(parents, clip.local_translations[frames],
                                   clip.local_rotations[frames])[0]
 
-    errors = np.empty((clip.frame_count, rig.joint_count))  # (F, J) m
+    errors = np.empty((clip.key_count, rig.joint_count))  # (F, J) m
 
     def measure(frames):
         for part in np.array_split(frames, 1 + len(frames) // REPAIRED_AT_ONCE):
@@ -296,7 +297,7 @@ def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
         return by_rotation, np.where(by_rotation, moved_by_rotation.argmax(axis=1),
                                      moved_by_translation.argmax(axis=1))
 
-    measure(np.arange(clip.frame_count))
+    measure(np.arange(clip.key_count))
     while True:
         worst = errors.max(axis=1)
         padded = np.concatenate([[0.0], worst, [0.0]])
@@ -306,7 +307,7 @@ def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
             return float(worst.max())
         by_rotation, blamed = (np.concatenate(parts) for parts in zip(*(
             blame(part) for part in np.array_split(peaks, 1 + len(peaks) // REPAIRED_AT_ONCE))))
-        changed = np.zeros(clip.frame_count + 1, dtype=int)  # +1 / -1 where a window opens / ends
+        changed = np.zeros(clip.key_count + 1, dtype=int)  # +1 / -1 where a window opens / ends
         for (values, kept, exact, _), chosen in zip(channels, (~by_rotation, by_rotation)):
             frames, channel = peaks[chosen], blamed[chosen]
             inexact = ~kept[frames, channel] | np.any(values[frames, channel]
@@ -324,11 +325,11 @@ def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
         measure(np.flatnonzero(np.cumsum(changed)[:-1] > 0))
 
 
-def _played_joints(values: np.ndarray, kept: np.ndarray, rotation: bool,
+def _played_joints(values: np.ndarray, kept: np.ndarray, rotation: bool, times: np.ndarray,
                    frames: np.ndarray | None = None) -> np.ndarray:
-    """Every joint's channel at `frames` (every frame by default), (N, J, C), interpolated from
-    its values (F, J, C) at the frames its column of `kept` (F, J) marks."""
-    return np.stack([_played(values[:, joint], kept[:, joint], rotation, frames)
+    """Every joint's channel at `frames` (every key by default), (N, J, C), interpolated from
+    its values (F, J, C) at the keys its column of `kept` (F, J) marks, at `times` (F,) s."""
+    return np.stack([_played(values[:, joint], kept[:, joint], rotation, times, frames)
                      for joint in range(values.shape[1])], axis=1)
 
 
@@ -340,5 +341,5 @@ def played_back(clip: Clip) -> tuple[np.ndarray, np.ndarray]:
         kept = np.zeros(values.shape[:2], dtype=bool)
         for joint, frames in enumerate(clip.kept):
             kept[frames[path], joint] = True
-        played.append(_played_joints(values, kept, rotation=path == 1))
+        played.append(_played_joints(values, kept, rotation=path == 1, times=clip.times))
     return played[0], played[1]

@@ -56,6 +56,13 @@ def node_globals(document, locals_: dict) -> dict:
     return out
 
 
+def gltf_key_times(path: Path, animation: int = 0) -> np.ndarray:
+    """(K,) s: the key times of one animation's first sampler (quadbake's share one input)."""
+    document, accessor = gltf_document(path)
+    clip = document.animations[animation]
+    return np.asarray(accessor(clip.samplers[0].input), dtype=float)
+
+
 def gltf_joint_paths(path: Path, animation: int = 0) -> tuple[list[str], np.ndarray]:
     """Joint names and world positions (F, J, 3) at each key of one animation."""
     document, accessor = gltf_document(path)
@@ -80,8 +87,9 @@ def gltf_joint_paths(path: Path, animation: int = 0) -> tuple[list[str], np.ndar
 
 # --- USD --------------------------------------------------------------------------------------
 
-def usd_joint_paths(path: Path) -> tuple[list[str], np.ndarray]:
-    """Joint names and skeleton-space positions (F, J, 3) at every time code, via UsdSkel."""
+def usd_joint_paths(path: Path, codes=None) -> tuple[list[str], np.ndarray]:
+    """Joint names and skeleton-space positions (F, J, 3) at every whole time code from start to
+    end, or at `codes` (fractional ones included), via UsdSkel."""
     from pxr import Usd, UsdSkel
     stage = Usd.Stage.Open(str(path))
     cache = UsdSkel.Cache()
@@ -90,9 +98,10 @@ def usd_joint_paths(path: Path) -> tuple[list[str], np.ndarray]:
     skeleton = UsdSkel.Skeleton([p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)][0])
     query = cache.GetSkelQuery(skeleton)
     start, end = int(stage.GetStartTimeCode()), int(stage.GetEndTimeCode())
+    codes = range(start, end + 1) if codes is None else [float(code) for code in codes]
     out = np.array([[list(matrix.ExtractTranslation())
                      for matrix in query.ComputeJointSkelTransforms(time)]
-                    for time in range(start, end + 1)])
+                    for time in codes])
     names = [str(token).split("/")[-1] for token in query.GetJointOrder()]
     return names, out
 

@@ -4,7 +4,9 @@ names (a glTF file read back included).
 
 A clip is taken to loop: its last key repeats its first pose, so samples 0 .. F-2 are one period
 T long and events are found cyclically. Contact times are interpolated between frames, so duty
-factors and phases do not snap to whole frames.
+factors and phases do not snap to whole frames. Everything is measured at the clip's whole
+frames (rig.clip.on_frames), keys between frames aside; what happens between keys is measured
+by between_keys.
 """
 
 from __future__ import annotations
@@ -14,9 +16,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model.speed import GRAVITY
-from ..rig.clip import Clip
+from ..rig.clip import Clip, on_frames
 from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
+from ..rig.playback import hoof_strays
 from ..rig.skeleton import Rig, hip_height
 
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
@@ -116,7 +119,9 @@ class HoofEvents:
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
                 looping: bool = True) -> HoofEvents:
     """When each hoof is down. A looping clip is read as one period, stances found across its
-    seam; any other clip keeps only the stances that begin and end within it."""
+    seam; any other clip keeps only the stances that begin and end within it. `positions`,
+    where given, are the world positions at the clip's frames."""
+    clip = on_frames(clip)
     if positions is None:
         positions = joint_world_positions(clip, rig)
     samples = clip.frame_count - 1
@@ -161,6 +166,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
 def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
     """Everything the report says of a clip's gait; see the README for each figure. A clip that
     does not loop is measured over the stances and strides that lie wholly inside it."""
+    keyed, clip = clip, on_frames(clip)
     positions = joint_world_positions(clip, rig)
     events = hoof_events(clip, rig, positions, looping)
     period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
@@ -201,6 +207,7 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
         "lowest_hoof_height_m": float(heights.min()),
         "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
         "loop_seam_error_m": loop_seam_error(clip, rig) if looping else None,
+        "between_keys": between_keys(keyed, rig),
         "legs": legs,
     }
     return result
@@ -287,3 +294,19 @@ def loop_seam_error(clip: Clip, rig: Rig) -> float:
                                       clip.local_rotations[[0, -1]])
     relative = positions - positions[:, :1]
     return float(np.max(np.linalg.norm(relative[1] - relative[0], axis=-1)))
+
+
+def between_keys(clip: Clip, rig: Rig) -> dict:
+    """How far hooves stray as an engine plays the clip linearly between its keys, and between
+    its whole frames alone (all a format with even frames, BVH, holds): the largest drift of a
+    planted hoof from its spot and the deepest any toe sinks below the ground, mm."""
+    result = {}
+    for name, played in (("keys", clip), ("frames", on_frames(clip))):
+        drift, sink = (np.concatenate(parts) for parts in zip(*(
+            hoof_strays(rig.parents, rig.hoof_joints, played.local_translations,
+                        played.local_rotations, spans)
+            for spans in np.array_split(np.arange(played.key_count - 1),
+                                        1 + played.key_count // _CHUNK))))
+        result[name] = {"keys": played.key_count, "planted_drift_mm": float(drift.max()) * 1e3,
+                        "sink_mm": float(sink.max()) * 1e3}
+    return result

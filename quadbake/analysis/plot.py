@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import QuadbakeError
 from ..files import write_atomically
-from ..rig.clip import Clip
+from ..rig.clip import Clip, on_frames
 from ..rig.legs import LEG_NAMES
 from ..rig.skeleton import Rig
 from .metrics import SHORT_NAMES, hoof_events
@@ -34,6 +34,7 @@ def _pyplot():
 def write(path: Path, clip: Clip, rig: Rig) -> None:
     """Draw the clip's footfalls and hoof heights over two strides into a PNG (atomically)."""
     pyplot = _pyplot()
+    clip = on_frames(clip)  # drawn at its frames, as it is measured
     events = hoof_events(clip, rig)
     stride = events.period / events.strides
     span = 2.0 * stride

@@ -30,6 +30,7 @@ def bake_report(track: Track, skeleton: Skeleton, clip: Clip, frames_per_stride:
         "skeleton": skeleton.name,
         "fps": clip.fps,
         "frames": clip.frame_count,
+        "keys": clip.key_count,
         "frames_per_stride": frames_per_stride,
         "root_motion": clip.metadata["root_motion"],
         "asked": asked,

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..files import write_atomically
 from ..rig import quat
-from ..rig.clip import Clip
+from ..rig.clip import Clip, on_frames
 from ..rig.skeleton import Skeleton
 
 ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
@@ -99,7 +99,8 @@ def motion_blocks(skeleton: Skeleton, clip: Clip, translating: np.ndarray, scale
 
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "bvh",
           options=None) -> None:
-    (clip,) = clips
+    (keyed,) = clips
+    clip = on_frames(keyed)  # BVH frames are even: the keys between frames are left out
     scale = options.bvh_units_per_metre if options is not None else 1.0
     translating = translating_joints(skeleton, clip)
 

@@ -266,11 +266,14 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
     clips = []
     for number, animation in enumerate(document.animations):
         inputs = [accessor(sampler.input) for sampler in animation.samplers]
-        start = min(times[0] for times in inputs)
-        end = max(times[-1] for times in inputs)
-        step = float(np.median(np.concatenate([np.diff(times) for times in inputs])))
-        count = int(round((end - start) / step)) + 1
-        times = start + np.arange(count) * step
+        # Every channel at every time any channel has a key: each channel's own keys exactly,
+        # and between them as it plays.
+        times = np.unique(np.concatenate(inputs))
+        extras = animation.extras if isinstance(animation.extras, dict) else {}
+        fps = extras.get("fps")
+        if not isinstance(fps, int) or fps < 1:  # a file from elsewhere: its commonest step
+            fps = max(1, int(round(1.0 / float(np.median(np.diff(times))))))
+        count = len(times)
         translations = np.broadcast_to(rest_translations, (count, len(joints), 3)).copy()
         rotations = np.broadcast_to(rest_rotations, (count, len(joints), 4)).copy()
         for channel in animation.channels:
@@ -288,8 +291,7 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
                 keys = quat.hemisphere_continuous(keys)
                 rotations[:, joint] = quat.normalize(np.stack(
                     [np.interp(times, key_times, keys[:, axis]) for axis in range(4)], axis=-1))
-        clips.append(Clip(name=animation.name or f"animation_{number}",
-                          fps=max(1, int(round(1.0 / step))), times=times,
+        clips.append(Clip(name=animation.name or f"animation_{number}", fps=fps, times=times,
                           local_translations=translations, local_rotations=rotations))
     if not clips:
         raise QuadbakeError("has no animation to measure", file=str(path))

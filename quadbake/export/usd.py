@@ -85,10 +85,12 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
     ones = Vt.Vec3hArray.FromNumpy(np.ones((skeleton.joint_count, 3), dtype=np.float16))
     local_translations = clip.local_translations.astype(np.float32)
     local_rotations = quat.normalize(clip.local_rotations).astype(np.float32)
-    for frame in range(clip.frame_count):
-        translations.Set(Vt.Vec3fArray.FromNumpy(local_translations[frame]), frame)
-        rotations.Set(Vt.QuatfArray.FromNumpy(local_rotations[frame]), frame)
-        scales.Set(ones, frame)
+    # Time codes count frames: whole at every frame, fractional at the keys between frames.
+    codes = np.round((clip.times - clip.times[0]) * clip.fps, 9)
+    for key, code in enumerate(codes.tolist()):
+        translations.Set(Vt.Vec3fArray.FromNumpy(local_translations[key]), code)
+        rotations.Set(Vt.QuatfArray.FromNumpy(local_rotations[key]), code)
+        scales.Set(ones, code)
     skel_binding = UsdSkel.BindingAPI.Apply(skel.GetPrim())
     skel_binding.CreateAnimationSourceRel().SetTargets([animation.GetPath()])
 

@@ -32,6 +32,9 @@ TAU = 2.0 * np.pi
 SWING_PEAK = 0.4
 # Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
 SWING_RAMP = 0.12
+# Swings shorter than this (s) lift the hoof, break it over and flex it only in part: so a
+# hoof that starts lifting as a sequence leaves a stand eases into its breakover and flexion.
+LIFT_RAMP_S = 0.15
 
 
 def _column(values: np.ndarray) -> np.ndarray:
@@ -95,7 +98,9 @@ class LegCycle:
     in_stance: the hoof is planted. stance_progress: 0..1 through the stance (1 in swing).
     swing_progress: 0..1 through the swing (0 in stance). planted, next_planted: the world Z (m)
     of the stance the hoof is in or last left, and of the one it swings to, relative to the
-    hoof's rest place.
+    hoof's rest place. lifting: 0..1, how far the hoof really lifts in the swing after this
+    stance (or in this swing): 0 where that swing lasts no time (a standing horse's hooves
+    never lift, and must not break over), 1 from LIFT_RAMP_S on.
     """
 
     in_stance: np.ndarray
@@ -103,6 +108,7 @@ class LegCycle:
     swing_progress: np.ndarray
     planted: np.ndarray
     next_planted: np.ndarray
+    lifting: np.ndarray
 
 
 def leg_cycle(events, travel, times: np.ndarray) -> LegCycle:
@@ -127,6 +133,8 @@ def leg_cycle(events, travel, times: np.ndarray) -> LegCycle:
             np.clip((times - lifted) / np.maximum(lands_next - lifted, 1e-12), 0.0, 1.0)))
         columns["planted"].append(planted[stance])
         columns["next_planted"].append(planted[stance + 1])
+        columns["lifting"].append(_smoothstep(np.clip((lands_next - lifted) / LIFT_RAMP_S,
+                                                      0.0, 1.0)))
     return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 
@@ -177,7 +185,7 @@ def toe_targets(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.
     lift = np.stack([leg.lift for leg in values.legs], axis=1)
     forward = rest_toes[:, 2] + cycle.planted + (cycle.next_planted - cycle.planted) \
         * swing_travel(cycle.swing_progress)
-    height = lift * lift_arc(cycle.swing_progress)
+    height = lift * cycle.lifting * lift_arc(cycle.swing_progress)
     lateral = np.broadcast_to(rest_toes[:, 0], forward.shape)
     return np.stack([lateral, height, forward], axis=-1)
 
@@ -188,21 +196,22 @@ def hoof_pitch(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
     share = _column(values.breakover_share)
     breaking = np.clip((cycle.stance_progress - (1.0 - share)) / np.maximum(share, 1e-9),
                        0.0, 1.0)
-    breakover = _column(values.breakover)
+    breakover = _column(values.breakover) * cycle.lifting
     stance = breakover * _smoothstep(breaking)
     swing = (breakover * (1.0 - ease(cycle.swing_progress))
-             + _column(values.hoof_flex) * swing_bump(cycle.swing_progress))
+             + _column(values.hoof_flex) * cycle.lifting * swing_bump(cycle.swing_progress))
     return np.where(cycle.in_stance, stance, swing)
 
 
 def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Fore knee flexion (F, L) rad: straight in stance, folded in swing; 0 for hind legs."""
-    return np.where(is_fore, _column(values.carpus_flex) * swing_bump(cycle.swing_progress), 0.0)
+    return np.where(is_fore, _column(values.carpus_flex) * cycle.lifting
+                    * swing_bump(cycle.swing_progress), 0.0)
 
 
 def coffin_flex(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
-    return _column(values.hoof_flex) / 3.0 * swing_bump(cycle.swing_progress)
+    return _column(values.hoof_flex) / 3.0 * cycle.lifting * swing_bump(cycle.swing_progress)
 
 
 def _smoothstep(x: np.ndarray) -> np.ndarray:

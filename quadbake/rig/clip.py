@@ -2,9 +2,11 @@
 
 A looping clip holds whole strides of whole frames: the stride frequency is rounded to the
 nearest value that makes one stride a whole number of frames at the chosen fps (importers such as
-Unreal resample at the frame rate; a fractional stride would leave a seam). Keys sit at k / fps
-for k = 0 ... N, both ends included, so the last key repeats the first pose with the root moved on
-by whole strides.
+Unreal resample at the frame rate; a fractional stride would leave a seam). Every frame k / fps
+for k = 0 ... N is a key, both ends included, so the last key repeats the first pose with the
+root moved on by whole strides. Between frames a clip may hold extra keys where linear
+interpolation would otherwise let a planted hoof drift or sink (pipeline.py); formats whose
+frames are even (BVH) and the measurements take the frames alone (`on_frames`).
 """
 
 from __future__ import annotations
@@ -64,8 +66,37 @@ class Clip:
     kept: tuple[tuple[np.ndarray, np.ndarray], ...] | None = None
 
     @property
-    def frame_count(self) -> int:
+    def key_count(self) -> int:
         return len(self.times)
+
+    @property
+    def frame_count(self) -> int:
+        """Whole frames k / fps from the first key to the last, both included."""
+        return int(round((self.times[-1] - self.times[0]) * self.fps)) + 1
+
+    @property
+    def frame_times(self) -> np.ndarray:
+        """(N,) s: the whole frames' times."""
+        return self.times[0] + np.arange(self.frame_count) / self.fps
+
+
+def on_frames(clip: Clip) -> Clip:
+    """The clip keyed at its whole frames only: its own keys where it has them (a baked clip
+    always does), else sampled as an engine plays it (rig/playback.py). The same clip where
+    every key is a frame."""
+    frame_times = clip.frame_times
+    within = 1e-3 / clip.fps  # a thousandth of a frame: a key time read back from float32
+    if clip.key_count == len(frame_times) and np.allclose(clip.times, frame_times, atol=within):
+        return clip
+    index = np.clip(np.searchsorted(clip.times, frame_times - within), 0, clip.key_count - 1)
+    if np.allclose(clip.times[index], frame_times, atol=within):
+        translations, rotations = clip.local_translations[index], clip.local_rotations[index]
+    else:
+        from .playback import sample
+        translations, rotations = sample(clip.times, clip.local_translations,
+                                         clip.local_rotations, frame_times)
+    return Clip(clip.name, clip.fps, frozen(frame_times), frozen(translations),
+                frozen(rotations), clip.metadata)
 
 
 def frozen(array: np.ndarray) -> np.ndarray:

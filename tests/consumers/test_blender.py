@@ -11,6 +11,7 @@ import pytest
 
 from quadbake import export
 from quadbake.rig import kinematics
+from quadbake.rig.clip import on_frames
 
 from conftest import ROOT, TOOLS, baked, horse
 
@@ -49,8 +50,9 @@ def test_blender_builds_the_armature_and_action_and_poses_match(tmp_path, suffix
     assert action["frame_range"] == [first_frame, first_frame + clip.frame_count - 1]
     assert seen["scene_fps"] == clip.fps
 
-    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
-                                                clip.local_rotations)
+    frames = on_frames(clip)  # Blender's frames are the clip's; the keys between play between
+    expected, _ = kinematics.forward_kinematics(horse().parents, frames.local_translations,
+                                                frames.local_rotations)
     for key in keys:
         heads = seen["heads"][str(first_frame + key)]
         for joint, name in enumerate(horse().joint_names):
@@ -86,8 +88,9 @@ def test_blender_plays_the_walk_trot_canter_sequence(tmp_path):
     seen = blender_import(path, clip.fps, keys)
     (action,) = seen["actions"]
     assert action["frame_range"] == [0, clip.frame_count - 1]
-    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
-                                                clip.local_rotations)
+    frames = on_frames(clip)
+    expected, _ = kinematics.forward_kinematics(horse().parents, frames.local_translations,
+                                                frames.local_rotations)
     for key in keys:
         heads = seen["heads"][str(key)]
         for joint, name in enumerate(horse().joint_names):
@@ -106,8 +109,9 @@ def test_blender_plays_a_reduced_clip_within_the_tolerance(tmp_path):
     export.write(path, horse(), [reduced])
     frames = list(range(clip.frame_count))
     seen = blender_import(path, clip.fps, frames)
-    expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
-                                                clip.local_rotations)
+    baked_frames = on_frames(clip)
+    expected, _ = kinematics.forward_kinematics(horse().parents, baked_frames.local_translations,
+                                                baked_frames.local_rotations)
     worst = max(np.linalg.norm(np.array(seen["heads"][str(frame)][name])
                                - to_blender(expected[frame, joint]))
                 for frame in frames for joint, name in enumerate(horse().joint_names))

@@ -7,6 +7,7 @@ import pytest
 
 from quadbake import export
 from quadbake.rig import kinematics
+from quadbake.rig.clip import on_frames
 from quadbake.export.bvh import ROTATION_CHANNELS
 
 from conftest import PRESETS, baked, horse
@@ -38,4 +39,4 @@ def test_the_file_parses_and_replays_the_clip(tmp_path, name, units, scale):
     names, positions = bvh_joint_paths(bvh, scale)
     order = [horse().index(n) for n in names]
     assert sorted(order) == list(range(horse().joint_count))
-    assert np.allclose(positions, fk(clip)[:, order], atol=2e-5)
+    assert np.allclose(positions, fk(on_frames(clip))[:, order], atol=2e-5)

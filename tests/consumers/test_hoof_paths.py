@@ -9,7 +9,8 @@ import pytest
 from quadbake import export
 
 from conftest import PRESETS, baked, horse
-from readers import bvh_joint_paths, gltf_joint_paths, read_bvh, usd_joint_paths
+from readers import (bvh_joint_paths, gltf_joint_paths, gltf_key_times, read_bvh,
+                     usd_joint_paths)
 
 
 @pytest.mark.parametrize("name", PRESETS)
@@ -26,6 +27,13 @@ def test_the_same_gait_has_the_same_hoof_paths_in_every_format(tmp_path, name):
     assert usd_names == names
     bvh_names, bvh_positions = bvh_joint_paths(read_bvh(paths["bvh"]))
     bvh_hooves = bvh_positions[:, [bvh_names.index(names[h]) for h in hooves]]
-    assert gltf_hooves.shape == (clip.frame_count, 4, 3)
-    assert np.abs(usd_positions[:, hooves] - gltf_hooves).max() < 1e-3
-    assert np.abs(bvh_hooves - gltf_hooves).max() < 1e-3
+    assert gltf_hooves.shape == (clip.key_count, 4, 3)
+    # The frames in every format (BVH holds nothing else); the keys between frames in glTF and
+    # USD (at fractional time codes).
+    key_times = gltf_key_times(paths["glb"])
+    on_frame = np.isclose(key_times * clip.fps, np.round(key_times * clip.fps), atol=1e-3)
+    assert on_frame.sum() == clip.frame_count < clip.key_count
+    assert np.abs(usd_positions[:, hooves] - gltf_hooves[on_frame]).max() < 1e-3
+    assert np.abs(bvh_hooves - gltf_hooves[on_frame]).max() < 1e-3
+    _, usd_between = usd_joint_paths(paths["usdc"], key_times[~on_frame] * clip.fps)
+    assert np.abs(usd_between[:, hooves] - gltf_hooves[~on_frame]).max() < 1e-3

@@ -9,6 +9,7 @@ from pxr import Usd, UsdGeom, UsdSkel, UsdValidation
 
 from quadbake import export
 from quadbake.rig import kinematics
+from quadbake.rig.clip import on_frames
 
 from conftest import PRESETS, baked, horse
 from readers import usd_joint_paths
@@ -52,7 +53,9 @@ def test_stage_metadata_and_skeleton_binding(usd_files, name):
     assert len(animation.GetJointsAttr().Get()) == horse().joint_count
     for attribute in (animation.GetTranslationsAttr(), animation.GetRotationsAttr(),
                       animation.GetScalesAttr()):
-        assert attribute.GetTimeSamples() == list(range(clip.frame_count))
+        # Every frame a whole time code, every key between frames a fractional one.
+        assert attribute.GetTimeSamples() == pytest.approx(list(clip.times * clip.fps))
+        assert set(range(clip.frame_count)) <= set(attribute.GetTimeSamples())
     binds = np.array(skeleton.GetBindTransformsAttr().Get())
     assert np.all(np.linalg.det(binds[:, :3, :3]) > 0)  # no mirrored binds
     mesh = root.GetChild("Proxy")
@@ -70,7 +73,7 @@ def test_stage_metadata_and_skeleton_binding(usd_files, name):
 def test_usdskel_gives_back_the_clips_joints(usd_files, suffix):
     name = "trot"
     clip = baked(name).clip
-    names, positions = usd_joint_paths(usd_files[(name, suffix)])
+    names, positions = usd_joint_paths(usd_files[(name, suffix)], clip.times * clip.fps)
     assert names == list(horse().joint_names)
     expected, _ = kinematics.forward_kinematics(horse().parents, clip.local_translations,
                                                 clip.local_rotations)
@@ -79,5 +82,6 @@ def test_usdskel_gives_back_the_clips_joints(usd_files, suffix):
     cache = UsdSkel.Cache()
     cache.Populate(UsdSkel.Root(stage.GetDefaultPrim()), Usd.PrimDefaultPredicate)
     query = cache.GetSkelQuery(UsdSkel.Skeleton(stage.GetDefaultPrim().GetChild("Skeleton")))
+    frames = on_frames(clip)
     local = np.array(query.ComputeJointLocalTransforms(7))
-    assert np.allclose(local[:, 3, :3], clip.local_translations[7], atol=1e-6)
+    assert np.allclose(local[:, 3, :3], frames.local_translations[7], atol=1e-6)

@@ -7,6 +7,7 @@ import numpy as np
 
 from quadbake.rig import kinematics
 from quadbake.export import bvh
+from quadbake.rig.clip import on_frames
 
 from conftest import baked, horse
 from readers import bvh_joint_paths, read_bvh
@@ -27,7 +28,7 @@ def test_joints_are_depth_first():
 
 def test_bvh_blocks_join_seamlessly(tmp_path, monkeypatch):
     from readers import bvh_joint_paths, read_bvh
-    clip = baked("gallop", fps=60, cycles=3).clip
+    clip = on_frames(baked("gallop", fps=60, cycles=3).clip)  # BVH holds the frames alone
     monkeypatch.setattr(bvh, "_BLOCK", 25)
     path = tmp_path / "gallop.bvh"
     bvh.write(path, horse(), [clip])

@@ -10,6 +10,7 @@ import pytest
 
 from quadbake import export
 from quadbake.rig import kinematics
+from quadbake.rig.clip import on_frames
 from quadbake.analysis import metrics
 from quadbake.export import gltf
 
@@ -108,7 +109,7 @@ def test_several_clips_in_one_file_are_one_animation_each(tmp_path):
 
 def test_measure_resamples_a_foreign_layout(tmp_path):
     """A file keyed at half the frames it was baked at is resampled at its own spacing."""
-    clip = baked("trot", fps=60, cycles=2).clip
+    clip = on_frames(baked("trot", fps=60, cycles=2).clip)
     sparse = type(clip)(clip.name, 30, clip.times[::2], clip.local_translations[::2],
                         clip.local_rotations[::2])
     path = tmp_path / "sparse.gltf"

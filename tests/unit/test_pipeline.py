@@ -9,11 +9,12 @@ import pytest
 
 from quadbake import pipeline
 from quadbake.settings import Settings
-from quadbake.rig import kinematics, quat
+from quadbake.rig import kinematics, playback, quat
+from quadbake.rig.clip import on_frames
 from quadbake.analysis import metrics
 from quadbake.inputs import resources, gait_file
 
-from conftest import PRESETS, baked, baked_spec, horse
+from conftest import ALL_PRESETS, PRESETS, baked, baked_spec, horse
 
 
 LEGS = ("front_left", "front_right", "hind_left", "hind_right")
@@ -24,11 +25,14 @@ def preset(request):
     return request.param
 
 
-def test_key_times_are_k_over_fps_with_both_ends(preset):
+def test_every_frame_k_over_fps_is_a_key_with_both_ends(preset):
     result = baked(preset, fps=24, cycles=2)
     frames = result.report["frames_per_stride"]
-    assert np.array_equal(result.clip.times, np.arange(2 * frames + 1) / 24)
-    assert np.all(np.diff(result.clip.times) > 0)
+    times = result.clip.times
+    assert np.all(np.diff(times) > 0)
+    assert times[0] == 0.0 and times[-1] == 2 * frames / 24
+    assert np.array_equal(on_frames(result.clip).times, np.arange(2 * frames + 1) / 24)
+    assert np.isin(np.arange(2 * frames + 1) / 24, times).all()
 
 
 def test_planted_hooves_do_not_slip_and_never_go_below_ground(preset):
@@ -128,7 +132,7 @@ def test_every_root_motion_mode_gives_the_same_model_space_pose(gait):
                                                      result.clip.local_rotations)
         # The forward travel each mode puts where it puts it: root, pelvis, or nowhere.
         carrier = {"travel": 0, "pelvis": horse().pelvis, "in_place": None}[mode]
-        travel = np.zeros(result.clip.frame_count) if carrier is None else (
+        travel = np.zeros(result.clip.key_count) if carrier is None else (
             result.clip.local_translations[:, carrier, 2]
             - result.clip.local_translations[0, carrier, 2])
         poses[mode] = positions - travel[:, None, None] * np.array([0.0, 0.0, 1.0])
@@ -138,3 +142,28 @@ def test_every_root_motion_mode_gives_the_same_model_space_pose(gait):
     # Every joint but the root, which in two of the modes stays behind by design.
     assert np.allclose(poses["travel"][:, 1:], poses["in_place"][:, 1:], atol=1e-9)
     assert np.allclose(poses["travel"][:, 1:], poses["pelvis"][:, 1:], atol=1e-9)
+
+
+@pytest.mark.parametrize("fps", [30, 24])
+@pytest.mark.parametrize("gait", ALL_PRESETS)
+def test_between_keys_as_an_engine_plays_them_planted_hooves_hold_within_a_millimetre(
+        monkeypatch, gait, fps):
+    """Played as engines play a clip (translations linearly, rotations by slerp, joint by joint)
+    at 19 points of every span, far more finely than the bake checks them: no planted hoof
+    strays 1 mm from its spot, no toe sinks 1 mm below the ground. Every preset and sequence, at
+    the default fps and at 24."""
+    clip = baked(gait, fps=fps).clip
+    monkeypatch.setattr(playback, "PLAYED_AT", tuple(np.linspace(0.05, 0.95, 19)))
+    drift, sink = playback.hoof_strays(horse().parents, horse().hoof_joints,
+                                       clip.local_translations, clip.local_rotations)
+    assert drift.max() <= 1e-3 and sink.max() <= 1e-3, (drift.max(), sink.max())
+
+
+def test_the_keys_between_frames_are_what_holds_them():
+    """The frames alone let the gallop's planted hooves drift and sink by centimetres."""
+    frames = on_frames(baked("gallop").clip)
+    drift, sink = playback.hoof_strays(horse().parents, horse().hoof_joints,
+                                       frames.local_translations, frames.local_rotations)
+    assert drift.max() > 0.01 and sink.max() > 0.01
+    report = baked("gallop").report["between_keys"]
+    assert report["frames"]["sink_mm"] > 10 and report["keys"]["sink_mm"] < 1

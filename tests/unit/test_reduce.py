@@ -95,12 +95,26 @@ def test_fitted_keys_follow_a_curve_closer_than_its_samples():
     translations = np.stack([np.sin(angle), np.cos(angle), 0 * angle], axis=-1)
     rotations = quat.about_x(0.5 * np.sin(angle))
     kept = frames % 5 == 0
+    times = frames / 60.0
     for values, rotation, fitted in (
-            (translations, False, reduce._fitted_translations(translations, kept)),
-            (rotations, True, reduce._fitted_rotations(rotations, kept))):
+            (translations, False, reduce._fitted_translations(translations, kept, times)),
+            (rotations, True, reduce._fitted_rotations(rotations, kept, times))):
         def error(keys):
-            played = reduce._played(keys, kept, rotation)
+            played = reduce._played(keys, kept, rotation, times)
             return (quat.angle_between(played, values) if rotation
                     else np.linalg.norm(played - values, axis=-1)).max()
         assert error(fitted) < 0.85 * error(values)  # 0.81x and 0.73x measured
         assert np.allclose(fitted[[0, -1]], values[[0, -1]])  # the ends hold
+
+
+def test_keys_are_played_by_their_times_not_their_count():
+    """A clip's keys may be uneven (keys between frames): a motion linear in time, keyed at
+    uneven times, is played back exactly from its two ends alone."""
+    times = np.cumsum(np.r_[0.0, np.random.default_rng(3).uniform(0.005, 0.05, 40)])
+    values = np.stack([2.0 * times, -times, 0 * times], axis=-1)
+    ends = np.zeros(len(times), dtype=bool)
+    ends[[0, -1]] = True
+    assert np.allclose(reduce._played(values, ends, False, times), values, atol=1e-12)
+    rotations = quat.about_x(0.8 * times / times[-1])
+    assert np.allclose(np.abs(np.sum(reduce._played(rotations, ends, True, times) * rotations,
+                                     axis=-1)), 1.0, atol=1e-12)

@@ -9,7 +9,7 @@ import pytest
 
 from quadbake.analysis import metrics
 from quadbake.rig import quat
-from quadbake.rig.clip import Clip
+from quadbake.rig.clip import Clip, on_frames
 
 from conftest import baked_spec, horse, validate_gltf
 from readers import gltf_document
@@ -33,7 +33,7 @@ def sequence():
 
 
 def test_the_sequence_is_one_continuous_clip_with_planted_hooves(sequence):
-    clip, report = sequence.clip, sequence.report
+    clip, report = on_frames(sequence.clip), sequence.report
     assert clip.frame_count == 12 * 30 + 1
     assert np.array_equal(clip.times, np.arange(clip.frame_count) / 30)
     assert report["max_stance_slip_m"] < 1e-3
@@ -48,15 +48,16 @@ def test_the_sequence_is_one_continuous_clip_with_planted_hooves(sequence):
 
 
 def test_the_transitions_pop_no_joint_further_than_the_steady_gaits(sequence):
-    steps = rotation_steps(sequence.clip)
-    times = sequence.clip.times[1:]
+    frames = on_frames(sequence.clip)
+    steps = rotation_steps(frames)
+    times = frames.times[1:]
     blending = ((times > 4.0) & (times <= 5.0)) | ((times > 8.0) & (times <= 9.0))
     steady = ((times > 1.0) & (times <= 4.0)) | ((times > 5.5) & (times <= 8.0)) | (times > 9.5)
     assert steps[blending].max() <= steps[steady].max() + 1e-6
 
 
 def test_the_root_speed_changes_smoothly(sequence):
-    root = sequence.clip.local_translations[:, 0, 2]
+    root = on_frames(sequence.clip).local_translations[:, 0, 2]
     speed = np.diff(root) * 30
     assert speed[:30].mean() == pytest.approx(1.5, rel=0.01)     # the walk
     assert speed[-30:].mean() == pytest.approx(5.5, rel=0.01)    # the canter
@@ -92,7 +93,7 @@ def test_an_animated_speed_ramp_keeps_hooves_planted():
     assert result.clip.frame_count == 6 * 30 + 1
     assert result.report["max_stance_slip_m"] < 1e-3
     assert all(leg["unreached_ik_frames"] == 0 for leg in result.report["legs"].values())
-    speed = np.diff(result.clip.local_translations[:, 0, 2]) * 30
+    speed = np.diff(on_frames(result.clip).local_translations[:, 0, 2]) * 30
     assert speed[0] == pytest.approx(1.3, abs=0.01) and speed[-1] == pytest.approx(1.7, abs=0.01)
     assert np.all(np.diff(speed) >= -1e-9)  # it only speeds up
     keys = result.clip.metadata["speed_keys_s_m_s"]

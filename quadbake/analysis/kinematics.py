@@ -1,0 +1,171 @@
+"""A clip's limb and body kinematics, measured as equine gait labs report them.
+
+A joint angle is the sagittal angle between the two segments that meet at the joint, on its
+flexor side, in degrees: 180 is straight, larger is more extended. "Stance peak" is the largest
+angle while the hoof is down, "swing flexion" the smallest while it is in the air, "range" the
+largest less the smallest over the stride. Pitch is the angle of a line above horizontal (deg):
+the trunk from sacrum to withers, the neck from its base to the poll, the head from the poll to
+the muzzle. Everything is read from joint world positions alone (forward kinematics of the
+clip), so a glTF file with quadbake's joint names measures as a bake does.
+
+The sagittal plane is the world's Y (up) and Z (forward) for a clip that travels straight, as
+every clip does today.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..rig.clip import Clip
+from ..rig.legs import LEG_NAMES
+from ..rig.skeleton import Rig
+
+CRANIAL, CAUDAL = "cranial", "caudal"
+
+
+@dataclass(frozen=True)
+class JointAngle:
+    """How one joint's angle is read: the joint, the end of its proximal segment and the two
+    ends of its distal segment (joint names with `{side}` for l / r), and the flexor side the
+    angle is measured on."""
+
+    name: str
+    vertex: str
+    proximal: str
+    distal_from: str
+    distal_to: str
+    side: str
+
+
+# The joints of each leg, after the gait labs' segment definitions (scapula, humerus, radius,
+# metacarpus, pastern; pelvis, femur, tibia, metatarsus, pastern), on their flexor sides:
+# shoulder caudal, elbow cranial, carpus palmar, fetlock palmar / plantar; hip cranial, stifle
+# caudal, tarsus dorsal. The pelvis segment runs from the hip joint to the sacrum.
+FORE_ANGLES = (
+    JointAngle("shoulder", "front_humerus_{side}", "front_scapula_{side}", "front_humerus_{side}",
+               "front_radius_{side}", CAUDAL),
+    JointAngle("elbow", "front_radius_{side}", "front_humerus_{side}", "front_radius_{side}",
+               "front_carpus_{side}", CRANIAL),
+    JointAngle("carpus", "front_carpus_{side}", "front_radius_{side}", "front_cannon_{side}",
+               "front_pastern_{side}", CAUDAL),
+    JointAngle("fetlock", "front_pastern_{side}", "front_cannon_{side}", "front_pastern_{side}",
+               "front_hoof_{side}", CAUDAL),
+)
+HIND_ANGLES = (
+    JointAngle("hip", "hind_femur_{side}", "pelvis", "hind_femur_{side}", "hind_tibia_{side}",
+               CRANIAL),
+    JointAngle("stifle", "hind_tibia_{side}", "hind_femur_{side}", "hind_tibia_{side}",
+               "hind_hock_{side}", CAUDAL),
+    JointAngle("tarsus", "hind_hock_{side}", "hind_tibia_{side}", "hind_cannon_{side}",
+               "hind_pastern_{side}", CRANIAL),
+    JointAngle("fetlock", "hind_pastern_{side}", "hind_cannon_{side}", "hind_pastern_{side}",
+               "hind_hoof_{side}", CAUDAL),
+)
+# Lines whose pitch is measured: (name, from joint, to joint, or None: to the muzzle).
+PITCH_LINES = (("trunk", "pelvis", "chest"), ("neck", "neck_1", "head"), ("head", "head", None))
+# Joints whose height is followed: withers, sacrum (croup) and poll.
+VERTICAL_JOINTS = {"withers": "chest", "sacrum": "pelvis", "poll": "head"}
+
+
+def _sagittal_angle(vectors: np.ndarray) -> np.ndarray:
+    """(...,) rad of (..., 3) vectors in the sagittal plane, counter-clockwise from forward (+Z)
+    towards up (+Y)."""
+    return np.arctan2(vectors[..., 1], vectors[..., 2])
+
+
+def joint_angles(positions: np.ndarray, rig: Rig, angle: JointAngle, side: str) -> np.ndarray:
+    """(F,) deg: one joint's angle at every frame of (F, J, 3) world positions.
+
+    Turning counter-clockwise (forward -> up -> back -> down) from the proximal segment, which
+    points up from the joint, to the distal one, which points down, sweeps the caudal side.
+    """
+    def at(name: str) -> np.ndarray:
+        return positions[:, rig.index(name.format(side=side))]
+
+    vertex = at(angle.vertex)
+    proximal = _sagittal_angle(at(angle.proximal) - vertex)
+    distal = _sagittal_angle(at(angle.distal_to) - at(angle.distal_from))
+    caudal = np.mod(distal - proximal, 2.0 * np.pi)
+    return np.degrees(caudal if angle.side == CAUDAL else 2.0 * np.pi - caudal)
+
+
+def has_horse_legs(rig: Rig) -> bool:
+    """Does the rig name every joint the angles are read at?"""
+    names = set(rig.joint_names)
+    needed = {name.format(side=side) for angles, sides in ((FORE_ANGLES, "lr"), (HIND_ANGLES, "lr"))
+              for angle in angles for side in sides
+              for name in (angle.vertex, angle.proximal, angle.distal_from, angle.distal_to)}
+    return needed <= names
+
+
+def _summary(angles: np.ndarray, down: np.ndarray) -> dict:
+    return {"stance_peak_deg": float(angles[down].max()) if down.any() else None,
+            "swing_flexion_deg": float(angles[~down].min()) if (~down).any() else None,
+            "range_deg": float(np.ptp(angles))}
+
+
+def limb_kinematics(positions: np.ndarray, rig: Rig, down: np.ndarray) -> dict:
+    """Per leg, per joint: stance peak, swing flexion and range (deg). positions (F, J, 3)
+    world m over one loop (the last key left out); down (F, L) bool: the hoof on the ground."""
+    result = {}
+    for leg_index, leg in enumerate(LEG_NAMES):
+        side = "l" if leg.endswith("left") else "r"
+        angles = FORE_ANGLES if leg.startswith("front") else HIND_ANGLES
+        result[leg] = {angle.name: _summary(joint_angles(positions, rig, angle, side),
+                                            down[:, leg_index]) for angle in angles}
+    return result
+
+
+def pitch(positions: np.ndarray, rotations: np.ndarray, rig: Rig, start: str,
+          end: str | None, muzzle: np.ndarray) -> np.ndarray:
+    """(F,) deg above horizontal of the line from joint `start` to joint `end`, or to the muzzle
+    (`muzzle`, (3,) m in the head's frame) where end is None."""
+    from ..rig import quat
+    origin = positions[:, rig.index(start)]
+    if end is None:
+        tip = origin + quat.rotate(rotations[:, rig.index(start)], muzzle)
+    else:
+        tip = positions[:, rig.index(end)]
+    line = tip - origin
+    return np.degrees(np.arctan2(line[:, 1], np.hypot(line[:, 0], line[:, 2])))
+
+
+def body_kinematics(positions: np.ndarray, rotations: np.ndarray, rig: Rig) -> dict:
+    """Pitch (mean and range, deg) of trunk, neck and head, and the vertical excursion (mm,
+    peak to peak) of withers, sacrum and poll, over (F, J, 3) positions and (F, J, 4)
+    rotations (world), where the rig has those joints."""
+    names = set(rig.joint_names)
+    muzzle = np.asarray(getattr(rig, "tips", np.zeros((rig.joint_count, 3)))[
+        rig.index("head")] if "head" in names else np.zeros(3), dtype=float)
+    if not muzzle.any():
+        muzzle = np.array([0.0, 0.0, 1.0])  # a rig without tips: the head's own forward axis
+    result: dict = {"pitch_deg": {}, "vertical_mm": {}}
+    for line, start, end in PITCH_LINES:
+        if start in names and (end is None or end in names):
+            values = pitch(positions, rotations, rig, start, end, muzzle)
+            result["pitch_deg"][line] = {"mean": float(values.mean()),
+                                         "range": float(np.ptp(values))}
+    for part, joint in VERTICAL_JOINTS.items():
+        if joint in names:
+            result["vertical_mm"][part] = float(np.ptp(positions[:, rig.index(joint), 1]) * 1e3)
+    return result
+
+
+def hoof_flight(heights: np.ndarray) -> dict:
+    """The highest toe (m) of fore and hind hooves, over (F, L) heights."""
+    return {"fore_m": float(heights[:, :2].max()), "hind_m": float(heights[:, 2:].max())}
+
+
+def measure(clip: Clip, rig: Rig, positions: np.ndarray, rotations: np.ndarray,
+            down: np.ndarray) -> dict:
+    """The kinematics block of a clip's report: limbs (where the rig has the horse's joints),
+    body lines, hoof flight. positions, rotations: world, (F, J, 3) and (F, J, 4); down (F, L)."""
+    loop = slice(0, max(1, clip.frame_count - 1))  # a looping clip's last key is its first
+    heights = positions[loop][:, rig.hoof_joints, 1]
+    result = {"limbs": limb_kinematics(positions[loop], rig, down[loop])
+              if has_horse_legs(rig) else None}
+    result.update(body_kinematics(positions[loop], rotations[loop], rig))
+    result["hoof_flight"] = hoof_flight(heights)
+    return result

@@ -1,0 +1,64 @@
+"""A clip as an engine plays it: between keys, translations interpolated linearly and rotations
+by slerp, joint by joint (glTF's LINEAR, USD's linear interpolation). A chain interpolated so
+does not keep its end on the keyed path, so a planted hoof can drift and sink between keys; the
+functions here measure by how much, from the keys alone."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import quat
+from .kinematics import forward_kinematics
+
+# Where each span between keys is played to look for error: a span's error is near its middle
+# (a chord's), so these find its largest to within a few per cent.
+PLAYED_AT = (0.25, 0.5, 0.75)
+# A toe lower than this (m) at both keys of a span is planted across it.
+PLANTED_HEIGHT = 1e-3
+
+
+def sample(times: np.ndarray, translations: np.ndarray, rotations: np.ndarray,
+           at: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Local translations (N, J, 3) and rotations (N, J, 4) at times `at` (N,) s, interpolated
+    between the keys at `times` (K,) either side as an engine does; held beyond the ends."""
+    span = np.clip(np.searchsorted(times, at, side="right") - 1, 0, len(times) - 2)
+    along = np.clip((at - times[span]) / (times[span + 1] - times[span]), 0.0, 1.0)
+    return _between(translations, rotations, span, along)
+
+
+def _between(translations: np.ndarray, rotations: np.ndarray, span: np.ndarray,
+             along: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The pose `along` (S,) 0..1 of the way through each span k -> k + 1 of `span` (S,)."""
+    weight = np.broadcast_to(np.asarray(along, dtype=float).reshape(-1, 1),
+                             (len(span), translations.shape[1]))
+    played_translations = translations[span] + weight[..., None] * (
+        translations[span + 1] - translations[span])
+    return played_translations, quat.slerp(rotations[span], rotations[span + 1], weight)
+
+
+def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.ndarray,
+                rotations: np.ndarray, spans: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """How far each hoof strays between keys: (S, L) drift and (S, L) sink, m, per span.
+
+    translations (K, J, 3), rotations (K, J, 4): the keys of a clip, local; spans (S,): the
+    spans k -> k + 1 to play (every one by default), each at PLAYED_AT. Drift: how far a toe
+    down at both keys of a span strays from the line between where they put it (a planted toe:
+    from its spot; an in-place clip's sliding toe: from its slide), 0 for the others; sink: how
+    far any toe goes below the ground (0 where it stays above).
+    """
+    spans = np.arange(len(translations) - 1) if spans is None else np.asarray(spans)
+    ends = np.concatenate([spans, spans + 1])
+    key_toes = forward_kinematics(parents, translations[ends], rotations[ends])[0][:, hoof_joints]
+    first, last = key_toes[:len(spans)], key_toes[len(spans):]
+    planted = (first[..., 1] < PLANTED_HEIGHT) & (last[..., 1] < PLANTED_HEIGHT)
+    drift = np.zeros(planted.shape)
+    sink = np.zeros(planted.shape)
+    for along in PLAYED_AT:
+        played = forward_kinematics(parents, *_between(translations, rotations, spans,
+                                                       np.full(len(spans), along)))[0]
+        toes = played[:, hoof_joints]
+        chord = first + along * (last - first)
+        drift = np.maximum(drift, np.where(planted, np.linalg.norm(toes - chord, axis=-1), 0.0))
+        sink = np.maximum(sink, -toes[..., 1])
+    return drift, sink
