@@ -11,7 +11,7 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test bench setup readme schemas clean
+.PHONY: demo test bench setup readme schemas figures clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
@@ -26,17 +26,27 @@ setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 bench: $(BIN)/quadbake $(VALIDATOR)
 	$(BIN)/python bench/benchmark.py
 
-# Regenerates the README's preset table from the presets themselves (a test checks it).
+# Regenerates the README's preset tables (timing, kinematics) from the presets themselves (a test
+# checks them).
 readme: $(BIN)/quadbake
-	$(BIN)/quadbake --preset-table > .preset-table.md
-	$(BIN)/python -c "import re, pathlib; p = pathlib.Path('README.md'); t = pathlib.Path('.preset-table.md').read_text(); p.write_text(re.sub(r'(<!-- preset-table -->\n).*?(<!-- /preset-table -->)', lambda m: m.group(1) + t + m.group(2), p.read_text(), flags=re.S))"
-	rm .preset-table.md
+	$(BIN)/quadbake --preset-table timing > .preset-table.md
+	$(BIN)/quadbake --preset-table kinematics > .kinematics-table.md
+	$(BIN)/python -c "import re, pathlib; p = pathlib.Path('README.md'); t = p.read_text(); \
+	  t = re.sub(r'(<!-- preset-table -->\n).*?(<!-- /preset-table -->)', lambda m: m.group(1) + pathlib.Path('.preset-table.md').read_text() + m.group(2), t, flags=re.S); \
+	  t = re.sub(r'(<!-- kinematics-table -->\n).*?(<!-- /kinematics-table -->)', lambda m: m.group(1) + pathlib.Path('.kinematics-table.md').read_text() + m.group(2), t, flags=re.S); \
+	  p.write_text(t)"
+	rm .preset-table.md .kinematics-table.md
 
 # Regenerates the JSON Schemas shipped in quadbake/schemas/ from the loaders' declarations (a
 # test checks them).
 schemas: $(BIN)/quadbake
 	$(BIN)/quadbake --print-json-schema gait > quadbake/schemas/gait.schema.json
 	$(BIN)/quadbake --print-json-schema skeleton > quadbake/schemas/skeleton.schema.json
+
+# Draws the README's pictures: a side-view filmstrip of one stride of every steady moving preset
+# and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with '.[dev]').
+figures: $(BIN)/quadbake
+	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml

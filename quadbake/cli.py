@@ -147,14 +147,16 @@ def _fail(message: str) -> None:
               help="Print the JSON Schema of gait specs (or of skeleton templates: "
                    "--print-json-schema skeleton), and exit.")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
-@click.option("--preset-table", is_flag=True,
-              help="Bake and measure every bundled gait; print a Markdown table of the figures "
-                   "beside the published ones.")
+@click.option("--preset-table", "preset_table_kind", type=click.Choice(["timing", "kinematics"]), is_flag=False,
+              flag_value="timing",
+              help="Bake and measure every bundled gait; print a Markdown table of its timing "
+                   "figures (or, --preset-table kinematics, of the walk's, trot's, canter's and "
+                   "gallop's joint angles, pitch and vertical motion) beside the published ones.")
 @click.version_option(__version__, prog_name="quadbake")
 @click.pass_context
 def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_motion,
          in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to,
-         measure_paths, print_spec_reference, json_schema, list_presets, preset_table):
+         measure_paths, print_spec_reference, json_schema, list_presets, preset_table_kind):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     mode = _mode(context)
     if mode == "print_spec_reference":
@@ -163,9 +165,10 @@ def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_
     elif mode == "json_schema":
         from .inputs import json_schema as schemas
         click.echo(schemas.text(json_schema), nl=False)
-    elif mode == "preset_table":
+    elif mode == "preset_table_kind":
         from .analysis import preset_table  # bakes every preset: imported only when asked
-        click.echo(preset_table.markdown(), nl=False)
+        click.echo(preset_table.markdown() if preset_table_kind == "timing"
+                   else preset_table.kinematics_markdown(), nl=False)
     elif mode == "list_presets":
         click.echo("gaits: " + " ".join(resources.names(resources.gaits_folder())))
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
@@ -181,7 +184,7 @@ def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_
 
 # Each mode but baking, with the options it takes beside it.
 MODES = {
-    "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table": (),
+    "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table_kind": (),
     "measure_paths": ("report", "plot_to"),
 }
 

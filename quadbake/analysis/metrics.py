@@ -21,6 +21,7 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
 from ..rig.playback import hoof_strays
 from ..rig.skeleton import Rig, hip_height
+from . import kinematics
 
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
 # a frame of lift-off.
@@ -37,14 +38,21 @@ HEAD_JOINT = "head"
 _CHUNK = 8192
 
 
-def joint_world_positions(clip: Clip, rig: Rig) -> np.ndarray:
-    """(F, J, 3) positions of every joint, in the clip's own space (world for travelling clips)."""
+def joint_world_transforms(clip: Clip, rig: Rig) -> tuple[np.ndarray, np.ndarray]:
+    """(K, J, 3) positions and (K, J, 4) rotations of every joint at every key, in the clip's
+    own space (world for travelling clips)."""
     positions = np.empty(clip.local_translations.shape)
-    for start in range(0, clip.frame_count, _CHUNK):
+    rotations = np.empty(clip.local_rotations.shape)
+    for start in range(0, clip.key_count, _CHUNK):
         part = slice(start, start + _CHUNK)
-        positions[part] = forward_kinematics(rig.parents, clip.local_translations[part],
-                                             clip.local_rotations[part])[0]
-    return positions
+        positions[part], rotations[part] = forward_kinematics(
+            rig.parents, clip.local_translations[part], clip.local_rotations[part])
+    return positions, rotations
+
+
+def joint_world_positions(clip: Clip, rig: Rig) -> np.ndarray:
+    """(K, J, 3) positions of every joint at every key, in the clip's own space."""
+    return joint_world_transforms(clip, rig)[0]
 
 
 def contact_runs(on_ground: np.ndarray) -> list[tuple[int, int]]:
@@ -167,7 +175,7 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
     """Everything the report says of a clip's gait; see the README for each figure. A clip that
     does not loop is measured over the stances and strides that lie wholly inside it."""
     keyed, clip = clip, on_frames(clip)
-    positions = joint_world_positions(clip, rig)
+    positions, rotations = joint_world_transforms(clip, rig)
     events = hoof_events(clip, rig, positions, looping)
     period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
     heights = events.heights
@@ -208,8 +216,13 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
         "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
         "loop_seam_error_m": loop_seam_error(clip, rig) if looping else None,
         "between_keys": between_keys(keyed, rig),
+        "kinematics": kinematics.measure(clip, rig, positions, rotations,
+                                         heights < CONTACT_HEIGHT),
         "legs": legs,
     }
+    # How long a hoof stays down, as gait labs time stances (ms).
+    result["kinematics"]["stance_ms"] = {
+        pair: result["duty_factor"][pair] * stride_period * 1e3 for pair in ("fore", "hind")}
     return result
 
 

@@ -75,3 +75,133 @@ def markdown() -> str:
     lines = ["| " + " | ".join(headings) + " |", "|" + "---|" * len(headings)]
     lines += ["| " + " | ".join(row[heading] for heading in headings) + " |" for row in table]
     return "\n".join(lines) + "\n"
+
+
+# The kinematics table: (heading, where the report holds the figure, where the published file
+# holds it). A report path runs through report["kinematics"]; a published path through the
+# gait's block of reference/horse_kinematics.yaml ("*" : the file's top level).
+KINEMATIC_GAITS = ("walk", "trot", "canter", "gallop")
+KINEMATIC_ROWS = (
+    ("Shoulder, stance peak", ("limbs", "front_left", "shoulder", "stance_peak_deg"),
+     ("*", "shoulder_joint_deg", "max_extension")),
+    ("Elbow, stance peak", ("limbs", "front_left", "elbow", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "elbow")),
+    ("Elbow, swing flexion", ("limbs", "front_left", "elbow", "swing_flexion_deg"),
+     ("swing_peak_flexion_deg", "elbow")),
+    ("Carpus, stance peak", ("limbs", "front_left", "carpus", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "carpus")),
+    ("Carpus, range", ("limbs", "front_left", "carpus", "range_deg"),
+     ("range_of_motion_deg", "carpus")),
+    ("Fore fetlock, stance peak", ("limbs", "front_left", "fetlock", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "fore_fetlock")),
+    ("Fore fetlock, range", ("limbs", "front_left", "fetlock", "range_deg"),
+     ("range_of_motion_deg", "fore_fetlock")),
+    ("Hip, stance peak", ("limbs", "hind_left", "hip", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "hip")),
+    ("Hip, swing flexion", ("limbs", "hind_left", "hip", "swing_flexion_deg"),
+     ("swing_peak_flexion_deg", "hip")),
+    ("Stifle, stance peak", ("limbs", "hind_left", "stifle", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "stifle")),
+    ("Tarsus, stance peak", ("limbs", "hind_left", "tarsus", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "tarsus")),
+    ("Tarsus, range", ("limbs", "hind_left", "tarsus", "range_deg"),
+     ("range_of_motion_deg", "tarsus")),
+    ("Hind fetlock, stance peak", ("limbs", "hind_left", "fetlock", "stance_peak_deg"),
+     ("stance_peak_extension_deg", "hind_fetlock")),
+    ("Hind fetlock, range", ("limbs", "hind_left", "fetlock", "range_deg"),
+     ("range_of_motion_deg", "hind_fetlock")),
+    ("Trunk pitch, range", ("pitch_deg", "trunk", "range"), ("pitch_range_deg", "trunk")),
+    ("Neck pitch, range", ("pitch_deg", "neck", "range"), ("pitch_range_deg", "neck")),
+    ("Head pitch, range", ("pitch_deg", "head", "range"), ("pitch_range_deg", "head")),
+    ("Neck pitch, mean", ("pitch_deg", "neck", "mean"), None),
+    ("Withers, vertical (mm)", ("vertical_mm", "withers"), ("vertical_excursion_mm", "withers")),
+    ("Sacrum, vertical (mm)", ("vertical_mm", "sacrum"), ("vertical_excursion_mm", "sacrum")),
+    ("Poll, vertical (mm)", ("vertical_mm", "poll"), ("vertical_excursion_mm", "head")),
+    ("Fore hoof flight (cm)", ("hoof_flight", "fore_m"), ("hoof_flight_max_height_cm", "fore")),
+    ("Hind hoof flight (cm)", ("hoof_flight", "hind_m"), ("hoof_flight_max_height_cm", "hind")),
+    ("Fore stance (ms)", ("stance_ms", "fore"), ("stance_ms", "fore")),
+    ("Hind stance (ms)", ("stance_ms", "hind"), ("stance_ms", "hind")),
+)
+# Every head, neck and trunk rotation stays within this (deg) in every gait (Dunbar et al. 2008,
+# the primary source, grade A), where the file gives a gait no pitch range of its own.
+PITCH_RANGE_LIMIT = 20.0
+# Where the file gives one joint's standard deviation apart from its mean.
+_SD_KEYS = {"range_of_motion_deg": "sd_deg"}
+
+
+def published_band(gait: str, where: tuple | None, speed: float | None = None):
+    """The published figure for a row: a number, (low, high), ("sd", mean, sd) or ("max",
+    limit); None where the file has none for this gait. `speed` (m/s): where the figure is
+    given at two speeds (the gallop's stance times), it is read off the line between them."""
+    if where is None:
+        return None
+    data = reference.kinematics()
+    block = data if where[0] == "*" else data.get(gait, {})
+    path = where[1:] if where[0] == "*" else where
+    value = block
+    for key in path:
+        if not isinstance(value, dict) or key not in value:
+            value = None
+            break
+        value = value[key]
+    if value is None:
+        return ("max", PITCH_RANGE_LIMIT) if path[0] == "pitch_range_deg" else None
+    if path[-1] == "max_extension":
+        return ("max", value)
+    if isinstance(value, dict) and speed is not None:  # {at_9_m_s: ..., at_17_m_s: ...}
+        speeds = sorted((float(key[3:-4]), figure) for key, figure in value.items())
+        (slow, at_slow), (fast, at_fast) = speeds[0], speeds[-1]
+        return round(at_slow + (at_fast - at_slow) * (speed - slow) / (fast - slow))
+    if isinstance(value, list) and len(value) == 2:
+        first, second = value
+        # [mean, sd] where the second is small beside the first; else a range, or two means
+        # (the fore fetlock's double peak).
+        return ("sd", first, second) if second < 0.5 * first else (min(value), max(value))
+    sd = block.get(_SD_KEYS.get(path[0], ""), {}).get(path[-1]) if len(path) == 2 else None
+    return ("sd", value, sd) if sd is not None else value
+
+
+def _published_text(band) -> str:
+    if band is None:
+        return ""
+    if isinstance(band, tuple) and band[0] == "sd":
+        return f"{band[1]:g} ± {band[2]:g}"
+    if isinstance(band, tuple) and band[0] == "max":
+        return f"≤ {band[1]:g}"
+    if isinstance(band, tuple):
+        return f"{band[0]:g}-{band[1]:g}"
+    return f"{band:g}"
+
+
+def measured_figure(report: dict, path: tuple) -> float | None:
+    value = report["kinematics"]
+    for key in path:
+        value = value.get(key) if isinstance(value, dict) else None
+    return value
+
+
+def kinematic_reports() -> dict[str, dict]:
+    """Each gait of the kinematics table, baked at 60 fps over two strides: its report."""
+    rig = skeleton_file.load(resources.find_skeleton("horse"))
+    return {name: pipeline.bake(gait_file.load(resources.find_gait(name)), rig,
+                                Settings(fps=_FPS, cycles=2)).report
+            for name in KINEMATIC_GAITS}
+
+
+def kinematics_markdown() -> str:
+    """The kinematics table in Markdown: one row per figure, one column per gait, measured
+    first (degrees unless the row says), the published figure in brackets."""
+    reports = kinematic_reports()
+    lines = ["| Figure | " + " | ".join(f"`{name}`" for name in KINEMATIC_GAITS) + " |",
+             "|" + "---|" * (len(KINEMATIC_GAITS) + 1)]
+    for heading, path, where in KINEMATIC_ROWS:
+        scale = 100.0 if heading.endswith("(cm)") else 1.0
+        cells = []
+        for name in KINEMATIC_GAITS:
+            value = measured_figure(reports[name], path)
+            text = "" if value is None else f"{value * scale:.0f}"
+            published = _published_text(published_band(name, where,
+                                                        reports[name]["speed_m_s"]))
+            cells.append(f"{text} ({published})" if published else text)
+        lines.append(f"| {heading} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,4 +1,5 @@
-"""The published horse gait figures bundled with quadbake (reference/horse_gaits.yaml)."""
+"""The published horse figures bundled with quadbake: gait timing (reference/horse_gaits.yaml)
+and limb and body kinematics (reference/horse_kinematics.yaml)."""
 
 from __future__ import annotations
 
@@ -7,12 +8,20 @@ from pathlib import Path
 
 import yaml
 
-FILE = Path(__file__).resolve().parent.parent / "reference" / "horse_gaits.yaml"
+FOLDER = Path(__file__).resolve().parent.parent / "reference"
+FILE = FOLDER / "horse_gaits.yaml"
+KINEMATICS_FILE = FOLDER / "horse_kinematics.yaml"
 
 
 @cache
 def published() -> dict:
     return yaml.safe_load(FILE.read_text(encoding="utf-8"))
+
+
+@cache
+def kinematics() -> dict:
+    """The published joint angles, pitch and vertical motion, by gait."""
+    return yaml.safe_load(KINEMATICS_FILE.read_text(encoding="utf-8"))
 
 
 def gait(name: str) -> dict:

@@ -38,13 +38,6 @@ def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
     return positions, rotations
 
 
-# The shoulder blade's solve keeps its two segments (the blade, and the leg below as one
-# virtual segment) at least this far from straight, and the leg below from straightening past
-# it too, by how far the blade lets it reach. Near straight a two-segment solve's angle moves
-# without bound for a little more reach (d arccos / dx grows as 1 / sqrt(1 - x^2)): the point
-# of shoulder would jump in a frame as the hoof lands far ahead.
-STRAIGHT_MARGIN = np.radians(15.0)
-
 # Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).
 SOFT_LENGTH = 0.02
 SOFT_ANGLE = 0.15
@@ -176,14 +169,9 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         blade = in_plane(offsets[leg.joint("humerus")])
         upper, lower = asked_upper[:, leg_index], asked_lower[:, leg_index]
         working = np.abs(upper + lower)
-        longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * STRAIGHT_MARGIN) * lower)
-        # The longest virtual segment that leaves blade and leg STRAIGHT_MARGIN from straight:
-        # |reach|^2 = b^2 + L^2 + 2 b L cos(margin).
-        b, margin = np.abs(blade), STRAIGHT_MARGIN
-        unbent = -b * np.cos(margin) + np.sqrt(np.maximum(
-            np.abs(reach) ** 2 - (b * np.sin(margin)) ** 2, 0.0))
+        longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
         # Soft bounds: a hard clamp would put a kink in the blade's motion where it engages.
-        length = soft_min(soft_max(soft_min(working, unbent, SOFT_LENGTH),
+        length = soft_min(soft_max(soft_min(working, np.abs(reach) + np.abs(blade), SOFT_LENGTH),
                                    np.abs(np.abs(reach) - np.abs(blade)), SOFT_LENGTH),
                           longest, SOFT_LENGTH)
         rest_reach = in_plane(quat.rotate(
