@@ -10,16 +10,21 @@ body:
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1         # the canter rocks once a stride
   bounce_phase: 0.2             # lowest with the diagonal pair down
-  pitch_deg: 2.5                # not in the reference: the rocking, forehand up after the lead
+  pitch_deg: 2.5                # the rocking, forehand up after the lead: under the trunk pitch
+                                # range of 7-9 deg (Dunbar et al. 2008, as quoted); more makes the
+                                # shoulder snap at the leading fore's landing (see the notes)
   pitches_per_stride: 1
   pitch_phase: 0.45             # forehand lowest as the leading fore takes the weight
 head:
-  nod_deg: 5
+  head_high_deg: -8             # not in the reference: head and neck stretched forward and lower
+  nod_deg: 5                    # not in the reference (its head and neck pitch ranges, 10 and 8
+                                # deg, are not met: see the notes)
   head_oscillation: 1           # head_nods_per_stride 1
   nod_phase: 0.4
 tail:
   swing_deg: 2
   tail_swing: 1
+  carriage_deg: 15              # not in the reference: the tail carried higher as speed rises
 spine:
   m_osc_deg: 1.0
   flex_deg: 1.5                 # not in the reference: the back flexes once a stride

@@ -6,7 +6,8 @@ cycle: 1                        # phases and durations below are stride fraction
 stride_frequency_hz: 2.2        # stride_hz 2.0-2.4
 speed_m_s: 10.0                 # speed_m_s 9-17: a 4.6 m stride
 body:
-  height_m: -0.06               # not in the reference: a galloping horse stretches low
+  height_m: -0.09               # not in the reference: a galloping horse stretches low (and the
+                                # longer stance below needs the reach)
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1
   bounce_phase: 0.3
@@ -14,22 +15,28 @@ body:
   pitches_per_stride: 1
   pitch_phase: 0.5              # forehand lowest while the fores are down
 head:
-  nod_deg: 6
-  head_oscillation: 1           # head_nods_per_stride 1
-  nod_phase: 0.45
+  head_high_deg: -15            # not in the reference: the neck and head stretch forward and lower
+  nod_deg: 6                    # every head, neck and trunk rotation within 20 deg (Dunbar et al.
+  head_oscillation: 1           # 2008): head 13, neck 16. head_nods_per_stride 1
+  nod_phase: 0.4
 tail:
   swing_deg: 2
   tail_swing: 1
+  carriage_deg: 25              # not in the reference: the tail carried higher as speed rises
 spine:
   m_osc_deg: 0.8
-  flex_deg: 3.0                 # not in the reference: the gallop's flexion and extension
+  flex_deg: 2.5                 # not in the reference: the gallop's flexion and extension
   flexes_per_stride: 1
   flex_phase: 0.85              # rounded in the gathered suspension, extended with the fores down
 leg_action:
   carpus_flex_deg: 100
   hoof_flex_deg: 80
-legs:                           # sequence [LH, RH, LF, RF]; duty_factor fore 0.18-0.26, hind 0.22-0.29
-  hind_left:   {impact_phase: 0.00, impact_duration: 0.25, lift_m: 0.14}
-  hind_right:  {impact_phase: 0.10, impact_duration: 0.25, lift_m: 0.14}
-  front_left:  {impact_phase: 0.33, impact_duration: 0.22, lift_m: 0.18}
-  front_right: {impact_phase: 0.43, impact_duration: 0.22, lift_m: 0.18}
+# sequence [LH, RH, LF, RF]; duty_factor fore 0.18-0.26, hind 0.22-0.29; stance 131 ms fore,
+# 143 ms hind at 9 m/s (Witte et al. 2006), 124 and 137 ms read at 10 m/s. 0.24 and 0.27 (108
+# and 122 ms at this stride) sit high in the first band and 12 % under the second: longer
+# stances would leave the legs short of their reach as --speed moves the gallop (see the notes).
+legs:
+  hind_left:   {impact_phase: 0.00, impact_duration: 0.27, lift_m: 0.14}
+  hind_right:  {impact_phase: 0.10, impact_duration: 0.27, lift_m: 0.14}
+  front_left:  {impact_phase: 0.33, impact_duration: 0.24, lift_m: 0.18}
+  front_right: {impact_phase: 0.43, impact_duration: 0.24, lift_m: 0.18}

@@ -13,6 +13,7 @@ head:
   head_oscillation: 2           # symmetrical gait: two nods a stride
   nod_phase: 0.2
 tail:
+  carriage_deg: 8               # not in the reference: the tail carried higher as speed rises
   swing_deg: 4                  # not in the reference: the body rolls from side to side
   tail_swing: 1
 spine:

@@ -14,6 +14,7 @@ head:
   head_oscillation: 2           # two lows a stride in head, withers and pelvis (Buchner 1996)
   nod_phase: 0.2
 tail:
+  carriage_deg: 8               # not in the reference: the tail carried higher as speed rises
   swing_deg: 2
   tail_swing: 1
 spine:

@@ -5,17 +5,22 @@ cycle: 1                        # phases and durations below are stride fraction
 stride_frequency_hz: 0.9        # reference stride_hz 0.85-0.95 (Nicodemus & Slater 2010)
 speed_m_s: 1.5                  # reference 1.4-1.8 (Buchner et al. 1996: 1.6): a 1.65 m stride
 body:
+  height_m: -0.02               # not in the reference: the pitch below needs the fore legs' reach
   bounce_m: 0.012
   bounce_phase: 0.1             # lowest soon after each hind landing, twice a stride
-  pitch_deg: 1.0
+  pitch_deg: 2.5                # trunk pitch range 4-8 deg (Dunbar et al. 2008): 5 deg
+  pitch_pivot: 0.8              # about a point near the withers: withers move 33-36 mm and the
+                                # sacrum 66-79 mm (Dunbar et al. 2008, as quoted): 34 and 68
 head:
-  nod_deg: 5
+  nod_deg: 3                    # head pitch range 9 deg, neck 10 (Dunbar et al. 2008): 10 and 8
   head_oscillation: 2           # head_nods_per_stride: 2
   nod_phase: 0.05
 tail:
   swing_deg: 3
   tail_swing: 1
   wave_lag: 0.03
+leg_action:
+  hind_hoof_flex_deg: 25        # hind fetlock range of motion 60 +/- 10 deg (Nicodemus & Holt 2006)
 spine:
   m_osc_deg: 1.5
   wave_lag: 0.02

@@ -41,6 +41,12 @@ class Pose:
     unreached: np.ndarray
 
 
+def trunk_length(skeleton: Skeleton) -> float:
+    """Metres from the sacrum (pelvis) forward to the withers (the last spine joint), at rest."""
+    positions, _ = rest_model_transforms(skeleton)
+    return float(positions[skeleton.spine[-1], 2] - positions[skeleton.pelvis, 2])
+
+
 def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool = True) -> Pose:
     """The travelling pose at `times` (F,) s: each frame depends only on its own time."""
     values = track.values(times)
@@ -56,10 +62,15 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         return track.cycles(harmonic, times)
 
     translations[:, 0, 2] += track.travel(times)
+    pitch = procedural.trunk_pitch(values, cycles("pitches_per_stride"))
+    # Pitching about a point `pitch_pivot` of the way from sacrum to withers: the pelvis rises
+    # as the nose goes down (positive pitch) by the pivot's distance times the sine. (The
+    # pivot's fore-aft shift, its distance times 1 - cos, is under a millimetre at these
+    # angles and left out, so the pelvis's own travel stays the body's.)
+    pivot = values.pitch_pivot * trunk_length(skeleton)
     translations[:, skeleton.pelvis, 1] += values.trunk_height + procedural.trunk_bounce(
-        values, cycles("bounces_per_stride"))
-    turn(skeleton.pelvis,
-         quat.about_x(procedural.trunk_pitch(values, cycles("pitches_per_stride"))))
+        values, cycles("bounces_per_stride")) + pivot * np.sin(pitch)
+    turn(skeleton.pelvis, quat.about_x(pitch))
     flex = quat.about_x(procedural.spine_flex(values, cycles("spine_flexes_per_stride")))
     swing = procedural.spine_swing(values, cycles("spine_c_error"), len(skeleton.spine))
     for joint, yaw in zip(skeleton.spine, swing.T):
@@ -72,7 +83,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     for joint in skeleton.neck:
         turn(joint, quat.about_x(nod))
     turn(skeleton.head, quat.about_x(-values.head_pos))
-    turn(skeleton.tail[0], quat.about_x(values.high))
+    turn(skeleton.tail[0], quat.about_x(values.high + values.tail_carriage))
     tail = procedural.tail_swing(values, cycles("tail_swing"), len(skeleton.tail))
     for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
@@ -86,9 +97,9 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     leg_rotations, unreached = solve_legs(
         skeleton, body_positions, body_rotations,
         toe_targets=procedural.toe_targets(values, cycle, rest_positions[skeleton.hoof_joints]),
-        hoof_pitch=procedural.hoof_pitch(values, cycle),
+        hoof_pitch=procedural.hoof_pitch(values, cycle, is_fore),
         carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
-        coffin_flex=procedural.coffin_flex(values, cycle))
+        coffin_flex=procedural.coffin_flex(values, cycle, is_fore))
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)

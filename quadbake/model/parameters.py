@@ -134,6 +134,9 @@ PARAMETERS = (
     _per_stride("pitches_per_stride", "body", "pitches_per_stride", 2, "pitch cycles per stride",
                 4, kind="integer"),
     _phase("pitch_phase", "body", "pitch_phase", "when the trunk is pitched furthest nose down"),
+    Parameter("pitch_pivot", "body", "pitch_pivot", 0.0, "",
+              "where along the trunk it pitches about: 0 the sacrum, 1 the withers (a walking "
+              "horse's croup rises and falls more than its withers)", 0.0, 1.0),
     _degrees("high", "body", "high_deg", 0.0,
              "High: raises head, neck and tail relative to the spine and hips", -30.0, 30.0),
 
@@ -174,11 +177,16 @@ PARAMETERS = (
                 "Tail Swing: J_error of eq. (2) for the tail, swings per stride", 8.0),
     Parameter("tail_wave_lag", "tail", "wave_lag", 0.0, CYCLE,
               "delay of the swing from one tail joint to the next", 0.0, conversion=CYCLE),
+    _degrees("tail_carriage", "tail", "carriage_deg", 0.0,
+             "raises the tail at its root (up positive), as speed rises", -20.0, 60.0),
 
     _degrees("carpus_flex", "leg_action", "carpus_flex_deg", 70.0,
              "fore knee flexion at mid-swing", 0.0, 150.0),
     _degrees("hoof_flex", "leg_action", "hoof_flex_deg", 60.0,
-             "pastern and hoof flexion (toe back) at mid-swing", 0.0, 120.0),
+             "fore pastern and hoof flexion (toe back) at mid-swing", 0.0, 120.0),
+    _degrees("hind_hoof_flex", "leg_action", "hind_hoof_flex_deg", 40.0,
+             "hind pastern and hoof flexion (toe back) at mid-swing: less than the fore's, "
+             "the hind fetlock's range being smaller", 0.0, 120.0),
     _degrees("breakover", "leg_action", "breakover_deg", 25.0,
              "heel lift reached at lift-off, rolling over the toe", 0.0, 80.0),
     Parameter("breakover_share", "leg_action", "breakover_share", 0.2, "",

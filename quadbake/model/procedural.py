@@ -190,7 +190,12 @@ def toe_targets(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.
     return np.stack([lateral, height, forward], axis=-1)
 
 
-def hoof_pitch(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
+def _hoof_flex(values: GaitSpec, is_fore: np.ndarray) -> np.ndarray:
+    """(F, L) rad: each leg's swing flexion of pastern and hoof, fore or hind."""
+    return np.where(is_fore, _column(values.hoof_flex), _column(values.hind_hoof_flex))
+
+
+def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Pastern and hoof pitch (F, L) rad: flat in stance, breaking over the toe before lift-off,
     flexed toe-back in swing, flat again at landing."""
     share = _column(values.breakover_share)
@@ -199,7 +204,7 @@ def hoof_pitch(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
     breakover = _column(values.breakover) * cycle.lifting
     stance = breakover * _smoothstep(breaking)
     swing = (breakover * (1.0 - ease(cycle.swing_progress))
-             + _column(values.hoof_flex) * cycle.lifting * swing_bump(cycle.swing_progress))
+             + _hoof_flex(values, is_fore) * cycle.lifting * swing_bump(cycle.swing_progress))
     return np.where(cycle.in_stance, stance, swing)
 
 
@@ -209,9 +214,10 @@ def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nd
                     * swing_bump(cycle.swing_progress), 0.0)
 
 
-def coffin_flex(values: GaitSpec, cycle: LegCycle) -> np.ndarray:
+def coffin_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
-    return _column(values.hoof_flex) / 3.0 * cycle.lifting * swing_bump(cycle.swing_progress)
+    return (_hoof_flex(values, is_fore) / 3.0 * cycle.lifting
+            * swing_bump(cycle.swing_progress))
 
 
 def _smoothstep(x: np.ndarray) -> np.ndarray:

@@ -1,0 +1,80 @@
+"""The walk, trot, canter and gallop measured as gait labs report them (analysis/kinematics.py),
+held inside the published bands of quadbake/reference/horse_kinematics.yaml where the motion
+model meets them today. The README's kinematics table shows every figure, met or not."""
+
+from __future__ import annotations
+
+import pytest
+
+from quadbake.analysis import preset_table
+
+# A single published figure (no SD or range given) is met within this (deg, or mm for vertical
+# motion): about the spread between horses that the papers with SDs report.
+SINGLE_FIGURE_TOLERANCE = 10.0
+
+# (gait, row of the kinematics table) held inside its band. Not yet met, and shown as such in the
+# README: the fore leg's stance peaks at walk and trot (shoulder past 145, elbow), the carpus's
+# walk range, the hip, stifle, tarsus and hind fetlock stance peaks, the trot's fore fetlock and
+# tarsus ranges, the canter's trunk, neck and head pitch, the gallop's stance times.
+HELD = [
+    ("walk", "Fore fetlock, stance peak"), ("walk", "Fore fetlock, range"),
+    ("walk", "Hip, swing flexion"), ("walk", "Carpus, stance peak"),
+    ("walk", "Elbow, stance peak"), ("walk", "Tarsus, range"), ("walk", "Hind fetlock, range"),
+    ("walk", "Trunk pitch, range"), ("walk", "Neck pitch, range"), ("walk", "Head pitch, range"),
+    ("walk", "Withers, vertical (mm)"), ("walk", "Sacrum, vertical (mm)"),
+    ("walk", "Poll, vertical (mm)"),
+    ("trot", "Carpus, range"), ("trot", "Hind fetlock, range"), ("trot", "Trunk pitch, range"),
+    ("trot", "Neck pitch, range"), ("trot", "Head pitch, range"),
+    ("trot", "Fore hoof flight (cm)"), ("trot", "Hind hoof flight (cm)"),
+    ("canter", "Shoulder, stance peak"),
+    ("gallop", "Shoulder, stance peak"), ("gallop", "Trunk pitch, range"),
+    ("gallop", "Neck pitch, range"), ("gallop", "Head pitch, range"),
+]
+ROWS = {heading: (path, where) for heading, path, where in preset_table.KINEMATIC_ROWS}
+
+
+@pytest.fixture(scope="module")
+def reports():
+    return preset_table.kinematic_reports()
+
+
+def inside(value: float, band, means: bool = False) -> bool:
+    """Within mean +/- 2 SD, a range, a limit, or (a single figure, or two means: `means`) the
+    tolerance of either."""
+    if means:
+        return band[0] - SINGLE_FIGURE_TOLERANCE <= value <= band[1] + SINGLE_FIGURE_TOLERANCE
+    if isinstance(band, tuple) and band[0] == "sd":
+        return band[1] - 2 * band[2] <= value <= band[1] + 2 * band[2]
+    if isinstance(band, tuple) and band[0] == "max":
+        return value <= band[1]
+    if isinstance(band, tuple):
+        return band[0] <= value <= band[1]
+    return abs(value - band) <= SINGLE_FIGURE_TOLERANCE
+
+
+@pytest.mark.parametrize("gait, heading", HELD)
+def test_the_figure_is_inside_its_published_band(reports, gait, heading):
+    path, where = ROWS[heading]
+    band = preset_table.published_band(gait, where, reports[gait]["speed_m_s"])
+    assert band is not None, "a held figure needs a published one"
+    scale = 100.0 if heading.endswith("(cm)") else 1.0
+    value = preset_table.measured_figure(reports[gait], path) * scale
+    # The file gives stance peaks as means, one or two (the fore fetlock's double peak).
+    means = where[0] == "stance_peak_extension_deg" and isinstance(band, tuple)
+    assert inside(value, band, means), (gait, heading, value, band)
+
+
+def test_every_head_neck_and_trunk_rotation_stays_within_20_degrees(reports):
+    for gait, report in reports.items():
+        for line, figures in report["kinematics"]["pitch_deg"].items():
+            assert figures["range"] <= preset_table.PITCH_RANGE_LIMIT, (gait, line)
+
+
+def test_head_and_neck_carried_lower_and_the_tail_higher_as_the_gaits_quicken(reports):
+    neck = {gait: report["kinematics"]["pitch_deg"]["neck"]["mean"]
+            for gait, report in reports.items()}
+    assert neck["walk"] >= neck["trot"] - 0.5 and neck["trot"] > neck["canter"] + 5 > \
+        neck["gallop"] + 10
+    from quadbake.api import load_gait
+    carriage = [load_gait(gait).tail_carriage for gait in preset_table.KINEMATIC_GAITS]
+    assert carriage == sorted(carriage) and carriage[-1] > carriage[0]
