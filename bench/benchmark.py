@@ -16,7 +16,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -109,8 +108,10 @@ def key_reduction(out: Path) -> dict:
     """File sizes and keys of a 10 s, 60 fps trot: every key, --tolerance 1 (mm), and gltfpack's
     animation output (-noq: float keys, so its error can be measured the same way)."""
     sys.path.insert(0, str(ROOT))
-    from quadbake import pipeline, reduce
+    from quadbake import pipeline
     from quadbake.export import gltf
+    from quadbake.rig.clip import on_frames
+    from quadbake.rig.playback import sample
     from quadbake.inputs import gait_file, resources, skeleton_file
     from quadbake.rig.kinematics import forward_kinematics
     from quadbake.settings import Settings
@@ -143,20 +144,14 @@ def key_reduction(out: Path) -> dict:
                        check=True, capture_output=True, env=ENVIRONMENT)
         packed_rig, (packed_clip,) = gltf.read(packed)
         order = [packed_rig.index(name) for name in rig.joint_names]
-        # Its keys (one every `step` of our frames) played back at every one of our frames, as
-        # a LINEAR importer would, in our joint order.
-        step = int(round(clip.fps / packed_clip.fps))
-        keyed = np.arange(min(packed_clip.frame_count, (clip.frame_count - 1) // step + 1)) * step
-        translations = np.zeros((keyed[-1] + 1, rig.joint_count, 3))
-        rotations = np.zeros((keyed[-1] + 1, rig.joint_count, 4))
-        translations[keyed] = packed_clip.local_translations[:len(keyed)][:, order]
-        rotations[keyed] = packed_clip.local_rotations[:len(keyed)][:, order]
-        spread = replace(clip, times=clip.times[:len(translations)],
-                         local_translations=translations, local_rotations=rotations,
-                         kept=tuple((keyed, keyed) for _ in range(rig.joint_count)))
-        got = forward_kinematics(rig.parents, *reduce.played_back(spread))[0]
-        want = forward_kinematics(rig.parents, clip.local_translations[:len(translations)],
-                                  clip.local_rotations[:len(translations)])[0]
+        # Its keys played back at every one of our frames, as a LINEAR importer would, in our
+        # joint order.
+        frames = on_frames(clip)
+        got = forward_kinematics(rig.parents, *sample(
+            packed_clip.times, packed_clip.local_translations[:, order],
+            packed_clip.local_rotations[:, order], frames.times))[0]
+        want = forward_kinematics(rig.parents, frames.local_translations,
+                                  frames.local_rotations)[0]
         packed_document = json.loads(_glb_json(packed))
         keys = sum(packed_document["accessors"][sampler["input"]]["count"]
                    for sampler in packed_document["animations"][0]["samplers"])

@@ -210,47 +210,77 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
 
 
 # As an engine plays a clip (linearly between keys), a planted hoof stays within this (m) of
-# its spot and above the ground by as much: spans that would let it stray further get a key at
-# their middle, at most SPLITS times (a frame's span in 2^SPLITS). The limit promised is 1 mm;
-# the check plays each span at three points (rig/playback.py), so it keeps a margin.
+# its spot and above the ground by as much: spans that would let it stray further are cut, up
+# to SPLITS rounds. The limit promised is 1 mm; the check plays each span at three points
+# (rig/playback.py), so it keeps a margin (the tests play 19 points of every span).
 BETWEEN_KEYS_M = 0.6e-3
 SPLITS = 4
+MOST_PARTS = 8  # a span cut at once into at most this many
 
 
-def with_keys_between(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
-                      with_layer: bool = True) -> tuple[np.ndarray, Pose]:
-    """The key times (K,) and the pose at them: the frames `times`, with a key added at the
-    middle of every span whose hooves would stray more than BETWEEN_KEYS_M between its keys
-    (the pose at travel, so that planted hooves are still in world space). `unreached` stays
-    the frames'."""
+def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
+               with_layer: bool = True) -> tuple[np.ndarray, Pose]:
+    """The key times (K,) and the pose at them: every frame of `frames`, and the middle of every
+    span whose hooves would stray more than BETWEEN_KEYS_M between its keys as an engine plays
+    them (judged on the travelling pose, where planted hooves stand still), split again up to
+    SPLITS times. CHUNK_FRAMES frames at a time, so long clips keep bounded working memory;
+    rotations hemisphere-continuous along the whole clip; `unreached` of the frames alone."""
+    last = len(frames) - 1
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    unreached = []
+    previous = None
+    for start in range(0, last, CHUNK_FRAMES):
+        stop = min(start + CHUNK_FRAMES, last)  # frames start ..= stop; the next chunk starts at stop
+        posed = pose(track, skeleton, frames[start:stop + 1], with_layer)
+        times, translations, rotations = _split_where_hooves_stray(
+            track, skeleton, frames[start:stop + 1], posed, with_layer)
+        rotations = quat.hemisphere_continuous(rotations, previous)
+        keep = slice(None) if stop == last else slice(0, -1)
+        parts.append((times[keep], translations[keep], rotations[keep]))
+        unreached.append(posed.unreached[slice(None) if stop == last else slice(0, -1)])
+        previous = rotations[keep][-1]
+    times, translations, rotations = (np.concatenate(part) for part in zip(*parts))
+    return times, Pose(translations, rotations, np.concatenate(unreached))
+
+
+def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
+                              with_layer: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Key times, translations and rotations of one chunk, with the keys its hooves need. A
+    chord's error grows with the square of its span, so a span that strays e is cut into
+    ceil(sqrt(e / BETWEEN_KEYS_M)) equal parts at once; the new spans are checked again."""
     translations, rotations = keyed.local_translations, keyed.local_rotations
     check = np.arange(len(times) - 1)
     for _ in range(SPLITS):
-        strays = [np.max(np.maximum(*hoof_strays(skeleton.parents, skeleton.hoof_joints,
-                                                 translations, rotations, part)), axis=1)
-                  for part in np.array_split(check, 1 + len(check) // CHUNK_FRAMES)]
-        check = check[np.concatenate(strays) > BETWEEN_KEYS_M]
-        if len(check) == 0:
+        drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
+                                  rotations, check)
+        stray = np.max(np.maximum(drift, sink), axis=1)
+        bad = stray > BETWEEN_KEYS_M
+        if not bad.any():
             break
-        middles = 0.5 * (times[check] + times[check + 1])
-        added = pose_in_chunks(track, skeleton, middles, with_layer)
-        order = np.argsort(np.concatenate([times, middles]), kind="stable")
-        times = np.concatenate([times, middles])[order]
+        check, parts = check[bad], np.minimum(np.ceil(np.sqrt(stray[bad] / BETWEEN_KEYS_M)),
+                                              MOST_PARTS).astype(int)
+        span_of = np.repeat(np.arange(len(check)), parts - 1)
+        along = (np.arange(len(span_of)) - np.repeat(np.cumsum(parts - 1) - (parts - 1),
+                                                     parts - 1) + 1) / np.repeat(parts, parts - 1)
+        added_times = times[check[span_of]] + along * (times[check[span_of] + 1]
+                                                       - times[check[span_of]])
+        added = pose(track, skeleton, added_times, with_layer)
+        order = np.argsort(np.concatenate([times, added_times]), kind="stable")
+        times = np.concatenate([times, added_times])[order]
         translations = np.concatenate([translations, added.local_translations])[order]
         rotations = quat.hemisphere_continuous(
             np.concatenate([rotations, added.local_rotations])[order])
-        # The new spans: each split span's two halves, at their new places.
-        placed = np.argsort(order)[len(order) - len(middles):]
-        check = np.sort(np.concatenate([placed - 1, placed]))
-    return times, Pose(translations, rotations, keyed.unreached)
+        # The new spans: each cut span's parts, at their new places.
+        placed = np.argsort(order)[len(order) - len(added_times):]
+        check = np.unique(np.concatenate([placed - 1, placed]))
+    return times, translations, rotations
 
 
 def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> BakeResult:
     """Sample the gait into a clip, keyed at every frame and between frames where a planted
     hoof needs it; its report measures what came out."""
     track, frames, frames_per_stride = sampling(gait, settings)
-    times, result = with_keys_between(track, skeleton, frames,
-                                      pose_in_chunks(track, skeleton, frames))
+    times, result = keyed_pose(track, skeleton, frames)
     clip = _clip(track, skeleton, times, result, settings)
     base = None
     if settings.base_layer:

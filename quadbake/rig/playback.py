@@ -8,7 +8,6 @@ from __future__ import annotations
 import numpy as np
 
 from . import quat
-from .kinematics import forward_kinematics
 
 # Where each span between keys is played to look for error: a span's error is near its middle
 # (a chord's), so these find its largest to within a few per cent.
@@ -48,17 +47,51 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     far any toe goes below the ground (0 where it stays above).
     """
     spans = np.arange(len(translations) - 1) if spans is None else np.asarray(spans)
-    ends = np.concatenate([spans, spans + 1])
-    key_toes = forward_kinematics(parents, translations[ends], rotations[ends])[0][:, hoof_joints]
+    # Only the hooves' chains matter: the joints from the root down to each hoof.
+    chain, chain_parents, chain_hooves = _hoof_chains(parents, hoof_joints)
+    translations, rotations = translations[:, chain], rotations[:, chain]
+    keys, at = np.unique(np.concatenate([spans, spans + 1]), return_inverse=True)
+    key_toes = _toes(chain_parents, chain_hooves, translations[keys], rotations[keys])[at]
     first, last = key_toes[:len(spans)], key_toes[len(spans):]
     planted = (first[..., 1] < PLANTED_HEIGHT) & (last[..., 1] < PLANTED_HEIGHT)
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
     for along in PLAYED_AT:
-        played = forward_kinematics(parents, *_between(translations, rotations, spans,
-                                                       np.full(len(spans), along)))[0]
-        toes = played[:, hoof_joints]
+        toes = _toes(chain_parents, chain_hooves,
+                     *_between(translations, rotations, spans, np.full(len(spans), along)))
         chord = first + along * (last - first)
         drift = np.maximum(drift, np.where(planted, np.linalg.norm(toes - chord, axis=-1), 0.0))
         sink = np.maximum(sink, -toes[..., 1])
     return drift, sink
+
+
+def _hoof_chains(parents: np.ndarray, hoof_joints: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The joints on the way from the root to any hoof, parents first (C,); their parents
+    within that list (C,); the hooves' places in it (L,)."""
+    wanted: set[int] = set()
+    for joint in hoof_joints:
+        while joint >= 0 and joint not in wanted:
+            wanted.add(int(joint))
+            joint = parents[joint]
+    chain = np.array(sorted(wanted))
+    place = {joint: index for index, joint in enumerate(chain)}
+    chain_parents = np.array([place.get(int(parents[joint]), -1) for joint in chain])
+    return chain, chain_parents, np.array([place[int(joint)] for joint in hoof_joints])
+
+
+def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
+          rotations: np.ndarray) -> np.ndarray:
+    """(N, L, 3) world positions of the hooves: forward kinematics by rotation matrices (one
+    matrix product a joint, where quaternion products cost several array operations)."""
+    local = quat.to_matrix(rotations)  # (N, C, 3, 3)
+    world = np.empty(local.shape)
+    positions = np.empty(translations.shape)
+    for joint, parent in enumerate(parents):
+        if parent < 0:
+            world[:, joint], positions[:, joint] = local[:, joint], translations[:, joint]
+        else:
+            world[:, joint] = world[:, parent] @ local[:, joint]
+            positions[:, joint] = positions[:, parent] + np.einsum(
+                "nij,nj->ni", world[:, parent], translations[:, joint])
+    return positions[:, hooves]

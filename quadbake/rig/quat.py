@@ -153,14 +153,17 @@ def euler_zyx_continuous(q: np.ndarray, previous: np.ndarray | None = None) -> n
 
 
 def slerp(a: np.ndarray, b: np.ndarray, weight: np.ndarray) -> np.ndarray:
-    """The rotation `weight` (...) of the way from a to b (..., 4) the short way round."""
+    """The rotation `weight` (...) of the way from a to b (..., 4) the short way round:
+    (sin((1 - w) t) a + sin(w t) b) / sin t, t the half-angle between them; linearly (then
+    normalised) where they nearly coincide."""
     a, b = np.broadcast_arrays(np.asarray(a, float), np.asarray(b, float))
-    weight = np.asarray(weight, float)
-    dot = np.sum(a * b, axis=-1)
-    b = np.where((dot < 0)[..., None], -b, b)
-    relative = multiply(conjugate(a), b)
-    angle = 2.0 * np.arctan2(np.linalg.norm(relative[..., :3], axis=-1), relative[..., 3])
-    length = np.linalg.norm(relative[..., :3], axis=-1, keepdims=True)
-    axis = np.where(length > 1e-12, relative[..., :3] / np.maximum(length, 1e-12),
-                    np.array([1.0, 0.0, 0.0]))
-    return normalize(multiply(a, about_axis(axis, weight * angle)))
+    weight = np.asarray(weight, float)[..., None]
+    dot = np.sum(a * b, axis=-1, keepdims=True)
+    b = np.where(dot < 0, -b, b)
+    half = np.arccos(np.clip(np.abs(dot), 0.0, 1.0))
+    sine = np.sin(half)
+    close = sine < 1e-6
+    safe = np.where(close, 1.0, sine)
+    first = np.where(close, 1.0 - weight, np.sin((1.0 - weight) * half) / safe)
+    second = np.where(close, weight, np.sin(weight * half) / safe)
+    return normalize(first * a + second * b)
