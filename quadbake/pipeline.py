@@ -220,13 +220,13 @@ MOST_PARTS = 8  # a span cut at once into at most this many
 
 def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
                with_layer: bool = True) -> tuple[np.ndarray, Pose]:
-    """The key times (K,) and the pose at them: every frame of `frames`, and the middle of every
-    span whose hooves would stray more than BETWEEN_KEYS_M between its keys as an engine plays
-    them (judged on the travelling pose, where planted hooves stand still), split again up to
-    SPLITS times. CHUNK_FRAMES frames at a time, so long clips keep bounded working memory;
-    rotations hemisphere-continuous along the whole clip; `unreached` of the frames alone."""
+    """The key times (K,) and the pose at them: every frame of `frames`, and the keys between
+    frames that the hooves need (_split_where_hooves_stray), judged on the travelling pose,
+    where planted hooves stand still. CHUNK_FRAMES frames at a time, so that long clips keep
+    bounded working memory; rotations hemisphere-continuous along the whole clip; `unreached`
+    of the frames alone."""
     last = len(frames) - 1
-    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    keys = _Keys(skeleton.joint_count)
     unreached = []
     previous = None
     for start in range(0, last, CHUNK_FRAMES):
@@ -236,11 +236,40 @@ def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
             track, skeleton, frames[start:stop + 1], posed, with_layer)
         rotations = quat.hemisphere_continuous(rotations, previous)
         keep = slice(None) if stop == last else slice(0, -1)
-        parts.append((times[keep], translations[keep], rotations[keep]))
-        unreached.append(posed.unreached[slice(None) if stop == last else slice(0, -1)])
+        keys.append(times[keep], translations[keep], rotations[keep],
+                    expected=round(len(times) / (stop - start) * (last - start)))
+        unreached.append(posed.unreached[keep if stop == last else slice(0, -1)])
         previous = rotations[keep][-1]
-    times, translations, rotations = (np.concatenate(part) for part in zip(*parts))
-    return times, Pose(translations, rotations, np.concatenate(unreached))
+    return keys.times(), Pose(*keys.pose(), np.concatenate(unreached))
+
+
+class _Keys:
+    """The keys of a clip, chunk by chunk, in arrays made about as large as the clip will need
+    (from the keys per frame of the chunks so far), grown only where it needs more: an hour's
+    clip holds 0.7 GB of pose, which gathering the chunks and then joining them would hold
+    twice."""
+
+    def __init__(self, joints: int):
+        self.count = 0
+        self.arrays = (np.empty(0), np.empty((0, joints, 3)), np.empty((0, joints, 4)))
+
+    def append(self, *parts: np.ndarray, expected: int) -> None:
+        needed = self.count + len(parts[0])
+        if needed > len(self.arrays[0]):
+            size = max(needed, self.count + expected)
+            grown = tuple(np.empty((size,) + array.shape[1:]) for array in self.arrays)
+            for old, new in zip(self.arrays, grown):
+                new[:self.count] = old[:self.count]
+            self.arrays = grown
+        for array, part in zip(self.arrays, parts):
+            array[self.count:needed] = part
+        self.count = needed
+
+    def times(self) -> np.ndarray:
+        return self.arrays[0][:self.count]
+
+    def pose(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.arrays[1][:self.count], self.arrays[2][:self.count]
 
 
 def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
