@@ -244,8 +244,9 @@ def main() -> None:
                  at_once([batch_command(out / f"batch{clip_seconds}_{side}", clip_seconds, 1)
                           for side in ("a", "b")])],
                 # The 0.7 s batch's ratio moves by 10 % and more from turn to turn on a shared
-                # machine: twice the turns for its median.
-                2 * repeats + 1 if clip_seconds <= 10 else max(3, repeats // 2))
+                # machine: twice the turns for its median. The 60 s batch's at least five: of
+                # three, one slow turn moved the median from 1.92x to 1.62x.
+                2 * repeats + 1 if clip_seconds <= 10 else max(5, repeats // 2))
             ceiling = 2 * side_by_side
             row = {"jobs_1": jobs_1, "jobs_2": jobs_2, "speedup": speedup,
                    "two_batches_ceiling": ceiling,
