@@ -81,10 +81,14 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
     return pipeline.bake(spec, rig, settings)
 
 
-def measure(path: str | os.PathLike) -> list[dict]:
-    """What `--measure` reports of a glTF file: one entry per animation (duty factors, phases,
-    footfalls, slip, speed, Froude), read from the file alone by forward kinematics."""
-    return batch.measure_files([Path(path)])
+def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
+            plot: str | None = None) -> list[dict]:
+    """What `--measure` reports of glTF files (a path or several): one entry per animation
+    (duty factors, phases, footfalls, slip, speed, Froude, kinematics), read from the file
+    alone by forward kinematics. plot: a PNG (one animation) or a folder ending in "/"
+    (`<file>_<clip>.png` each) for footfall diagrams."""
+    paths = [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
+    return batch.measure_files([Path(path) for path in paths], plot)
 
 
 def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, output: str,

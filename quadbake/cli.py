@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 import sys
-from contextlib import closing
+from contextlib import ExitStack
 from pathlib import Path
 
 # Before numpy's first import: its OpenBLAS would start a thread per core that spins for about
@@ -147,8 +147,8 @@ def _fail(message: str) -> None:
               help="Print the JSON Schema of gait specs (or of skeleton templates: "
                    "--print-json-schema skeleton), and exit.")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
-@click.option("--preset-table", "preset_table_kind", type=click.Choice(["timing", "kinematics"]), is_flag=False,
-              flag_value="timing",
+@click.option("--preset-table", "preset_table_kind",
+              type=click.Choice(["timing", "kinematics"]), is_flag=False, flag_value="timing",
               help="Bake and measure every bundled gait; print a Markdown table of its timing "
                    "figures (or, --preset-table kinematics, of the walk's, trot's, canter's and "
                    "gallop's joint angles, pitch and vertical motion) beside the published ones.")
@@ -174,8 +174,7 @@ def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_
         click.echo("skeletons: " + " ".join(resources.names(resources.skeletons_folder())))
     elif mode == "measure_paths":
         _check_report(report)
-        _write_report(report, [entry for path in measure_paths for entry in api.measure(path)]
-                      if plot_to is None else _measure_and_plot(measure_paths, plot_to))
+        _write_report(report, api.measure(measure_paths, plot=plot_to))
     else:
         _bake(gait_names, skeleton_name, output, formats, fps, cycles,
               "in_place" if in_place else root_motion, seconds, layers, tolerance_mm, jobs,
@@ -218,11 +217,6 @@ def _check_report(report: Path | None) -> None:
         check_folder(report)
 
 
-def _measure_and_plot(paths, plot_to: str) -> list[dict]:
-    from . import batch
-    return batch.measure_files(list(paths), plot_to)
-
-
 def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, seconds, layers,
           tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to) -> None:
     if not gait_names and speed_m_s is None:
@@ -231,25 +225,23 @@ def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, 
     if output is None:
         raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
     _check_report(report)
-    bars = []  # a batch's progress bar on stderr, made when its first gait is done
+    with ExitStack() as stack:
+        bars = []  # a batch's progress bar on stderr, made when its first gait is done
 
-    def show(outcome, finished: int, total: int) -> None:
-        if total == 1:
-            return
-        if not bars:
-            bars.append(click.progressbar(length=total, label="baking", file=sys.stderr,
-                                          item_show_func=lambda stem: stem or ""))
-            bars[0].__enter__()
-        bars[0].update(1, outcome.job.gaits[0].stem)
-        if finished == total:
-            bars[0].__exit__(None, None, None)
+        def show(outcome, finished: int, total: int) -> None:
+            if total > 1:
+                if not bars:
+                    bars.append(stack.enter_context(click.progressbar(
+                        length=total, label="baking", file=sys.stderr,
+                        item_show_func=lambda stem: stem or "")))
+                bars[0].update(1, outcome.job.gaits[0].stem)
 
-    outcomes = api.bake_batch(
-        list(gait_names), output, formats=formats.split(",") if formats else None,
-        skeleton=skeleton_name, fps=fps, cycles=cycles, seconds=seconds,
-        root_motion=root_motion, speed=speed_m_s, layers=layers, tolerance_mm=tolerance_mm,
-        bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
-        on_outcome=show)
+        outcomes = api.bake_batch(
+            list(gait_names), output, formats=formats.split(",") if formats else None,
+            skeleton=skeleton_name, fps=fps, cycles=cycles, seconds=seconds,
+            root_motion=root_motion, speed=speed_m_s, layers=layers, tolerance_mm=tolerance_mm,
+            bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
+            on_outcome=show)
     failed = [outcome for outcome in outcomes if outcome.errors]
     for error in (error for outcome in failed for error in outcome.errors):
         click.echo(f"quadbake: error: {error.one_line(FLAGS)}", err=True)

@@ -111,8 +111,9 @@ class BakeResult:
     """What a bake made: the clip, the procedural base alone (where Settings.base_layer asked),
     and what the bake measured of them.
 
-    clip, base: Clip (times (F,) s, local translations (F, J, 3) m, local rotations (F, J, 4)
-    (x, y, z, w)). skeleton: the Skeleton they animate. track: the gait's values over time.
+    clip, base: Clip (key times (K,) s: every frame, and keys between frames where the hooves
+    need them; local translations (K, J, 3) m, local rotations (K, J, 4) (x, y, z, w)).
+    skeleton: the Skeleton they animate. track: the gait's values over time.
     frames_per_stride: of a looping clip, else None. unreached: (F, L) bool, the frames whose
     hoof target a leg could not reach (clamped, never NaN).
     """

@@ -15,12 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import QuadbakeError
 from ..files import write_atomically
 from ..rig import quat
 from ..rig.clip import Clip, on_frames
 from ..rig.kinematics import forward_kinematics
 from ..rig.skeleton import Rig
+from .plot import pyplot_for
 
 PLANTED = 0.001  # m: a toe lower than this is on the ground
 GAP = 0.25  # m between one pose's extent and the next
@@ -30,16 +30,6 @@ PLANTED_COLOUR = "#d0402b"  # a bar under a planted hoof, from toe to heel
 SOLE = -0.03  # m: the bar's height, just under the ground line
 SCALE = 0.55  # inches of figure per metre
 DPI = 90
-
-
-def _pyplot():
-    try:
-        import matplotlib
-    except ImportError:
-        raise QuadbakeError("a filmstrip needs matplotlib: pip install 'quadbake[plot]'") from None
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as pyplot
-    return pyplot
 
 
 def pose_frames(clip: Clip, frames: int = 8) -> np.ndarray:
@@ -81,7 +71,7 @@ def _side(name: str) -> str:
 
 def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
     """Draw `frames` poses of the clip's first stride, side on, into a PNG (atomically)."""
-    pyplot = _pyplot()
+    pyplot = pyplot_for("a filmstrip")
     from matplotlib.collections import LineCollection
     path = Path(path)
     clip = on_frames(clip)

@@ -21,11 +21,13 @@ COLOURS = {"front_left": "#1f5fa8", "front_right": "#6fa3dc", "hind_left": "#b34
            "hind_right": "#e99a6f"}
 
 
-def _pyplot():
+def pyplot_for(drawing: str):
+    """matplotlib's pyplot on its file-only backend, imported on first use (an optional extra);
+    a QuadbakeError naming the `drawing` that needs it where it is not installed."""
     try:
         import matplotlib
     except ImportError:
-        raise QuadbakeError("--plot needs matplotlib: pip install 'quadbake[plot]'") from None
+        raise QuadbakeError(f"{drawing} needs matplotlib: pip install 'quadbake[plot]'") from None
     matplotlib.use("Agg")
     import matplotlib.pyplot as pyplot
     return pyplot
@@ -33,7 +35,7 @@ def _pyplot():
 
 def write(path: Path, clip: Clip, rig: Rig) -> None:
     """Draw the clip's footfalls and hoof heights over two strides into a PNG (atomically)."""
-    pyplot = _pyplot()
+    pyplot = pyplot_for("a footfall plot")
     clip = on_frames(clip)  # drawn at its frames, as it is measured
     events = hoof_events(clip, rig)
     stride = events.period / events.strides

@@ -27,7 +27,6 @@ def test_joints_are_depth_first():
 
 
 def test_bvh_blocks_join_seamlessly(tmp_path, monkeypatch):
-    from readers import bvh_joint_paths, read_bvh
     clip = on_frames(baked("gallop", fps=60, cycles=3).clip)  # BVH holds the frames alone
     monkeypatch.setattr(bvh, "_BLOCK", 25)
     path = tmp_path / "gallop.bvh"

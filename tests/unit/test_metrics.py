@@ -12,7 +12,6 @@ from quadbake.analysis import metrics
 from quadbake.rig.clip import Clip
 from quadbake.rig.skeleton import Rig
 from quadbake import export
-from quadbake.model import speed
 
 from conftest import baked, horse
 

@@ -9,7 +9,7 @@ import pytest
 
 from quadbake import pipeline
 from quadbake.settings import Settings
-from quadbake.rig import kinematics, playback, quat
+from quadbake.rig import kinematics, playback
 from quadbake.rig.clip import on_frames
 from quadbake.analysis import metrics
 from quadbake.inputs import resources, gait_file
