@@ -19,7 +19,7 @@ import numpy as np
 
 from ..files import write_atomically
 from ..rig import quat
-from ..rig.clip import Clip, on_frames
+from ..rig.clip import Clip, frame_keys, on_frames
 from ..rig.skeleton import Skeleton
 
 ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
@@ -78,13 +78,16 @@ def hierarchy(skeleton: Skeleton, translating: np.ndarray, scale: float) -> list
     return lines
 
 
-def motion_blocks(skeleton: Skeleton, clip: Clip, translating: np.ndarray, scale: float):
-    """MOTION values, _BLOCK frames at a time: (frames, channels) arrays of translations in
-    metres * scale and angles in degrees, each block's angles continuous with the last's."""
+def motion_blocks(skeleton: Skeleton, clip: Clip, translating: np.ndarray, scale: float,
+                  keys: np.ndarray | None = None):
+    """MOTION values of the clip's keys `keys` (every key by default), _BLOCK at a time:
+    (frames, channels) arrays of translations in metres * scale and angles in degrees, each
+    block's angles continuous with the last's."""
     order = depth_first(skeleton)
     previous = None
-    for start in range(0, clip.frame_count, _BLOCK):
-        part = slice(start, start + _BLOCK)
+    keys = np.arange(clip.key_count) if keys is None else keys
+    for start in range(0, len(keys), _BLOCK):
+        part = keys[start:start + _BLOCK]
         angles = quat.euler_zyx_continuous(clip.local_rotations[part][:, order], previous)
         previous = angles[-1]
         degrees = np.degrees(angles)
@@ -99,17 +102,22 @@ def motion_blocks(skeleton: Skeleton, clip: Clip, translating: np.ndarray, scale
 
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "bvh",
           options=None) -> None:
-    (keyed,) = clips
-    clip = on_frames(keyed)  # BVH frames are even: the keys between frames are left out
+    (clip,) = clips
+    # BVH frames are even: the keys between frames are left out (picked block by block, so an
+    # hour's clip is not copied whole), or, in a clip with no key at some frame, sampled there.
+    frames = frame_keys(clip)
+    if frames is None:
+        clip = on_frames(clip)
+        frames = np.arange(clip.key_count)
     scale = options.bvh_units_per_metre if options is not None else 1.0
     translating = translating_joints(skeleton, clip)
 
     def write_file(temporary: Path) -> None:
         with open(temporary, "w", encoding="ascii", newline="\n") as out:
             out.write("\n".join(hierarchy(skeleton, translating, scale)) + "\n")
-            out.write(f"MOTION\nFrames: {clip.frame_count}\n")
+            out.write(f"MOTION\nFrames: {len(frames)}\n")
             out.write(f"Frame Time: {1.0 / clip.fps:.10g}\n")
-            for block in motion_blocks(skeleton, clip, translating, scale):
+            for block in motion_blocks(skeleton, clip, translating, scale, frames):
                 np.savetxt(out, block, fmt="%.6f", delimiter=" ")
 
     write_atomically(path, write_file)

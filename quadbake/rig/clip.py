@@ -80,16 +80,24 @@ class Clip:
         return self.times[0] + np.arange(self.frame_count) / self.fps
 
 
+def frame_keys(clip: Clip) -> np.ndarray | None:
+    """(N,) the indices of the keys at the clip's whole frames (a baked clip has one at each),
+    or None where some frame has no key of its own (a file from elsewhere)."""
+    frame_times = clip.frame_times
+    within = 1e-3 / clip.fps  # a thousandth of a frame: a key time read back from float32
+    index = np.clip(np.searchsorted(clip.times, frame_times - within), 0, clip.key_count - 1)
+    return index if np.allclose(clip.times[index], frame_times, atol=within) else None
+
+
 def on_frames(clip: Clip) -> Clip:
     """The clip keyed at its whole frames only: its own keys where it has them (a baked clip
     always does), else sampled as an engine plays it (rig/playback.py). The same clip where
     every key is a frame."""
-    frame_times = clip.frame_times
-    within = 1e-3 / clip.fps  # a thousandth of a frame: a key time read back from float32
-    if clip.key_count == len(frame_times) and np.allclose(clip.times, frame_times, atol=within):
+    index = frame_keys(clip)
+    if index is not None and len(index) == clip.key_count:
         return clip
-    index = np.clip(np.searchsorted(clip.times, frame_times - within), 0, clip.key_count - 1)
-    if np.allclose(clip.times[index], frame_times, atol=within):
+    frame_times = clip.frame_times
+    if index is not None:
         translations, rotations = clip.local_translations[index], clip.local_rotations[index]
     else:
         from .playback import sample
