@@ -112,7 +112,9 @@ class HoofEvents:
 
     heights: (F, L) m, the toes' heights at every key. stances: per leg name, [(touchdown s,
     lift-off s, slip m)] with times from the clip's start (a stance across the loop's seam ends
-    after `period`). speed: m/s, the root's travel plus the planted hooves' slide.
+    after `period`). speed: m/s, the root's travel plus the planted hooves' slide. slips: per
+    leg name, the largest slip (m) of any stretch on the ground, the stances at a clip's ends
+    included, which a clip that does not loop leaves out of `stances`.
     """
 
     period: float
@@ -122,6 +124,7 @@ class HoofEvents:
     heights: np.ndarray
     stances: dict
     looping: bool
+    slips: dict
 
 
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
@@ -151,6 +154,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     loop_travel = root_travel + np.array([0.0, 0.0, slide * period])
 
     stances: dict[str, list] = {}
+    slips: dict[str, float] = {}
     for index, name in enumerate(LEG_NAMES):
         if looping:
             one = world[:-1, index]
@@ -161,6 +165,10 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
         if not stances[name] and down[:-1, index].all():
             one = world[:, index]
             stances[name] = [(0.0, period, float(np.max(np.linalg.norm(one - one[0], axis=-1))))]
+        slips[name] = max([slip for _, _, slip in stances[name]] + [
+            float(np.max(np.linalg.norm(world[first:last + 1, index] - world[first, index],
+                                        axis=-1)))
+            for first, last in contact_runs(down[:, index])])
     if looping:
         strides = max(1, len(stances["hind_left"]))
         stride_period = period / strides
@@ -168,7 +176,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
         landings = [touchdown for touchdown, _, _ in stances["hind_left"]]
         strides = max(1, len(landings) - 1)
         stride_period = (landings[-1] - landings[0]) / strides if len(landings) > 1 else period
-    return HoofEvents(period, strides, stride_period, speed, heights, stances, looping)
+    return HoofEvents(period, strides, stride_period, speed, heights, stances, looping, slips)
 
 
 def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
@@ -188,7 +196,7 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
         legs[name] = {
             "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
             "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
-            "max_stance_slip_m": max((slip for _, _, slip in found), default=0.0),
+            "max_stance_slip_m": events.slips[name],
             "lowest_toe_height_m": float(heights[:, index].min()),
         }
 

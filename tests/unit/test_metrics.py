@@ -146,3 +146,19 @@ def test_measure_reads_a_gltf_back_and_gives_the_bakes_figures(tmp_path, cli_run
         for leg in entry["legs"]:
             assert entry["legs"][leg]["duty_factor"] == pytest.approx(
                 expected["legs"][leg]["duty_factor"], abs=2e-3)
+
+
+def test_a_hoof_sliding_in_a_stance_at_the_clips_start_is_measured_too():
+    """A clip that does not loop is timed over its whole stances, but its slip is measured over
+    every stretch a hoof is down, the stances cut off by its ends included (a sequence leaving a
+    stand would otherwise slide a hoof unseen)."""
+    clip, rig = synthetic(WALK, duty=0.65)
+    first_stance = clip.times < 0.6  # the left hind lands at 0: down until 0.65 s
+    translations = np.array(clip.local_translations)
+    translations[first_stance, HOOVES["hind_left"], 2] += 0.05 * clip.times[first_stance]
+    sliding = type(clip)(clip.name, clip.fps, clip.times, translations, clip.local_rotations)
+    assert metrics.measure(clip, rig, looping=False)["max_stance_slip_m"] < 1e-9
+    measured = metrics.measure(sliding, rig, looping=False)
+    assert measured["legs"]["hind_left"]["max_stance_slip_m"] == pytest.approx(0.05 * 0.6,
+                                                                               rel=0.02)
+    assert measured["max_stance_slip_m"] == measured["legs"]["hind_left"]["max_stance_slip_m"]
