@@ -12,7 +12,7 @@ from click.testing import CliRunner
 import quadbake
 from quadbake import cli
 
-ROOT = __import__("pathlib").Path(__file__).resolve().parents[2]
+from conftest import ROOT
 
 
 def python_blocks(path) -> list[str]:
