@@ -38,6 +38,13 @@ def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
     return positions, rotations
 
 
+# The hock turns this many times the stifle's bend the other way (the reciprocal apparatus
+# couples them; at 1 the metatarsus would keep the femur's angle and the tarsus range would equal
+# the stifle's). Published tarsus ranges, 40 +/- 9 deg at the walk and 51-55 at the trot
+# (Nicodemus & Holt 2006; Back et al. 1995, as quoted), sit above the stifle's: 1.1.
+HOCK_COUPLING = 1.1
+HOCK_ITERATIONS = 4
+
 # Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).
 SOFT_LENGTH = 0.02
 SOFT_ANGLE = 0.15
@@ -99,9 +106,10 @@ def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, 
     """The two solved segments of every leg, complex (F, L).
 
     Fore: upper = humerus (shoulder to elbow); lower = elbow to fetlock with the carpus bent by
-    carpus_flex (F, L) rad. Hind: the reciprocal apparatus turns the hock by minus the stifle
-    angle, so hock and cannon keep their rest angle to the femur: upper = femur + hock + cannon
-    (fixed in the femur's frame), lower = tibia, bent at the stifle.
+    carpus_flex (F, L) rad. Hind, as if the hock turned by exactly minus the stifle angle (hock
+    and cannon keeping their rest angle to the femur): upper = femur + hock + cannon (fixed in
+    the femur's frame), lower = tibia, bent at the stifle; the solve that starts from, before
+    _coupled_hind makes it exact for the hock's HOCK_COUPLING.
     """
     offsets = skeleton.rest_translations
     uppers, lowers = [], []
@@ -196,6 +204,11 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     target = -np.hypot(reach[..., 0], reach[..., 1]) + 1j * reach[..., 2]
     upper, lower = _segments(skeleton, carpus_flex)
     swing, bend, reached = solve_two_segment(upper, lower, target, bend_signs)
+    for leg_index, leg in enumerate(legs):
+        if not leg.is_fore:
+            swing[:, leg_index], bend[:, leg_index] = _coupled_hind(
+                skeleton, leg, target[:, leg_index], bend[:, leg_index])
+
 
     root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
     bend_rotations = quat.about_x(bend)
@@ -209,7 +222,7 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         else:
             chain = [(leg.joint("femur"), root_rotations[:, leg_index]),
                      (leg.joint("tibia"), bend_rotations[:, leg_index]),
-                     (leg.joint("hock"), quat.about_x(-bend[:, leg_index])),
+                     (leg.joint("hock"), quat.about_x(-HOCK_COUPLING * bend[:, leg_index])),
                      (leg.joint("cannon"), identity)]
         world = parent_rotations[:, leg_index]
         for joint, rotation in chain:
@@ -220,6 +233,30 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
                                                     pastern_world[:, leg_index])
         local[leg.joint("hoof")] = quat.about_x(coffin_flex[:, leg_index])
     return local, ~reached
+
+
+def _coupled_hind(skeleton: Skeleton, leg, target: np.ndarray,
+                  bend: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """A hind leg's root swing and stifle bend (F,) rad that put its fetlock on `target`
+    (complex (F,), in the hip's leg plane) with the hock turning HOCK_COUPLING times the
+    stifle's bend the other way: femur A, tibia B bent by b, metatarsus C by (1 - k) b, so
+    |A + e^{ib} B + e^{i(1-k)b} C| = |target|. Newton's method from `bend`, the solve with the
+    hock turning as much as the stifle (k = 1, where the metatarsus keeps the femur's angle)."""
+    offsets = skeleton.rest_translations
+    femur = in_plane(offsets[leg.joint("tibia")])
+    tibia = in_plane(offsets[leg.joint("hock")])
+    metatarsus = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
+    share = 1.0 - HOCK_COUPLING
+    distance = np.abs(target)
+    for _ in range(HOCK_ITERATIONS):
+        chain = femur + np.exp(1j * bend) * tibia + np.exp(1j * share * bend) * metatarsus
+        slope = 1j * np.exp(1j * bend) * tibia + 1j * share * np.exp(1j * share * bend) * metatarsus
+        # d|chain|^2 / db = 2 Re(conj(chain) * slope)
+        change = 2.0 * np.real(np.conj(chain) * slope)
+        step = (np.abs(chain) ** 2 - distance ** 2) / np.where(np.abs(change) > 1e-9, change, 1e-9)
+        bend = bend - np.clip(step, -0.2, 0.2)
+    chain = femur + np.exp(1j * bend) * tibia + np.exp(1j * share * bend) * metatarsus
+    return wrap(np.angle(target) - np.angle(chain)), bend
 
 
 def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,

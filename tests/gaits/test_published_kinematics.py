@@ -14,8 +14,8 @@ SINGLE_FIGURE_TOLERANCE = 10.0
 
 # (gait, row of the kinematics table) held inside its band. Not yet met, and shown as such in the
 # README: the fore leg's stance peaks at walk and trot (shoulder past 145, elbow), the carpus's
-# walk range, the hip, stifle, tarsus and hind fetlock stance peaks, the trot's fore fetlock and
-# tarsus ranges, the canter's trunk, neck and head pitch, the gallop's stance times.
+# walk range, the hip, stifle, tarsus and hind fetlock stance peaks, the trot's fore fetlock
+# range, the canter's trunk, neck and head pitch, the gallop's stance times.
 HELD = [
     ("walk", "Fore fetlock, stance peak"), ("walk", "Fore fetlock, range"),
     ("walk", "Hip, swing flexion"), ("walk", "Carpus, stance peak"),
@@ -23,7 +23,8 @@ HELD = [
     ("walk", "Trunk pitch, range"), ("walk", "Neck pitch, range"), ("walk", "Head pitch, range"),
     ("walk", "Withers, vertical (mm)"), ("walk", "Sacrum, vertical (mm)"),
     ("walk", "Poll, vertical (mm)"),
-    ("trot", "Carpus, range"), ("trot", "Hind fetlock, range"), ("trot", "Trunk pitch, range"),
+    ("trot", "Carpus, range"), ("trot", "Tarsus, range"), ("trot", "Hind fetlock, range"),
+    ("trot", "Trunk pitch, range"),
     ("trot", "Neck pitch, range"), ("trot", "Head pitch, range"),
     ("trot", "Fore hoof flight (cm)"), ("trot", "Hind hoof flight (cm)"),
     ("canter", "Shoulder, stance peak"),
@@ -78,3 +79,12 @@ def test_head_and_neck_carried_lower_and_the_tail_higher_as_the_gaits_quicken(re
     from quadbake.api import load_gait
     carriage = [load_gait(gait).tail_carriage for gait in preset_table.KINEMATIC_GAITS]
     assert carriage == sorted(carriage) and carriage[-1] > carriage[0]
+
+
+def test_the_hock_moves_on_its_own_curve_coupled_to_the_stifle_not_equal_to_it(reports):
+    """The reciprocal apparatus couples them, so the hock flexes with the stifle; the hock
+    turning 1.1 times the stifle's bend gives it the larger range the papers measure."""
+    for gait in ("walk", "trot"):
+        hind = reports[gait]["kinematics"]["limbs"]["hind_left"]
+        stifle, tarsus = hind["stifle"]["range_deg"], hind["tarsus"]["range_deg"]
+        assert 1.03 * stifle < tarsus < 1.3 * stifle, (gait, stifle, tarsus)
