@@ -212,11 +212,14 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
 
 # As an engine plays a clip (linearly between keys), a planted hoof stays within this (m) of
 # its spot and above the ground by as much: spans that would let it stray further are cut, up
-# to SPLITS rounds. The limit promised is 1 mm; the check plays each span at three points
-# (rig/playback.py), so it keeps a margin (the tests play 19 points of every span).
+# to SPLITS rounds. The limit promised is 1 mm; the check plays each span at CHECKED_AT, so it
+# keeps a margin (the tests play 19 points of every span).
 BETWEEN_KEYS_M = 0.6e-3
 SPLITS = 4
 MOST_PARTS = 8  # a span cut at once into at most this many
+# Where a span is played to check it: a chord strays furthest near its middle, where these two
+# points see 8/9 of a parabola's peak (the margin below 1 mm covers the rest).
+CHECKED_AT = (1.0 / 3.0, 2.0 / 3.0)
 
 
 def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
@@ -282,7 +285,7 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     for _ in range(SPLITS):
         drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
-                                  rotations, check)
+                                  rotations, check, played_at=CHECKED_AT)
         stray = np.max(np.maximum(drift, sink), axis=1)
         bad = stray > BETWEEN_KEYS_M
         if not bad.any():

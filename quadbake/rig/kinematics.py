@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quat
-from .skeleton import Skeleton
+from .skeleton import Skeleton, rest_model_transforms
 
 # Bend limits of the two-segment solve: never quite straight, so the knee cannot flip through;
 # never folded flat.
@@ -146,8 +146,7 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     offsets = skeleton.rest_translations
     legs = skeleton.legs
     frames = toe_targets.shape[0]
-    rest_positions, rest_rotations = (array[0] for array in forward_kinematics(
-        skeleton.parents, offsets[None], skeleton.rest_rotations[None]))
+    rest_positions, rest_rotations = rest_model_transforms(skeleton)
 
     pastern_world = quat.about_x(hoof_pitch)
     hoof_offsets = np.stack([offsets[leg.joint("hoof")] for leg in legs])

@@ -36,12 +36,13 @@ def _between(translations: np.ndarray, rotations: np.ndarray, span: np.ndarray,
 
 
 def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.ndarray,
-                rotations: np.ndarray, spans: np.ndarray | None = None
-                ) -> tuple[np.ndarray, np.ndarray]:
+                rotations: np.ndarray, spans: np.ndarray | None = None,
+                played_at: tuple[float, ...] = PLAYED_AT) -> tuple[np.ndarray, np.ndarray]:
     """How far each hoof strays between keys: (S, L) drift and (S, L) sink, m, per span.
 
     translations (K, J, 3), rotations (K, J, 4): the keys of a clip, local; spans (S,): the
-    spans k -> k + 1 to play (every one by default), each at PLAYED_AT. Drift: how far a toe
+    spans k -> k + 1 to play (every one by default), each at `played_at` (fractions of the
+    span). Drift: how far a toe
     down at both keys of a span strays from the line between where they put it (a planted toe:
     from its spot; an in-place clip's sliding toe: from its slide), 0 for the others; sink: how
     far any toe goes below the ground (0 where it stays above).
@@ -56,7 +57,7 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     planted = (first[..., 1] < PLANTED_HEIGHT) & (last[..., 1] < PLANTED_HEIGHT)
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
-    for along in PLAYED_AT:
+    for along in played_at:
         toes = _toes(chain_parents, chain_hooves,
                      *_between(translations, rotations, spans, np.full(len(spans), along)))
         chord = first + along * (last - first)

@@ -4,6 +4,7 @@ drives. Templates are read by inputs/skeleton_file.py; see `quadbake/skeletons/h
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -39,6 +40,11 @@ class Rig:
     parents: np.ndarray
     rest_translations: np.ndarray
     rest_rotations: np.ndarray
+
+    @cached_property
+    def rest_model(self) -> tuple[np.ndarray, np.ndarray]:
+        """Model-space rest positions (J, 3) and rotations (J, 4), read-only."""
+        return _rest_model(self)
 
     @property
     def joint_count(self) -> int:
@@ -85,7 +91,12 @@ class Skeleton(Rig):
 
 
 def rest_model_transforms(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
-    """Model-space rest positions (J, 3) and rotations (J, 4)."""
+    """Model-space rest positions (J, 3) and rotations (J, 4), read-only: worked out once per
+    rig (every pose of a bake asks for them)."""
+    return skeleton.rest_model
+
+
+def _rest_model(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
     positions = np.zeros((skeleton.joint_count, 3))
     rotations = np.zeros((skeleton.joint_count, 4))
     for joint, parent in enumerate(skeleton.parents):
@@ -96,6 +107,8 @@ def rest_model_transforms(skeleton: Rig) -> tuple[np.ndarray, np.ndarray]:
             positions[joint] = positions[parent] + quat.rotate(rotations[parent],
                                                                skeleton.rest_translations[joint])
             rotations[joint] = quat.multiply(rotations[parent], skeleton.rest_rotations[joint])
+    positions.setflags(write=False)
+    rotations.setflags(write=False)
     return positions, rotations
 
 
