@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..rig import quat
 from ..rig.clip import Clip
 from ..rig.legs import LEG_NAMES
 from ..rig.skeleton import Rig
@@ -94,8 +95,7 @@ def joint_angles(positions: np.ndarray, rig: Rig, angle: JointAngle, side: str) 
 def has_horse_legs(rig: Rig) -> bool:
     """Does the rig name every joint the angles are read at?"""
     names = set(rig.joint_names)
-    needed = {name.format(side=side) for angles, sides in ((FORE_ANGLES, "lr"), (HIND_ANGLES, "lr"))
-              for angle in angles for side in sides
+    needed = {name.format(side=side) for angle in FORE_ANGLES + HIND_ANGLES for side in "lr"
               for name in (angle.vertex, angle.proximal, angle.distal_from, angle.distal_to)}
     return needed <= names
 
@@ -122,7 +122,6 @@ def pitch(positions: np.ndarray, rotations: np.ndarray, rig: Rig, start: str,
           end: str | None, muzzle: np.ndarray) -> np.ndarray:
     """(F,) deg above horizontal of the line from joint `start` to joint `end`, or to the muzzle
     (`muzzle`, (3,) m in the head's frame) where end is None."""
-    from ..rig import quat
     origin = positions[:, rig.index(start)]
     if end is None:
         tip = origin + quat.rotate(rotations[:, rig.index(start)], muzzle)
@@ -137,10 +136,12 @@ def body_kinematics(positions: np.ndarray, rotations: np.ndarray, rig: Rig) -> d
     peak to peak) of withers, sacrum and poll, over (F, J, 3) positions and (F, J, 4)
     rotations (world), where the rig has those joints."""
     names = set(rig.joint_names)
-    muzzle = np.asarray(getattr(rig, "tips", np.zeros((rig.joint_count, 3)))[
-        rig.index("head")] if "head" in names else np.zeros(3), dtype=float)
+    # The muzzle is the head's tip, where the rig is a template (a rig read from a file has no
+    # tips): else the head's own forward axis, whose pitch moves as the head line's does.
+    tips = getattr(rig, "tips", None)
+    muzzle = tips[rig.index("head")] if tips is not None and "head" in names else np.zeros(3)
     if not muzzle.any():
-        muzzle = np.array([0.0, 0.0, 1.0])  # a rig without tips: the head's own forward axis
+        muzzle = np.array([0.0, 0.0, 1.0])
     result: dict = {"pitch_deg": {}, "vertical_mm": {}}
     for line, start, end in PITCH_LINES:
         if start in names and (end is None or end in names):

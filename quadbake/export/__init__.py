@@ -22,18 +22,14 @@ if TYPE_CHECKING:  # numpy and the skeleton's YAML come with the writers, not wi
 class Format:
     module: str
     several_clips: bool  # can one file hold several clips (one animation each)?
-    # Is the writer's library slow to start (usd-core: 0.15 s to import, 0.03 s more for its
-    # first file)? A batch on several processes keeps it out of the worker that bakes first
-    # (parallel.py).
-    slow_start: bool = False
 
 
 FORMATS = {
     "glb": Format("quadbake.export.gltf", True),
     "gltf": Format("quadbake.export.gltf", True),
-    "usda": Format("quadbake.export.usd", False, slow_start=True),
-    "usdc": Format("quadbake.export.usd", False, slow_start=True),
-    "usdz": Format("quadbake.export.usd", False, slow_start=True),
+    "usda": Format("quadbake.export.usd", False),
+    "usdc": Format("quadbake.export.usd", False),
+    "usdz": Format("quadbake.export.usd", False),
     "bvh": Format("quadbake.export.bvh", False),
 }
 

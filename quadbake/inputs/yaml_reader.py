@@ -182,16 +182,16 @@ class Reader:
                          for index, item in enumerate(items))
         return self.number(node, field, path)
 
-    def records(self, node: Located, key: str, fields: dict[str, Field], also: tuple = (),
+    def records(self, node: Located, key: str, fields: dict[str, Field],
                 what: str = "entries") -> list[tuple[str, Located, dict, dict]]:
-        """A non-empty list of mappings, each read by `fields` (name -> Field; keys in `also`
-        allowed beside them, left to the caller): [(dotted key, item, entries, values)]."""
+        """A non-empty list of mappings, each read by `fields` (name -> Field):
+        [(dotted key, item, entries, values)]."""
         if not isinstance(node.value, list) or not node.value:
             raise self.fail(f"expected a list of {what}", node, key)
         records = []
         for index, item in enumerate(node.value):
             path = f"{key}[{index}]"
-            entries = self.mapping(item, path, list(fields) + list(also))
+            entries = self.mapping(item, path, list(fields))
             values = {name: self.field(entries.get(name), field, path, parent=item)
                       for name, field in fields.items()}
             records.append((path, item, entries, values))
