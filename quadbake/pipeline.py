@@ -92,7 +92,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     layers.compose(body_layer, skeleton, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
     rest_positions, _ = rest_model_transforms(skeleton)
-    cycle = procedural.leg_cycle(track.events, track.travel, times)
+    cycle = procedural.leg_cycle(track.events, times)
     is_fore = np.array([leg.is_fore for leg in skeleton.legs])
     leg_rotations, unreached = solve_legs(
         skeleton, body_positions, body_rotations,

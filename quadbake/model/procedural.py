@@ -26,15 +26,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .spec import GaitSpec
+from .timeline import LIFT_RAMP_S, LegEvents, smoothstep
 
 TAU = 2.0 * np.pi
 # Where in the swing (0..1) the hoof is highest and the knee most bent: horses lift early.
 SWING_PEAK = 0.4
 # Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
 SWING_RAMP = 0.12
-# Swings shorter than this (s) lift the hoof, break it over and flex it only in part: so a
-# hoof that starts lifting as a sequence leaves a stand eases into its breakover and flexion.
-LIFT_RAMP_S = 0.15
 
 
 def _column(values: np.ndarray) -> np.ndarray:
@@ -111,16 +109,11 @@ class LegCycle:
     lifting: np.ndarray
 
 
-def leg_cycle(events, travel, times: np.ndarray) -> LegCycle:
-    """Each leg's cycle at `times` (F,) from its landings and lift-offs (timeline.LegEvents).
-
-    A hoof lands half the body's travel during that stance ahead of its rest place and stays
-    there, so the stance is centred on the rest place and a planted hoof never moves in world
-    space, whatever the speed does; `travel` (callable, s -> m) is the body's travel.
-    """
+def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
+    """Each leg's cycle at `times` (F,) from its landings, lift-offs and planted spots: a
+    planted hoof never moves in world space, whatever the speed does."""
     columns = {name: [] for name in LegCycle.__dataclass_fields__}
-    for touchdown, liftoff in zip(events.touchdown, events.liftoff):
-        planted = travel(touchdown) + 0.5 * (travel(liftoff) - travel(touchdown))
+    for touchdown, liftoff, planted in zip(events.touchdown, events.liftoff, events.planted):
         stance = np.clip(np.searchsorted(touchdown, times, side="right") - 1, 0,
                          len(touchdown) - 2)
         landed, lifted, lands_next = touchdown[stance], liftoff[stance], touchdown[stance + 1]
@@ -133,8 +126,7 @@ def leg_cycle(events, travel, times: np.ndarray) -> LegCycle:
             np.clip((times - lifted) / np.maximum(lands_next - lifted, 1e-12), 0.0, 1.0)))
         columns["planted"].append(planted[stance])
         columns["next_planted"].append(planted[stance + 1])
-        columns["lifting"].append(_smoothstep(np.clip((lands_next - lifted) / LIFT_RAMP_S,
-                                                      0.0, 1.0)))
+        columns["lifting"].append(smoothstep((lands_next - lifted) / LIFT_RAMP_S))
     return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 
@@ -202,7 +194,7 @@ def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nda
     breaking = np.clip((cycle.stance_progress - (1.0 - share)) / np.maximum(share, 1e-9),
                        0.0, 1.0)
     breakover = _column(values.breakover) * cycle.lifting
-    stance = breakover * _smoothstep(breaking)
+    stance = breakover * smoothstep(breaking)
     swing = (breakover * (1.0 - ease(cycle.swing_progress))
              + _hoof_flex(values, is_fore) * cycle.lifting * swing_bump(cycle.swing_progress))
     return np.where(cycle.in_stance, stance, swing)
@@ -218,7 +210,3 @@ def coffin_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nd
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
     return (_hoof_flex(values, is_fore) / 3.0 * cycle.lifting
             * swing_bump(cycle.swing_progress))
-
-
-def _smoothstep(x: np.ndarray) -> np.ndarray:
-    return x * x * (3.0 - 2.0 * x)

@@ -53,10 +53,55 @@ class Segment:
 @dataclass(frozen=True)
 class LegEvents:
     """Per leg, every landing and lift-off of the track: touchdown (n,) and liftoff (n,) s,
-    stance k lasting from touchdown[k] to liftoff[k]."""
+    stance k lasting from touchdown[k] to liftoff[k], its hoof planted at planted[k] (n,) m:
+    the body's travel (toward +Z) the hoof is ahead of its rest place by."""
 
     touchdown: tuple[np.ndarray, ...]
     liftoff: tuple[np.ndarray, ...]
+    planted: tuple[np.ndarray, ...]
+
+
+# A swing shorter than this (s) moves its hoof only part of the way to the next spot (a smooth
+# ramp): a hoof that barely lifts barely moves, as a standing horse's hooves never lift.
+LIFT_RAMP_S = 0.15
+
+
+def smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
+
+
+def planted_spots(touchdown: np.ndarray, liftoff: np.ndarray, grid_times: np.ndarray,
+                  travel: np.ndarray, speed: np.ndarray,
+                  reach: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where each stance plants its hoof, and when it lifts: (planted (n,) m, liftoff (n,) s).
+
+    A hoof lands half the body's travel during its stance ahead of its rest place, so a steady
+    stance is centred on the rest place; where the body stops during the stance, ahead by up to
+    all of it (at most `reach` m), so a stopping horse stands square. A hoof moves only as far
+    as its swing lets it (LIFT_RAMP_S), and lifts before the body has gone `reach` m past it:
+    a horse that starts from a stand steps off instead of sliding its hooves. travel (G,) m
+    (never decreasing) and speed (G,) m/s at grid_times (G,) s.
+    """
+    def at(values, t):
+        return np.interp(t, grid_times, values)
+
+    stance_travel = at(travel, liftoff) - at(travel, touchdown)
+    stopping = np.clip(1.0 - at(speed, liftoff) / np.maximum(at(speed, touchdown), 1e-9),
+                       0.0, 1.0)
+    ahead = np.minimum(stance_travel * (0.5 + 0.5 * stopping),
+                       np.maximum(0.5 * stance_travel, reach))
+    aimed = at(travel, touchdown) + ahead
+    planted, liftoff = aimed.copy(), liftoff.copy()
+    for k in range(len(touchdown)):
+        if k:
+            moves = smoothstep((touchdown[k] - liftoff[k - 1]) / LIFT_RAMP_S)
+            planted[k] = planted[k - 1] + moves * (aimed[k] - planted[k - 1])
+        # The first grid time the body is more than `reach` past the hoof.
+        beyond = np.searchsorted(travel, planted[k] + reach + 1e-9, side="right")
+        if beyond < len(travel):
+            liftoff[k] = min(liftoff[k], max(grid_times[beyond], touchdown[k]))
+    return planted, liftoff
 
 
 @dataclass(frozen=True)
@@ -151,8 +196,8 @@ class Track:
                 "travel": integral(values.speed)}
         for name in PER_STRIDE:
             grid[name] = integral(getattr(values, name) * frequency)
-        touchdowns, liftoffs = [], []
-        for leg in values.legs:
+        touchdowns, liftoffs, planted = [], [], []
+        for leg_index, leg in enumerate(values.legs):
             impact = np.unwrap(leg.impact_phase * 2 * np.pi) / (2 * np.pi)
             # A leg's own cycle count (its landings at whole numbers) and the count less its
             # duty factor (its lift-offs at whole numbers); never running backwards.
@@ -168,9 +213,20 @@ class Track:
             lifting = np.maximum.accumulate(own - duty)
             first, last = int(np.ceil(own[0])), int(np.floor(lifting[-1]))
             counts = np.arange(first, last + 1, dtype=float)
-            touchdowns.append(np.interp(counts, own, times))
-            liftoffs.append(np.interp(counts, lifting, times))
-        grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs))
+            landed, lifted = np.interp(counts, own, times), np.interp(counts, lifting, times)
+            # How far behind its rest place the leg may leave its hoof: the farthest any of the
+            # track's steady gaits takes it, half its stance's travel (m).
+            reach = max(0.5 * speed * duty / stride
+                        for segment in self.segments
+                        for speed in _each(segment.spec.speed)
+                        for duty in _each(segment.spec.legs[leg_index].duty_factor)
+                        for stride in _each(segment.spec.stride_frequency))
+            spots, lifted = planted_spots(landed, lifted, times, grid["travel"],
+                                          values.speed, reach)
+            touchdowns.append(landed)
+            liftoffs.append(lifted)
+            planted.append(spots)
+        grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs), tuple(planted))
         return grid
 
     def stride_phase(self, times: np.ndarray) -> np.ndarray:

@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 
 from quadbake.analysis import metrics
+from quadbake.model import timeline
 from quadbake.rig import quat
 from quadbake.rig.clip import Clip, on_frames
 
-from conftest import baked_spec, horse, validate_gltf
+from conftest import ALL_PRESETS, PRESETS, baked_spec, horse, validate_gltf
 from readers import gltf_document
 
 
@@ -98,3 +99,59 @@ def test_an_animated_speed_ramp_keeps_hooves_planted():
     assert np.all(np.diff(speed) >= -1e-9)  # it only speeds up
     keys = result.clip.metadata["speed_keys_s_m_s"]
     assert keys[0] == [0.0, 1.3] and keys[-1][1] == pytest.approx(1.7)
+
+
+# Every bundled clip that is not a steady locomotion preset: the sequences and the stand.
+CHANGING = [name for name in ALL_PRESETS if name not in PRESETS]
+
+
+@pytest.mark.parametrize("name", CHANGING)
+def test_hooves_are_lifted_and_set_down_never_slid(name):
+    """Over every bundled sequence, a start and a stop included: each stretch a hoof spends on
+    the ground (its toe below 1 mm) it spends in one place, at every frame; the report says
+    so; no leg falls short."""
+    result = baked_spec(name)
+    clip = on_frames(result.clip)
+    hooves = metrics.joint_world_positions(clip, horse())[:, horse().hoof_joints]
+    for leg in range(4):
+        down = hooves[:, leg, 1] < metrics.CONTACT_HEIGHT
+        for first, last in metrics.contact_runs(down):
+            drift = np.linalg.norm(hooves[first:last + 1, leg] - hooves[first, leg], axis=-1)
+            assert drift.max() < 1e-3, (name, leg, clip.times[first], drift.max())
+    assert result.report["max_stance_slip_m"] < 1e-3
+    assert all(leg["unreached_ik_frames"] == 0 for leg in result.report["legs"].values())
+
+
+def test_a_horse_that_starts_and_stops_steps_off_and_halts():
+    """stand -> walk -> stand: the root stands still at both ends and walks between; every hoof
+    is lifted (its toe well off the ground) to walk, and all four are down at the end."""
+    result = baked_spec("stand_walk_stand")
+    clip = on_frames(result.clip)
+    root = clip.local_translations[:, 0, 2]
+    assert np.ptp(root[clip.times <= 1.0]) == 0.0 and np.ptp(root[clip.times >= 8.0]) < 1e-6
+    assert root[-1] > 4.0  # about four seconds of walking at 1.5 m/s, and the blends
+    toes = metrics.joint_world_positions(clip, horse())[:, horse().hoof_joints, 1]
+    assert np.all(toes.max(axis=0) > 0.05)
+    assert np.all(toes[-1] < metrics.CONTACT_HEIGHT)
+
+
+def test_a_hoof_moves_only_as_far_as_its_swing_lets_it_and_lifts_before_the_body_outruns_it():
+    grid = np.arange(-500, 1001) / 100.0              # -5..10 s
+    speed = np.where(grid < 5.0, 0.0, 1.0)            # stands until 5 s, then walks at 1 m/s
+    travel = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) / 100.0)])
+    # Stances from -4 s to 0 s, from 0 s (after a swing of no length) to 6 s, from 6.5 s to 7 s.
+    touchdown, liftoff = np.array([-4.0, 0.0, 6.5]), np.array([0.0, 6.0, 7.0])
+    planted, lifted = timeline.planted_spots(touchdown, liftoff, grid, travel, speed, reach=0.4)
+    # The hoof that never lifted stays where it stood, and lifts once the body is 0.4 m past
+    # it (at 5.4 s), not at 6 s ...
+    assert planted[1] == planted[0] == 0.0
+    assert lifted[1] == pytest.approx(5.4, abs=0.011)
+    # ... so its swing lasts 1.1 s and lands it where a steady stance would: half the stance's
+    # travel ahead of the body.
+    assert planted[2] == pytest.approx(np.interp(6.5, grid, travel) + 0.25)
+    # Where the body stops during a stance, the hoof lands where the body will stand.
+    stopping = 1.0 - speed
+    stops = np.concatenate([[0.0], np.cumsum(0.5 * (stopping[1:] + stopping[:-1]) / 100.0)])
+    spots, _ = timeline.planted_spots(np.array([4.8]), np.array([9.0]), grid, stops, stopping,
+                                      reach=0.4)
+    assert spots[0] == pytest.approx(stops[-1], abs=1e-9)
