@@ -20,8 +20,8 @@ tail:
 spine:
   m_osc_deg: 1.0
 leg_action:
-  carpus_flex_deg: 85
-  hoof_flex_deg: 70
+  carpus_flex_deg: 90           # carpus range of motion 90.8 +/- 7.1 deg (Lanovaz et al. 2002, as quoted): 80
+  hoof_flex_deg: 80             # fore fetlock range of motion 80.6 +/- 7.1 deg (as quoted): 70
 legs:                           # lateral phase 0.5; duty factor 0.43 (0.39-0.47, J Exp Biol 209:455)
   hind_left:   {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.12}
   front_right: {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.15}

@@ -20,6 +20,8 @@ tail:
   tail_swing: 1
   wave_lag: 0.03
 leg_action:
+  carpus_flex_deg: 57           # carpus range of motion 54 +/- 4 deg (Nicodemus & Holt 2006): 56
+  hoof_flex_deg: 50             # fore fetlock range of motion 45 +/- 8 deg (Nicodemus & Holt 2006): 59
   hind_hoof_flex_deg: 25        # hind fetlock range of motion 60 +/- 10 deg (Nicodemus & Holt 2006)
 spine:
   m_osc_deg: 1.5

@@ -94,10 +94,13 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     rest_positions, _ = rest_model_transforms(skeleton)
     cycle = procedural.leg_cycle(track.events, times)
     is_fore = np.array([leg.is_fore for leg in skeleton.legs])
+    rest_toes = rest_positions[skeleton.hoof_joints]
+    toes = procedural.toe_targets(values, cycle, rest_toes)
+    hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
     leg_rotations, unreached = solve_legs(
-        skeleton, body_positions, body_rotations,
-        toe_targets=procedural.toe_targets(values, cycle, rest_positions[skeleton.hoof_joints]),
-        hoof_pitch=procedural.hoof_pitch(values, cycle, is_fore),
+        skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
+        blade_aim=procedural.blade_aim(values, cycle, rest_toes, translations[:, 0, 2], toes,
+                                       hoof_pitch),
         carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
         coffin_flex=procedural.coffin_flex(values, cycle, is_fore))
     for joint, rotation in leg_rotations.items():
@@ -214,7 +217,7 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
 # its spot and above the ground by as much: spans that would let it stray further are cut, up
 # to SPLITS rounds. The limit promised is 1 mm; the check plays each span at CHECKED_AT, so it
 # keeps a margin (the tests play 19 points of every span).
-BETWEEN_KEYS_M = 0.6e-3
+BETWEEN_KEYS_M = 0.5e-3
 SPLITS = 4
 MOST_PARTS = 8  # a span cut at once into at most this many
 # Where a span is played to check it: a chord strays furthest near its middle, where these two

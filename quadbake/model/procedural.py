@@ -31,6 +31,11 @@ from .timeline import LIFT_RAMP_S, LegEvents, smoothstep
 TAU = 2.0 * np.pi
 # Where in the swing (0..1) the hoof is highest and the knee most bent: horses lift early.
 SWING_PEAK = 0.4
+# How fast, as a share of the body's speed, the place a fore leg's shoulder blade aims at in
+# swing moves back under the body as the hoof lifts and as it lands (blade_aim): the blade
+# keeps retracting a little after lift-off and retracts before landing, as a horse's limb does
+# (a full share makes the aim overshoot and the blade swing back and forth in fast gaits).
+BLADE_RETRACTION = 0.5
 # Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
 SWING_RAMP = 0.12
 
@@ -96,9 +101,15 @@ class LegCycle:
     in_stance: the hoof is planted. stance_progress: 0..1 through the stance (1 in swing).
     swing_progress: 0..1 through the swing (0 in stance). planted, next_planted: the world Z (m)
     of the stance the hoof is in or last left, and of the one it swings to, relative to the
-    hoof's rest place. lifting: 0..1, how far the hoof really lifts in the swing after this
-    stance (or in this swing): 0 where that swing lasts no time (a standing horse's hooves
-    never lift, and must not break over), 1 from LIFT_RAMP_S on.
+    hoof's rest place. left_z, landing_z: in swing, where the hoof left the ground and where it
+    will land, relative to its rest place under the moving body (m); left_velocity,
+    landing_velocity: how fast those places move back under the body then, in m per swing.
+    stance_seconds, swing_seconds: how long the stance the hoof is in or last left lasts, and
+    the swing after it (s). lifting: 0..1, how far the hoof really lifts in the swing after
+    this stance (or in this swing): 0 where that swing lasts no time (a standing horse's
+    hooves never lift, and must not break over), 1 where it lasts as long as its gait's steady
+    swing (or LIFT_RAMP_S, if longer): a hurried swing, as when a sequence leaves a stand,
+    lifts the hoof less.
     """
 
     in_stance: np.ndarray
@@ -107,13 +118,20 @@ class LegCycle:
     planted: np.ndarray
     next_planted: np.ndarray
     lifting: np.ndarray
+    left_z: np.ndarray
+    left_velocity: np.ndarray
+    landing_z: np.ndarray
+    landing_velocity: np.ndarray
+    stance_seconds: np.ndarray
+    swing_seconds: np.ndarray
 
 
 def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
     """Each leg's cycle at `times` (F,) from its landings, lift-offs and planted spots: a
     planted hoof never moves in world space, whatever the speed does."""
     columns = {name: [] for name in LegCycle.__dataclass_fields__}
-    for touchdown, liftoff, planted in zip(events.touchdown, events.liftoff, events.planted):
+    for leg, (touchdown, liftoff, planted) in enumerate(zip(events.touchdown, events.liftoff,
+                                                            events.planted)):
         stance = np.clip(np.searchsorted(touchdown, times, side="right") - 1, 0,
                          len(touchdown) - 2)
         landed, lifted, lands_next = touchdown[stance], liftoff[stance], touchdown[stance + 1]
@@ -126,7 +144,20 @@ def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
             np.clip((times - lifted) / np.maximum(lands_next - lifted, 1e-12), 0.0, 1.0)))
         columns["planted"].append(planted[stance])
         columns["next_planted"].append(planted[stance + 1])
-        columns["lifting"].append(smoothstep((lands_next - lifted) / LIFT_RAMP_S))
+        swing = np.maximum(lands_next - lifted, 1e-12)
+        columns["stance_seconds"].append(np.maximum(lifted - landed, 1e-12))
+        columns["swing_seconds"].append(swing)
+        columns["left_z"].append(planted[stance] - events.travel_at_liftoff[leg][stance])
+        columns["landing_z"].append(planted[stance + 1]
+                                    - events.travel_at_touchdown[leg][stance + 1])
+        columns["left_velocity"].append(-BLADE_RETRACTION * swing
+                                        * events.speed_at_liftoff[leg][stance])
+        columns["landing_velocity"].append(-BLADE_RETRACTION * swing
+                                           * events.speed_at_touchdown[leg][stance + 1])
+        # A swing shorter than its gait's steady swing lifts the hoof less: hurried, as when a
+        # sequence leaves a stand, it would flick.
+        full = np.maximum(LIFT_RAMP_S, events.steady_swing[leg][stance])
+        columns["lifting"].append(smoothstep((lands_next - lifted) / full))
     return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 
@@ -187,6 +218,32 @@ def _hoof_flex(values: GaitSpec, is_fore: np.ndarray) -> np.ndarray:
     return np.where(is_fore, _column(values.hoof_flex), _column(values.hind_hoof_flex))
 
 
+def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: np.ndarray,
+              toes: np.ndarray, pitch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where each fore leg's shoulder blade aims the leg below it: (toe (F, L, 3) world m, hoof
+    pitch (F, L) rad). In stance, the hoof itself. In swing, a point on the ground that moves
+    smoothly under the body (a cubic Hermite in the body's frame) from where the hoof left the
+    ground to where it will land, at BLADE_RETRACTION of the speed those places move back under
+    the body, its pitch easing from the breakover to flat: so the blade turns as smoothly as the
+    body moves, and the elbow and knee fold and reach to the swinging hoof itself. Aimed at the
+    hoof, the blade would swing as fast as the hoof speeds up at lift-off and slows at landing,
+    and jolt the point of shoulder in a frame (and aimed at the hoof's height, it would follow
+    the lift's sudden start).
+
+    travel (F,) m: the body's travel at each frame; toes, pitch: the hoof's targets
+    (toe_targets, hoof_pitch)."""
+    s = cycle.swing_progress
+    s2, s3 = s * s, s * s * s
+    z = ((2 * s3 - 3 * s2 + 1) * cycle.left_z + (s3 - 2 * s2 + s) * cycle.left_velocity
+         + (3 * s2 - 2 * s3) * cycle.landing_z + (s3 - s2) * cycle.landing_velocity)
+    swinging = np.stack([toes[..., 0], np.zeros(z.shape), rest_toes[:, 2] + z + travel[:, None]],
+                        axis=-1)
+    swinging_pitch = _column(values.breakover) * cycle.lifting * (1.0 - ease(s))
+    in_stance = cycle.in_stance
+    return (np.where(in_stance[..., None], toes, swinging),
+            np.where(in_stance, pitch, swinging_pitch))
+
+
 def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Pastern and hoof pitch (F, L) rad: flat in stance, breaking over the toe before lift-off,
     flexed toe-back in swing, flat again at landing."""
@@ -201,9 +258,18 @@ def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nda
 
 
 def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
-    """Fore knee flexion (F, L) rad: straight in stance, folded in swing; 0 for hind legs."""
-    return np.where(is_fore, _column(values.carpus_flex) * cycle.lifting
-                    * swing_bump(cycle.swing_progress), 0.0)
+    """Fore knee flexion (F, L) rad: straight in stance until the hoof breaks over, then
+    folding (it has begun as the hoof lifts), most folded at SWING_PEAK of the swing, straight
+    again at landing; 0 for hind legs."""
+    breakover = _column(values.breakover_share) * cycle.stance_seconds
+    breaking = np.clip(cycle.stance_progress * cycle.stance_seconds
+                       - (cycle.stance_seconds - breakover), 0.0, None)
+    folding = np.where(cycle.in_stance, breaking, breakover + cycle.swing_progress
+                       * cycle.swing_seconds) / (breakover + cycle.swing_seconds)
+    peak = (breakover + SWING_PEAK * cycle.swing_seconds) / (breakover + cycle.swing_seconds)
+    bend = (0.5 / peak - 1.0) / (1.0 - peak)
+    fold = np.sin(np.pi * folding * (1.0 + bend * (1.0 - folding))) ** 2
+    return np.where(is_fore, _column(values.carpus_flex) * cycle.lifting * fold, 0.0)
 
 
 def coffin_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:

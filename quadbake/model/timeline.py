@@ -59,6 +59,13 @@ class LegEvents:
     touchdown: tuple[np.ndarray, ...]
     liftoff: tuple[np.ndarray, ...]
     planted: tuple[np.ndarray, ...]
+    # (n,) each: the body's travel (m) and speed (m/s) as stance k begins and as it ends.
+    travel_at_touchdown: tuple[np.ndarray, ...]
+    travel_at_liftoff: tuple[np.ndarray, ...]
+    speed_at_touchdown: tuple[np.ndarray, ...]
+    speed_at_liftoff: tuple[np.ndarray, ...]
+    # (n,) s: how long the swing after stance k lasts in the steady gait of that moment.
+    steady_swing: tuple[np.ndarray, ...]
 
 
 # A swing shorter than this (s) moves its hoof only part of the way to the next spot (a smooth
@@ -72,16 +79,18 @@ def smoothstep(x: np.ndarray) -> np.ndarray:
 
 
 def planted_spots(touchdown: np.ndarray, liftoff: np.ndarray, grid_times: np.ndarray,
-                  travel: np.ndarray, speed: np.ndarray,
+                  travel: np.ndarray, speed: np.ndarray, steady_swing: np.ndarray,
                   reach: float) -> tuple[np.ndarray, np.ndarray]:
     """Where each stance plants its hoof, and when it lifts: (planted (n,) m, liftoff (n,) s).
 
     A hoof lands half the body's travel during its stance ahead of its rest place, so a steady
     stance is centred on the rest place; where the body stops during the stance, ahead by up to
     all of it (at most `reach` m), so a stopping horse stands square. A hoof moves only as far
-    as its swing lets it (LIFT_RAMP_S), and lifts before the body has gone `reach` m past it:
-    a horse that starts from a stand steps off instead of sliding its hooves. travel (G,) m
-    (never decreasing) and speed (G,) m/s at grid_times (G,) s.
+    as its swing lets it (all the way in a swing as long as its gait's steady swing, or
+    LIFT_RAMP_S if longer; none in a swing of no length), and lifts before the body has gone
+    `reach` m past it: a horse that starts from a stand steps off, a short step first, instead
+    of sliding its hooves. travel (G,) m (never decreasing), speed (G,) m/s and steady_swing
+    (G,) s at grid_times (G,) s.
     """
     def at(values, t):
         return np.interp(t, grid_times, values)
@@ -95,7 +104,8 @@ def planted_spots(touchdown: np.ndarray, liftoff: np.ndarray, grid_times: np.nda
     planted, liftoff = aimed.copy(), liftoff.copy()
     for k in range(len(touchdown)):
         if k:
-            moves = smoothstep((touchdown[k] - liftoff[k - 1]) / LIFT_RAMP_S)
+            full = max(LIFT_RAMP_S, float(at(steady_swing, liftoff[k - 1])))
+            moves = smoothstep((touchdown[k] - liftoff[k - 1]) / full)
             planted[k] = planted[k - 1] + moves * (aimed[k] - planted[k - 1])
         # The first grid time the body is more than `reach` past the hoof.
         beyond = np.searchsorted(travel, planted[k] + reach + 1e-9, side="right")
@@ -196,7 +206,7 @@ class Track:
                 "travel": integral(values.speed)}
         for name in PER_STRIDE:
             grid[name] = integral(getattr(values, name) * frequency)
-        touchdowns, liftoffs, planted = [], [], []
+        touchdowns, liftoffs, planted, moving = [], [], [], []
         for leg_index, leg in enumerate(values.legs):
             impact = np.unwrap(leg.impact_phase * 2 * np.pi) / (2 * np.pi)
             # A leg's own cycle count (its landings at whole numbers) and the count less its
@@ -221,12 +231,16 @@ class Track:
                         for speed in _each(segment.spec.speed)
                         for duty in _each(segment.spec.legs[leg_index].duty_factor)
                         for stride in _each(segment.spec.stride_frequency))
+            steady = (1.0 - leg.duty_factor) / np.maximum(frequency, 1e-9)
             spots, lifted = planted_spots(landed, lifted, times, grid["travel"],
-                                          values.speed, reach)
+                                          values.speed, steady, reach)
             touchdowns.append(landed)
             liftoffs.append(lifted)
             planted.append(spots)
-        grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs), tuple(planted))
+            moving.append([np.interp(when, times, along) for along in (grid["travel"], values.speed)
+                           for when in (landed, lifted)] + [np.interp(lifted, times, steady)])
+        grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs), tuple(planted),
+                                   *(tuple(leg[field] for leg in moving) for field in range(5)))
         return grid
 
     def stride_phase(self, times: np.ndarray) -> np.ndarray:

@@ -48,6 +48,19 @@ HOCK_ITERATIONS = 4
 # Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).
 SOFT_LENGTH = 0.02
 SOFT_ANGLE = 0.15
+# The shoulder blade keeps at least this angle to the leg below it (rad), and the leg below
+# opens to keep it over a rounding of BLADE_SOFT m.
+BLADE_CLEARANCE = np.radians(15.0)
+BLADE_SOFT = 0.05
+# Where a swinging fore hoof comes within this (m) of the leg's longest reach from the point of
+# shoulder, the blade turns toward the hoof itself (fully as far beyond), so the hoof stays
+# within reach: at the gallop's top speeds, just after lift-off and before landing.
+BLADE_REACH_MARGIN = 0.01
+
+
+def smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * (3.0 - 2.0 * x)
 
 
 def soft_min(a: np.ndarray, b: np.ndarray, width: float) -> np.ndarray:
@@ -131,14 +144,16 @@ def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, 
 
 
 def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: np.ndarray,
-               toe_targets: np.ndarray, hoof_pitch: np.ndarray, carpus_flex: np.ndarray,
+               toe_targets: np.ndarray, hoof_pitch: np.ndarray,
+               blade_aim: tuple[np.ndarray, np.ndarray], carpus_flex: np.ndarray,
                coffin_flex: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
     """Local rotations of every leg joint that put each toe on its target.
 
     body_positions (F, J, 3), body_rotations (F, J, 4): world transforms with the legs still at
     rest (only the leg frames, chest and pelvis, matter). toe_targets (F, L, 3) world m.
     hoof_pitch (F, L) rad: the pastern's pitch about the world lateral axis X (the body faces +Z;
-    0 flat, positive heel up / toe back). carpus_flex (F, L) rad: the fore knee bend asked for,
+    0 flat, positive heel up / toe back). blade_aim: (toes (F, L, 3), pitch (F, L)), where each
+    fore leg's shoulder blade aims the leg below it (procedural.blade_aim). carpus_flex (F, L) rad: the fore knee bend asked for,
     lessened where the leg would otherwise fall short. coffin_flex (F, L) rad.
     Returns {joint: (F, 4) local rotation} for every leg joint (leg joints have no rest
     rotation, skeleton.load sees to that), and unreached (F, L) bool.
@@ -151,12 +166,16 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     pastern_world = quat.about_x(hoof_pitch)
     hoof_offsets = np.stack([offsets[leg.joint("hoof")] for leg in legs])
     fetlock_targets = toe_targets - quat.rotate(pastern_world, hoof_offsets)
+    aimed_toes, aimed_pitch = blade_aim
+    aimed_fetlocks = aimed_toes - quat.rotate(quat.about_x(aimed_pitch), hoof_offsets)
     bend_signs = rest_bend_signs(skeleton)
 
     # The frame each leg's IK root hangs from, and where the root is.
     parent_rotations = np.empty((frames, len(legs), 4))
     root_positions = np.empty((frames, len(legs), 3))
-    asked_upper, asked_lower = _segments(skeleton, carpus_flex)  # with the knee as asked
+    # The leg below the blade as it stands, knee straight (straight in stance, and in swing the
+    # blade aims at a path under the body where the leg would stand).
+    straight_upper, straight_lower = _segments(skeleton, np.zeros_like(carpus_flex))
     carpus_flex = carpus_flex.copy()
     local: dict[int, np.ndarray] = {}
     for leg_index, leg in enumerate(legs):
@@ -166,33 +185,39 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
             root_positions[:, leg_index] = body_positions[:, femur]
             continue
         # The shoulder blade swings about its top so that the shoulder-to-fetlock distance
-        # stays what the leg has at rest (with the knee as bent as asked): the leg below the
-        # blade keeps its shape in stance and the blade takes the stride. That is a two-segment
-        # solve of its own, blade plus a virtual segment of that length.
+        # stays what the leg has at rest, aimed at the blade's aim (the hoof in stance, a
+        # smooth path under the body in swing): the leg below the blade keeps its shape in
+        # stance and the blade takes the stride. Where the swinging hoof would be out of the
+        # leg's reach from the shoulder so placed, the blade turns toward the hoof itself.
         scapula = leg.joint("scapula")
         frame = body_rotations[:, skeleton.parents[scapula]]
         top = body_positions[:, scapula]
-        reach = in_plane(quat.rotate(quat.conjugate(frame), fetlock_targets[:, leg_index] - top))
         blade = in_plane(offsets[leg.joint("humerus")])
-        upper, lower = asked_upper[:, leg_index], asked_lower[:, leg_index]
-        working = np.abs(upper + lower)
-        longest = np.abs(upper + np.exp(1j * bend_signs[leg_index] * MIN_BEND) * lower)
-        # Soft bounds: a hard clamp would put a kink in the blade's motion where it engages.
-        length = soft_min(soft_max(soft_min(working, np.abs(reach) + np.abs(blade), SOFT_LENGTH),
-                                   np.abs(np.abs(reach) - np.abs(blade)), SOFT_LENGTH),
-                          longest, SOFT_LENGTH)
+        humerus, below = (np.abs(straight_upper[:, leg_index]),
+                          np.abs(straight_lower[:, leg_index]))
+        working = np.abs(straight_upper[:, leg_index] + straight_lower[:, leg_index])
+        # The longest the leg below the blade gets: the elbow all but straight.
+        longest = np.sqrt(humerus ** 2 + below ** 2 + 2.0 * humerus * below * np.cos(MIN_BEND))
         rest_reach = in_plane(quat.rotate(
             quat.conjugate(rest_rotations[skeleton.parents[scapula]]),
             rest_positions[leg.joint("pastern")] - rest_positions[leg.joint("humerus")]))
-        virtual = rest_reach / np.abs(rest_reach) * length
-        blade_sign = np.sign(wrap(np.angle(rest_reach) - np.angle(blade)))
-        swing, _, _ = solve_two_segment(np.broadcast_to(blade, reach.shape), virtual, reach,
-                                        np.full(reach.shape, blade_sign))
+
+        def blade_swing(fetlocks: np.ndarray) -> np.ndarray:
+            reach = in_plane(quat.rotate(quat.conjugate(frame), fetlocks - top))
+            return _blade_swing(reach, blade, working, longest, rest_reach)
+
+        def shoulder(swing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            world = quat.multiply(frame, quat.about_x(swing))
+            return world, top + quat.rotate(world, offsets[leg.joint("humerus")])
+
+        swing = blade_swing(aimed_fetlocks[:, leg_index])
+        _, aimed_shoulder = shoulder(swing)
+        beyond = np.linalg.norm(fetlock_targets[:, leg_index] - aimed_shoulder, axis=-1) - longest
+        helping = smoothstep((beyond + BLADE_REACH_MARGIN) / (2.0 * BLADE_REACH_MARGIN))
+        if helping.any():
+            swing = swing + helping * wrap(blade_swing(fetlock_targets[:, leg_index]) - swing)
         local[scapula] = quat.about_x(swing)
-        blade_world = quat.multiply(frame, local[scapula])
-        parent_rotations[:, leg_index] = blade_world
-        root_positions[:, leg_index] = top + quat.rotate(blade_world,
-                                                         offsets[leg.joint("humerus")])
+        parent_rotations[:, leg_index], root_positions[:, leg_index] = shoulder(swing)
         shoulder_reach = np.linalg.norm(fetlock_targets[:, leg_index]
                                         - root_positions[:, leg_index], axis=-1)
         carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
@@ -207,7 +232,6 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         if not leg.is_fore:
             swing[:, leg_index], bend[:, leg_index] = _coupled_hind(
                 skeleton, leg, target[:, leg_index], bend[:, leg_index])
-
 
     root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
     bend_rotations = quat.about_x(bend)
@@ -232,6 +256,29 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
                                                     pastern_world[:, leg_index])
         local[leg.joint("hoof")] = quat.about_x(coffin_flex[:, leg_index])
     return local, ~reached
+
+
+def _blade_swing(reach: np.ndarray, blade: complex, working: np.ndarray, longest: np.ndarray,
+                 rest_reach: complex) -> np.ndarray:
+    """The shoulder blade's swing (F,) rad about its top that puts a virtual leg below it, from
+    the point of shoulder, on `reach` (complex (F,), from the blade's top in its parent's leg
+    plane): a two-segment solve of the blade and a virtual segment, pointing the way the leg
+    below points at rest, of the leg's standing length `working` (F,) m.
+
+    Soft bounds (a hard clamp would kink the blade's motion where it engages): the virtual
+    segment lengthens (the elbow opens) where the blade would otherwise come within
+    BLADE_CLEARANCE of straight in line with it (where its angle would swing fast for a small
+    change of reach), and is never longer than `longest` (F,) m, the elbow all but straight."""
+    distance, blade_length = np.abs(reach), np.abs(blade)
+    clear = -blade_length * np.cos(BLADE_CLEARANCE) + np.sqrt(np.maximum(
+        distance ** 2 - (blade_length * np.sin(BLADE_CLEARANCE)) ** 2, 0.0))
+    length = soft_min(soft_max(soft_min(working, distance + blade_length, SOFT_LENGTH),
+                               clear, BLADE_SOFT), longest, SOFT_LENGTH)
+    virtual = rest_reach / np.abs(rest_reach) * length
+    blade_sign = np.sign(wrap(np.angle(rest_reach) - np.angle(blade)))
+    swing, _, _ = solve_two_segment(np.broadcast_to(blade, reach.shape), virtual, reach,
+                                    np.full(reach.shape, blade_sign))
+    return swing
 
 
 def _coupled_hind(skeleton: Skeleton, leg, target: np.ndarray,

@@ -13,17 +13,18 @@ from quadbake.analysis import preset_table
 SINGLE_FIGURE_TOLERANCE = 10.0
 
 # (gait, row of the kinematics table) held inside its band. Not yet met, and shown as such in the
-# README: the fore leg's stance peaks at walk and trot (shoulder past 145, elbow), the carpus's
-# walk range, the hip, stifle, tarsus and hind fetlock stance peaks, the trot's fore fetlock
-# range, the canter's trunk, neck and head pitch, the gallop's stance times.
+# README: the walk's elbow swing flexion, the hip, stifle, tarsus and hind fetlock stance
+# peaks, the canter's trunk, neck and head pitch, the gallop's stance times.
 HELD = [
     ("walk", "Fore fetlock, stance peak"), ("walk", "Fore fetlock, range"),
     ("walk", "Hip, swing flexion"), ("walk", "Carpus, stance peak"),
     ("walk", "Elbow, stance peak"), ("walk", "Tarsus, range"), ("walk", "Hind fetlock, range"),
+    ("walk", "Shoulder, stance peak"), ("walk", "Carpus, range"),
     ("walk", "Trunk pitch, range"), ("walk", "Neck pitch, range"), ("walk", "Head pitch, range"),
     ("walk", "Withers, vertical (mm)"), ("walk", "Sacrum, vertical (mm)"),
     ("walk", "Poll, vertical (mm)"),
     ("trot", "Carpus, range"), ("trot", "Tarsus, range"), ("trot", "Hind fetlock, range"),
+    ("trot", "Shoulder, stance peak"), ("trot", "Fore fetlock, range"),
     ("trot", "Trunk pitch, range"),
     ("trot", "Neck pitch, range"), ("trot", "Head pitch, range"),
     ("trot", "Fore hoof flight (cm)"), ("trot", "Hind hoof flight (cm)"),

@@ -141,7 +141,8 @@ def test_a_hoof_moves_only_as_far_as_its_swing_lets_it_and_lifts_before_the_body
     travel = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) / 100.0)])
     # Stances from -4 s to 0 s, from 0 s (after a swing of no length) to 6 s, from 6.5 s to 7 s.
     touchdown, liftoff = np.array([-4.0, 0.0, 6.5]), np.array([0.0, 6.0, 7.0])
-    planted, lifted = timeline.planted_spots(touchdown, liftoff, grid, travel, speed, reach=0.4)
+    planted, lifted = timeline.planted_spots(touchdown, liftoff, grid, travel, speed, 0.0 * grid,
+                                             reach=0.4)
     # The hoof that never lifted stays where it stood, and lifts once the body is 0.4 m past
     # it (at 5.4 s), not at 6 s ...
     assert planted[1] == planted[0] == 0.0
@@ -153,5 +154,5 @@ def test_a_hoof_moves_only_as_far_as_its_swing_lets_it_and_lifts_before_the_body
     stopping = 1.0 - speed
     stops = np.concatenate([[0.0], np.cumsum(0.5 * (stopping[1:] + stopping[:-1]) / 100.0)])
     spots, _ = timeline.planted_spots(np.array([4.8]), np.array([9.0]), grid, stops, stopping,
-                                      reach=0.4)
+                                      0.0 * grid, reach=0.4)
     assert spots[0] == pytest.approx(stops[-1], abs=1e-9)
