@@ -10,26 +10,22 @@ body:
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1         # the canter rocks once a stride
   bounce_phase: 0.2             # lowest with the diagonal pair down
-  pitch_deg: 2.5                # the rocking, forehand up after the lead: under the trunk pitch
-                                # range of 7-9 deg (Dunbar et al. 2008, as quoted); more makes the
-                                # shoulder snap at the leading fore's landing (see the notes)
+  pitch_deg: 4                  # the rocking, forehand up as the hinds land, down onto the lead:
+                                # trunk pitch range 7-9 deg (Dunbar et al. 2008, as quoted): 8
   pitches_per_stride: 1
   pitch_phase: 0.45             # forehand lowest as the leading fore takes the weight
+  pitch_pivot: 0.5              # not in the reference: the trunk rocks about its middle
 head:
   head_high_deg: -8             # not in the reference: head and neck stretched forward and lower
-  nod_deg: 5                    # not in the reference (its head and neck pitch ranges, 10 and 8
-                                # deg, are not met: see the notes)
-  head_oscillation: 1           # head_nods_per_stride 1
-  nod_phase: 0.4
+  nod_deg: 3                    # with the rocking: head and neck pitch ranges 10 and 8 deg
+  head_oscillation: 1           # (Dunbar et al. 2008, as quoted): 10 and 9. head_nods_per_stride 1
+  nod_phase: 0.7
 tail:
   swing_deg: 2
   tail_swing: 1
   carriage_deg: 15              # not in the reference: the tail carried higher as speed rises
 spine:
   m_osc_deg: 1.0
-  flex_deg: 1.5                 # not in the reference: the back flexes once a stride
-  flexes_per_stride: 1
-  flex_phase: 0.9               # rounded in the suspension, hinds coming under
 leg_action:
   carpus_flex_deg: 90
   hoof_flex_deg: 75

@@ -3,11 +3,11 @@
 # quadbake/reference/horse_gaits.yaml, gaits.gallop (Witte, Hirst & Wilson 2006), unless a comment says otherwise.
 name: gallop
 cycle: 1                        # phases and durations below are stride fractions
-stride_frequency_hz: 2.2        # stride_hz 2.0-2.4
-speed_m_s: 10.0                 # speed_m_s 9-17: a 4.6 m stride
+stride_frequency_hz: 2.1        # stride_hz 2.0-2.4
+speed_m_s: 10.0                 # speed_m_s 9-17: a 4.8 m stride
 body:
-  height_m: -0.09               # not in the reference: a galloping horse stretches low (and the
-                                # longer stance below needs the reach)
+  height_m: -0.11               # not in the reference: a galloping horse stretches low (and the
+                                # stances below need the reach)
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1
   bounce_phase: 0.3
@@ -32,11 +32,10 @@ leg_action:
   carpus_flex_deg: 100
   hoof_flex_deg: 80
 # sequence [LH, RH, LF, RF]; duty_factor fore 0.18-0.26, hind 0.22-0.29; stance 131 ms fore,
-# 143 ms hind at 9 m/s (Witte et al. 2006), 124 and 137 ms read at 10 m/s. 0.24 and 0.27 (108
-# and 122 ms at this stride) sit high in the first band and 12 % under the second: longer
-# stances would leave the legs short of their reach as --speed moves the gallop (see the notes).
+# 143 ms hind at 9 m/s (Witte et al. 2006), 124 and 137 ms read at 10 m/s. 0.245 and 0.285
+# (117 and 136 ms at this stride, 119 and 138 at 60 fps) sit high in both duty bands.
 legs:
-  hind_left:   {impact_phase: 0.00, impact_duration: 0.27, lift_m: 0.14}
-  hind_right:  {impact_phase: 0.10, impact_duration: 0.27, lift_m: 0.14}
-  front_left:  {impact_phase: 0.33, impact_duration: 0.24, lift_m: 0.18}
-  front_right: {impact_phase: 0.43, impact_duration: 0.24, lift_m: 0.18}
+  hind_left:   {impact_phase: 0.00, impact_duration: 0.285, lift_m: 0.14}
+  hind_right:  {impact_phase: 0.10, impact_duration: 0.285, lift_m: 0.14}
+  front_left:  {impact_phase: 0.33, impact_duration: 0.245, lift_m: 0.18}
+  front_right: {impact_phase: 0.43, impact_duration: 0.245, lift_m: 0.18}

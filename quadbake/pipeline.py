@@ -223,6 +223,9 @@ MOST_PARTS = 8  # a span cut at once into at most this many
 # Where a span is played to check it: a chord strays furthest near its middle, where these two
 # points see 8/9 of a parabola's peak (the margin below 1 mm covers the rest).
 CHECKED_AT = (1.0 / 3.0, 2.0 / 3.0)
+# A span in which a hoof lands or lifts is also played near its ends, where the toe can dip
+# below the ground beside the planted key.
+CHECKED_NEAR_LANDING = (0.1, 0.2, 0.8, 0.9)
 
 
 def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
@@ -288,7 +291,8 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     for _ in range(SPLITS):
         drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
-                                  rotations, check, played_at=CHECKED_AT)
+                                  rotations, check, played_at=CHECKED_AT,
+                                  also_where_landing=CHECKED_NEAR_LANDING)
         stray = np.max(np.maximum(drift, sink), axis=1)
         bad = stray > BETWEEN_KEYS_M
         if not bad.any():

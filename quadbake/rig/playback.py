@@ -37,12 +37,14 @@ def _between(translations: np.ndarray, rotations: np.ndarray, span: np.ndarray,
 
 def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.ndarray,
                 rotations: np.ndarray, spans: np.ndarray | None = None,
-                played_at: tuple[float, ...] = PLAYED_AT) -> tuple[np.ndarray, np.ndarray]:
+                played_at: tuple[float, ...] = PLAYED_AT,
+                also_where_landing: tuple[float, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
     """How far each hoof strays between keys: (S, L) drift and (S, L) sink, m, per span.
 
     translations (K, J, 3), rotations (K, J, 4): the keys of a clip, local; spans (S,): the
     spans k -> k + 1 to play (every one by default), each at `played_at` (fractions of the
-    span). Drift: how far a toe
+    span), and a span in which a hoof lands or lifts (down at one key only, where its toe can
+    dip below the ground near the planted end) at `also_where_landing` too. Drift: how far a toe
     down at both keys of a span strays from the line between where they put it (a planted toe:
     from its spot; an in-place clip's sliding toe: from its slide), 0 for the others; sink: how
     far any toe goes below the ground (0 where it stays above).
@@ -57,12 +59,19 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     planted = (first[..., 1] < PLANTED_HEIGHT) & (last[..., 1] < PLANTED_HEIGHT)
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
-    for along in played_at:
+    landing = np.flatnonzero(np.any((first[..., 1] < PLANTED_HEIGHT)
+                                    != (last[..., 1] < PLANTED_HEIGHT), axis=1))
+    plays = [(slice(None), along) for along in played_at]
+    if len(landing):
+        plays += [(landing, along) for along in also_where_landing]
+    for which, along in plays:
+        played = spans[which]
         toes = _toes(chain_parents, chain_hooves,
-                     *_between(translations, rotations, spans, np.full(len(spans), along)))
-        chord = first + along * (last - first)
-        drift = np.maximum(drift, np.where(planted, np.linalg.norm(toes - chord, axis=-1), 0.0))
-        sink = np.maximum(sink, -toes[..., 1])
+                     *_between(translations, rotations, played, np.full(len(played), along)))
+        chord = first[which] + along * (last[which] - first[which])
+        drift[which] = np.maximum(drift[which], np.where(
+            planted[which], np.linalg.norm(toes - chord, axis=-1), 0.0))
+        sink[which] = np.maximum(sink[which], -toes[..., 1])
     return drift, sink
 
 

@@ -14,7 +14,7 @@ SINGLE_FIGURE_TOLERANCE = 10.0
 
 # (gait, row of the kinematics table) held inside its band. Not yet met, and shown as such in the
 # README: the walk's elbow swing flexion, the hip, stifle, tarsus and hind fetlock stance
-# peaks, the canter's trunk, neck and head pitch, the gallop's stance times.
+# peaks.
 HELD = [
     ("walk", "Fore fetlock, stance peak"), ("walk", "Fore fetlock, range"),
     ("walk", "Hip, swing flexion"), ("walk", "Carpus, stance peak"),
@@ -28,9 +28,11 @@ HELD = [
     ("trot", "Trunk pitch, range"),
     ("trot", "Neck pitch, range"), ("trot", "Head pitch, range"),
     ("trot", "Fore hoof flight (cm)"), ("trot", "Hind hoof flight (cm)"),
-    ("canter", "Shoulder, stance peak"),
+    ("canter", "Shoulder, stance peak"), ("canter", "Trunk pitch, range"),
+    ("canter", "Neck pitch, range"), ("canter", "Head pitch, range"),
     ("gallop", "Shoulder, stance peak"), ("gallop", "Trunk pitch, range"),
     ("gallop", "Neck pitch, range"), ("gallop", "Head pitch, range"),
+    ("gallop", "Fore stance (ms)"), ("gallop", "Hind stance (ms)"),
 ]
 ROWS = {heading: (path, where) for heading, path, where in preset_table.KINEMATIC_ROWS}
 

@@ -147,15 +147,15 @@ def test_every_root_motion_mode_gives_the_same_model_space_pose(gait):
 @pytest.mark.parametrize("fps", [30, 24])
 @pytest.mark.parametrize("gait", ALL_PRESETS)
 def test_between_keys_as_an_engine_plays_them_planted_hooves_hold_within_a_millimetre(
-        monkeypatch, gait, fps):
+        gait, fps):
     """Played as engines play a clip (translations linearly, rotations by slerp, joint by joint)
     at 19 points of every span, far more finely than the bake checks them: no planted hoof
     strays 1 mm from its spot, no toe sinks 1 mm below the ground. Every preset and sequence, at
     the default fps and at 24."""
     clip = baked(gait, fps=fps).clip
-    monkeypatch.setattr(playback, "PLAYED_AT", tuple(np.linspace(0.05, 0.95, 19)))
     drift, sink = playback.hoof_strays(horse().parents, horse().hoof_joints,
-                                       clip.local_translations, clip.local_rotations)
+                                       clip.local_translations, clip.local_rotations,
+                                       played_at=tuple(np.linspace(0.05, 0.95, 19)))
     assert drift.max() <= 1e-3 and sink.max() <= 1e-3, (drift.max(), sink.max())
 
 
