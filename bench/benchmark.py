@@ -92,7 +92,7 @@ def in_process_stages(repeats: int) -> dict:
             rig = skeleton_file.load(resources.find_skeleton("horse"))
             settings = Settings(fps=60, seconds=10.0)
             track, times, _ = timed("sampling set-up (track, key times)",
-                                    lambda: pipeline.sampling(gait, settings))
+                                    lambda: pipeline.sampling(gait, settings, rig.joint_count))
             pose = timed("model, leg IK, hoof FK (pose)",
                          lambda: pipeline.pose_in_chunks(track, rig, times))
             clip = timed("clip assembly", lambda: pipeline._clip(track, rig, times, pose, settings))

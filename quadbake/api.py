@@ -96,7 +96,7 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
                fps: int = 30, cycles: int = 1, seconds: float | None = None,
                root_motion: str = "travel", speed: float | None = None, layers: bool = False,
                tolerance_mm: float | None = None, bvh_units: str = "m", report: bool = False,
-               plot: str | None = None, jobs: int | None = 1,
+               plot: str | None = None, jobs: int | None = 1, strict: bool = False,
                on_outcome: Callable[[batch.Outcome, int, int], None] | None = None
                ) -> list[batch.Outcome]:
     """Bake gaits and write them, as the command line does.
@@ -106,7 +106,9 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
     animation each) or a folder ending in "/" (`<folder>/<gait>.<format>` for each format in
     `formats`, default glb). tolerance_mm: glTF key reduction. report: measure each clip (the
     Outcome's `reports`). plot: a PNG file or a folder for footfall diagrams. jobs: processes
-    (None: the machine's cores); the files are byte-identical either way. on_outcome: called
+    (None: the machine's cores); the files are byte-identical either way. strict: a gait whose
+    bake measured a problem (its Outcome's `warnings`) writes nothing, its warnings its
+    errors. on_outcome: called
     as each job finishes, in order, with its Outcome, the jobs finished and the jobs in all
     (one job per gait for a folder, one for a file). A failing gait or file is an error line
     in its Outcome; the others are still written. Returns every Outcome, in order.
@@ -127,12 +129,16 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
                             "speed", argument="gait")
     planned = batch.plan(names, os.fspath(output), list(formats) if formats else None,
                          plot=plot, speed_m_s=speed, skeleton_name=skeleton, base_layer=layers)
+    if tolerance_mm is not None and not any(export.FORMATS[name].several_clips
+                                            for job in planned for _, name in job.outputs):
+        raise QuadbakeError("reduces glTF keys, and no output is glTF (USD and BVH key every "
+                            "frame)", argument="tolerance_mm")
     options = export.Options(bvh_units_per_metre=export.BVH_UNITS[bvh_units])
     outcomes = []
     with interrupts.held():
         from . import parallel
     results = parallel.run_all(planned, workers, skeleton, settings, options, report,
-                               None if tolerance_mm is None else tolerance_mm / 1000.0)
+                               None if tolerance_mm is None else tolerance_mm / 1000.0, strict)
     try:
         for outcome in results:
             outcomes.append(outcome)

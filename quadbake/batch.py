@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 
 from . import export, interrupts
 from .errors import QuadbakeError
-from .files import check_folder
+from .files import check_can_make, check_folder
 from .inputs import resources
 from .settings import Settings
 
@@ -39,14 +39,17 @@ class Job:
 
 @dataclass(frozen=True)
 class Outcome:
-    """What became of a job: the files written, (name, frames, keys) of each clip baked, what
-    each bake measured (where asked), and each error (the bake's, or each failed output's)."""
+    """What became of a job: the files written, (name, frames, keys, joint keys kept by key
+    reduction or None) of each clip baked, what each bake measured (where asked), each error (the bake's, or each failed
+    output's) and each warning (a problem the bake measured, or an option that had no effect on
+    it)."""
 
     job: Job
     written: tuple[Path, ...]
-    clips: tuple[tuple[str, int, int], ...]
+    clips: tuple[tuple[str, int, int, int | None], ...]
     reports: tuple[dict, ...]
     errors: tuple[QuadbakeError, ...]
+    warnings: tuple[QuadbakeError, ...] = ()
 
 
 def expand_gaits(names: list[str]) -> list[Path]:
@@ -107,9 +110,7 @@ def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
         return [None] * len(gaits)
     if is_folder_output(plot):
         folder = Path(plot)
-        if not folder.parent.is_dir():
-            raise QuadbakeError(f"folder {str(folder.parent)!r} does not exist", file=plot,
-                                argument="plot")
+        check_can_make(folder, plot)
         return [folder / f"{gait.stem}.png" for gait in gaits]
     if len(gaits) > 1:
         raise QuadbakeError(f"one plot file for {len(gaits)} gaits; give a folder (out/)",
@@ -129,8 +130,7 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
         folder = Path(output)
         if folder.exists() and not folder.is_dir():
             raise QuadbakeError("is a file; expected a folder", file=output)
-        if not folder.parent.is_dir():
-            raise QuadbakeError(f"folder {str(folder.parent)!r} does not exist", file=output)
+        check_can_make(folder, output)
         stems = [gait.stem for gait in gaits]
         twice = sorted({stem for stem in stems if stems.count(stem) > 1})
         if twice:
@@ -144,9 +144,15 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
         raise QuadbakeError(f"several formats ({', '.join(chosen)}) need a folder (out/)",
                             file=output)
     name = chosen[0] if chosen else export.format_of(path)
+    export.check_agrees(path, name)
     if len(gaits) > 1 and not export.FORMATS[name].several_clips:
         raise QuadbakeError(f"{name} holds one clip per file; give a folder (out/) for "
                             f"{len(gaits)} gaits", file=output)
+    stems = [gait.stem for gait in gaits]
+    twice = sorted({stem for stem in stems if stems.count(stem) > 1})
+    if twice:
+        raise QuadbakeError(f"two animations in one file would both be named "
+                            f"{', '.join(twice)}", file=output, argument="gait")
     check_folder(path)
     return [Job(tuple(gaits), ((path, name),))]
 
@@ -161,10 +167,12 @@ class BakedJob:
     clips: tuple[Clip, ...]
     # The same clips with glTF's keys reduced (tolerance), where a glTF output asks for them.
     reduced: tuple[Clip, ...] | None
-    clip_keys: tuple[tuple[str, int, int], ...]  # (name, frames, keys) of each clip baked
+    # (name, frames, keys, joint keys kept by key reduction or None) of each clip baked
+    clip_keys: tuple[tuple[str, int, int, int | None], ...]
     reports: tuple[dict, ...]
     plots: tuple[Path, ...]  # drawn
     error: QuadbakeError | None  # when the bake failed
+    warnings: tuple[QuadbakeError, ...] = ()
 
 
 def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = False,
@@ -178,9 +186,10 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
         from .model.spec import GaitSpec
         from .rig.skeleton import hip_height
     reports: list[dict] = []
-    clip_keys: list[tuple[str, int, int]] = []
+    clip_keys: list[tuple[str, int, int, int | None]] = []
     clips: list[Clip] = []
     plots: list[Path] = []
+    warnings: list[QuadbakeError] = []
     try:
         skeleton = skeleton_file.load(resources.find_skeleton(skeleton_name))
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
@@ -192,13 +201,18 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
                 gait_spec = speed.at_speed(gait_spec, job.speed, hip_height(skeleton))
             result = pipeline.bake(gait_spec, skeleton, settings)
             clips.extend(result.clips)
-            clip_keys.append((result.clip.name, result.clip.frame_count, result.clip.key_count))
+            clip_keys.append((result.clip.name, result.clip.frame_count, result.clip.key_count,
+                              None))
+            warnings.extend(_ignored(gait_spec, settings, str(gait)))
+            # BVH keys whole frames alone: its hooves stray as its frames let them.
+            frames_only = any(name == "bvh" for _, name in job.outputs)
+            warnings.extend(QuadbakeError(line) for line in result.warnings(frames_only))
             if measure:
                 reports.append(result.report)
             if plot_path is not None:
                 with interrupts.held():
                     from .analysis import plot  # matplotlib: only for plots
-                plot_path.parent.mkdir(exist_ok=True)
+                plot_path.parent.mkdir(parents=True, exist_ok=True)
                 plot.write(plot_path, result.clip, skeleton)
                 plots.append(plot_path)
         reduced = None
@@ -208,11 +222,34 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
             with interrupts.held():
                 from .reduce import reduce_keys
             reduced = tuple(reduce_keys(clip, skeleton, tolerance_m) for clip in clips)
+            # How many joint keys the glTF keeps, for the summary.
+            kept = {clip.name: clip.metadata["key_reduction"]["keys_after"] for clip in reduced}
+            clip_keys = [(name, frames, keys, kept[name]) for name, frames, keys, _ in clip_keys]
     except QuadbakeError as error:
         return BakedJob(job, None, (), None, tuple(clip_keys), tuple(reports), tuple(plots),
-                        error)
+                        error, tuple(warnings))
     return BakedJob(job, skeleton, tuple(clips), reduced, tuple(clip_keys), tuple(reports),
-                    tuple(plots), None)
+                    tuple(plots), None, tuple(warnings))
+
+
+def _ignored(gait_spec, settings: Settings, source: str) -> list[QuadbakeError]:
+    """Warnings for the options that had no effect on this gait's bake."""
+    from .model.spec import GaitSpec
+    warnings = []
+    steady = isinstance(gait_spec, GaitSpec) and gait_spec.is_steady
+    if settings.cycles != 1 and not steady:
+        warnings.append(QuadbakeError(
+            "has no effect: a sequence or a gait with animated values plays its own seconds "
+            "(or --seconds)", file=source, argument="cycles"))
+    if settings.base_layer:
+        layered = gait_spec.user_layer if isinstance(gait_spec, GaitSpec) else \
+            gait_spec.user_layer + tuple(entry for item in gait_spec.items
+                                         for entry in item.spec.user_layer)
+        if not layered:
+            warnings.append(QuadbakeError(
+                "has no effect: the gait has no user_layer, so its base is the clip itself",
+                file=source, argument="layers"))
+    return warnings
 
 
 def write_output(baked: BakedJob, output: tuple[Path, str],
@@ -222,7 +259,6 @@ def write_output(baked: BakedJob, output: tuple[Path, str],
     clips = baked.reduced if baked.reduced is not None and export.FORMATS[name].several_clips \
         else baked.clips
     try:
-        path.parent.mkdir(exist_ok=True)
         export.write(path, baked.skeleton, list(clips), name, options)
     except QuadbakeError as error:
         return error
@@ -230,16 +266,20 @@ def write_output(baked: BakedJob, output: tuple[Path, str],
 
 
 def run(job: Job, skeleton_name: str, settings: Settings, options: export.Options,
-        measure: bool = False, tolerance_m: float | None = None) -> Outcome:
+        measure: bool = False, tolerance_m: float | None = None,
+        strict: bool = False) -> Outcome:
     """Bake one job and write each of its outputs; every output is tried whatever became of
-    the others."""
+    the others. `strict`: a job with warnings writes nothing, its warnings its errors."""
     baked = bake_job(job, skeleton_name, settings, measure, tolerance_m)
     if baked.error is not None:
-        return Outcome(job, baked.plots, baked.clip_keys, baked.reports, (baked.error,))
+        return Outcome(job, baked.plots, baked.clip_keys, baked.reports, (baked.error,),
+                       baked.warnings)
+    if strict and baked.warnings:
+        return Outcome(job, baked.plots, baked.clip_keys, baked.reports, baked.warnings)
     errors = [write_output(baked, output, options) for output in job.outputs]
     written = tuple(path for (path, _), error in zip(job.outputs, errors) if error is None)
     return Outcome(job, baked.plots + written, baked.clip_keys, baked.reports,
-                   tuple(error for error in errors if error is not None))
+                   tuple(error for error in errors if error is not None), baked.warnings)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
@@ -261,6 +301,6 @@ def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
                 from .analysis import plot
                 target = (Path(plot_to) / f"{path.stem}_{clip.name}.png"
                           if is_folder_output(plot_to) else Path(plot_to))
-                target.parent.mkdir(exist_ok=True)
+                target.parent.mkdir(parents=True, exist_ok=True)
                 plot.write(target, clip, rig)
     return measured

@@ -28,7 +28,7 @@ FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": 
          "fps": "--fps", "cycles": "--cycles", "seconds": "--seconds",
          "root_motion": "--root-motion", "layers": "--layers", "tolerance_mm": "--tolerance",
          "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "report": "--report",
-         "plot": "--plot", "measure": "--measure"}
+         "plot": "--plot", "measure": "--measure", "strict": "--strict"}
 
 EXAMPLES = """
 \b
@@ -146,6 +146,11 @@ def _fail(message: str) -> None:
               is_flag=False, flag_value="gait",
               help="Print the JSON Schema of gait specs (or of skeleton templates: "
                    "--print-json-schema skeleton), and exit.")
+@click.option("--strict", is_flag=True,
+              help="Treat every warning (a problem the bake measured, an option without "
+                   "effect) as an error: exit 2 and no file for that gait (for CI).")
+@click.option("-q", "--quiet", is_flag=True,
+              help="Print no summary line (errors and warnings still go to stderr).")
 @click.option("--list-presets", is_flag=True, help="List the bundled gaits and skeletons.")
 @click.option("--preset-table", "preset_table_kind",
               type=click.Choice(["timing", "kinematics"]), is_flag=False, flag_value="timing",
@@ -156,9 +161,14 @@ def _fail(message: str) -> None:
 @click.pass_context
 def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_motion,
          in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to,
-         measure_paths, print_spec_reference, json_schema, list_presets, preset_table_kind):
+         measure_paths, print_spec_reference, json_schema, strict, quiet, list_presets,
+         preset_table_kind):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     mode = _mode(context)
+    if in_place and context.get_parameter_source("root_motion") is not \
+            click.core.ParameterSource.DEFAULT and root_motion != "in-place":
+        raise click.UsageError(f"--in-place and --root-motion {root_motion} ask for different "
+                               "root motions; give one")
     if mode == "print_spec_reference":
         from .inputs import gait_file
         click.echo(gait_file.reference_text(), nl=False)
@@ -177,14 +187,14 @@ def main(context, gait_names, skeleton_name, output, formats, fps, cycles, root_
         _write_report(report, api.measure(measure_paths, plot=plot_to))
     else:
         _bake(gait_names, skeleton_name, output, formats, fps, cycles,
-              "in_place" if in_place else root_motion, seconds, layers, tolerance_mm, jobs,
-              bvh_units, speed_m_s, report, plot_to)
+              "in_place" if in_place else root_motion.replace("-", "_"), seconds, layers,
+              tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to, strict, quiet)
 
 
 # Each mode but baking, with the options it takes beside it.
 MODES = {
     "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table_kind": (),
-    "measure_paths": ("report", "plot_to"),
+    "measure_paths": ("report", "plot_to", "quiet"),
 }
 
 
@@ -218,7 +228,7 @@ def _check_report(report: Path | None) -> None:
 
 
 def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, seconds, layers,
-          tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to) -> None:
+          tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to, strict, quiet) -> None:
     if not gait_names and speed_m_s is None:
         raise click.UsageError("missing --gait (a preset name, a YAML file or a folder) or "
                                "--speed")
@@ -241,17 +251,25 @@ def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, 
             skeleton=skeleton_name, fps=fps, cycles=cycles, seconds=seconds,
             root_motion=root_motion, speed=speed_m_s, layers=layers, tolerance_mm=tolerance_mm,
             bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
-            on_outcome=show)
+            strict=strict, on_outcome=show)
     failed = [outcome for outcome in outcomes if outcome.errors]
+    for outcome in outcomes:
+        if not (strict and outcome.errors):  # under --strict the warnings are the errors
+            for warning in outcome.warnings:
+                click.echo(f"quadbake: warning: {warning.one_line(FLAGS)}", err=True)
     for error in (error for outcome in failed for error in outcome.errors):
         click.echo(f"quadbake: error: {error.one_line(FLAGS)}", err=True)
     if report is not None:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
-    if len(outcomes) == 1 and not failed:
+    if quiet:
+        pass
+    elif len(outcomes) == 1 and not failed:
         clips = outcomes[0].clips
-        what = (f"{clips[0][0]}: {clips[0][1]} frames at {fps} fps, "
-                f"{(clips[0][1] - 1) / fps:.3f} s, {clips[0][2]} keys" if len(clips) == 1 else
+        name, frames, keys, kept = clips[0]
+        what = (f"{name}: {frames} frames at {fps} fps, {(frames - 1) / fps:.3f} s, {keys} keys"
+                + (f", {kept} joint keys kept by --tolerance" if kept is not None else "")
+                if len(clips) == 1 else
                 f"{len(clips)} clips: {', '.join(name for name, *_ in clips)}")
         click.echo(f"quadbake: wrote {', '.join(map(str, written))} ({what})", err=True)
     elif len(outcomes) > 1:

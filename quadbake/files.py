@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import glob
 import os
 import tempfile
+import time
 from pathlib import Path
 from typing import Callable
 
@@ -11,16 +13,46 @@ from .errors import QuadbakeError
 
 
 def check_folder(path: Path) -> None:
-    """Fail early, before any work, if `path` could not be written for want of its folder."""
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise QuadbakeError(f"folder {str(folder)!r} does not exist", file=str(path))
+    """Fail early, before any work, if `path` could not be written: it is a folder, or the
+    folders it needs (made as it is written) cannot be made where they would go."""
     if path.is_dir():
         raise QuadbakeError("is a folder; expected a file name", file=str(path))
+    check_can_make(path.parent if str(path.parent) else Path("."), str(path))
+
+
+def check_can_make(folder: Path, named: str) -> None:
+    """Fail if `folder` is not a folder that exists or could be made, and written in: its
+    nearest existing ancestor must be a folder this process may write in."""
+    existing = folder
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise QuadbakeError(f"{str(existing)!r} is a file; expected a folder", file=named)
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise QuadbakeError(f"cannot write in folder {str(existing)!r} (permission denied)",
+                            file=named)
+
+
+# A temporary file a run leaves beside its target: `.<stem>.<random>.partial<suffix>`; one older
+# than this (s) is an earlier run's, killed before it could remove it.
+STALE_S = 60.0
+
+
+def _remove_stale(folder: Path, path: Path) -> None:
+    """Remove what killed runs left while writing `path`: its temporaries older than STALE_S
+    (a run still writing one keeps it fresh: it was made when that write began)."""
+    started = time.time()
+    for stale in folder.glob(f".{glob.escape(path.stem)}.*.partial{glob.escape(path.suffix)}"):
+        try:
+            if started - stale.stat().st_mtime > STALE_S:
+                stale.unlink()
+        except OSError:
+            pass
 
 
 def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
-    """Call write(temporary_path) beside `path`, then rename it over `path`.
+    """Call write(temporary_path) beside `path`, then rename it over `path`, making the folders
+    it needs; an earlier run's stale temporaries for `path` are removed first.
 
     write may replace the (empty) temporary file rather than write into it.
 
@@ -29,6 +61,11 @@ def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
     """
     check_folder(path)
     folder = path.parent if str(path.parent) else Path(".")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise QuadbakeError(f"cannot make its folder ({error.strerror})", file=str(path)) from None
+    _remove_stale(folder, path)
     try:
         # The real suffix goes last: some libraries (usd-core) pick the format from it.
         handle, temporary = tempfile.mkstemp(prefix=f".{path.stem}.",

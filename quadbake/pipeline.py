@@ -118,7 +118,8 @@ class BakeResult:
     need them; local translations (K, J, 3) m, local rotations (K, J, 4) (x, y, z, w)).
     skeleton: the Skeleton they animate. track: the gait's values over time.
     frames_per_stride: of a looping clip, else None. unreached: (F, L) bool, the frames whose
-    hoof target a leg could not reach (clamped, never NaN).
+    hoof target a leg could not reach (clamped, never NaN). between_keys_m: the most a hoof
+    strays between the clip's keys where the bake checked them.
     """
 
     clip: Clip
@@ -127,6 +128,15 @@ class BakeResult:
     skeleton: Skeleton
     frames_per_stride: int | None
     unreached: np.ndarray
+    between_keys_m: float = 0.0
+
+    def warnings(self, frames_only: bool = False) -> list[str]:
+        """One line per problem the bake measured (analysis/trouble.py): legs out of reach,
+        slip, toes below the ground, duty factors off the published ones, an open loop,
+        hooves straying between keys (between whole frames alone where `frames_only`: BVH)."""
+        from .analysis.trouble import bake_trouble
+        return bake_trouble(self.clip, self.skeleton, self.unreached, self.between_keys_m,
+                            self.frames_per_stride is not None, frames_only)
 
     @cached_property
     def report(self) -> dict:
@@ -151,6 +161,7 @@ class BakeResult:
         from . import export
         path = Path(path)
         name = export.check_format(format) if format else export.format_of(path)
+        export.check_agrees(path, name)
         clips = self.clips
         if bvh_units not in export.BVH_UNITS:
             raise QuadbakeError(f"bvh_units {bvh_units!r}; expected one of "
@@ -166,14 +177,16 @@ class BakeResult:
         return path
 
 
-def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.ndarray, int | None]:
+def sampling(gait: GaitSpec | Sequence, settings: Settings,
+             joints: int) -> tuple[Track, np.ndarray, int | None]:
     """The track to sample, the key times, and the frames per stride of a looping clip (None
     for a clip that does not loop).
 
     A steady gait loops over whole strides of whole frames: its stride frequency is rounded so a
     stride is a whole number of frames (clip.loop_timing), over settings.cycles strides or the
     whole strides nearest settings.seconds. Anything that changes over time plays for its own
-    length: settings.seconds, else the sequence's seconds or the last key's time.
+    length: settings.seconds, else the sequence's seconds or the last key's time. A clip of a
+    `joints`-joint skeleton too large to bake (check_size) is an error before any allocation.
     """
     if isinstance(gait, GaitSpec) and gait.is_steady:
         cycles = settings.cycles
@@ -181,12 +194,34 @@ def sampling(gait: GaitSpec | Sequence, settings: Settings) -> tuple[Track, np.n
             stride = loop_timing(gait.stride_frequency, settings.fps, 1).stride_frequency
             cycles = max(1, int(round(settings.seconds * stride)))
         timing = loop_timing(gait.stride_frequency, settings.fps, cycles)
+        check_size(timing.frames_per_stride * cycles + 1, joints, settings.fps)
         steady = replace(gait, stride_frequency=timing.stride_frequency)
         times = timing.key_times()
         return track_of(steady, float(times[-1])), times, timing.frames_per_stride
     track = track_of(gait, settings.seconds)
     frames = max(1, int(round(track.duration * settings.fps)))
+    check_size(frames + 1, joints, settings.fps)
     return track, np.arange(frames + 1) / settings.fps, None
+
+
+# The most memory (bytes) a clip's keys may take while it is baked and written: its pose (3 + 4
+# float64 a joint a key), the keys between frames and the writer's own copy take about twice
+# that. 8 GiB: about eight hours of the horse at 60 fps.
+MOST_CLIP_BYTES = 8 * 2 ** 30
+BYTES_PER_JOINT_FRAME = 2 * 7 * 8
+
+
+def check_size(frames: int, joints: int, fps: int) -> None:
+    """A QuadbakeError, before anything is allocated, where a clip of `frames` frames of
+    `joints` joints would take more than MOST_CLIP_BYTES."""
+    needed = frames * joints * BYTES_PER_JOINT_FRAME
+    if needed > MOST_CLIP_BYTES:
+        hours = MOST_CLIP_BYTES / (joints * BYTES_PER_JOINT_FRAME * fps * 3600)
+        raise QuadbakeError(
+            f"a clip of {frames:,} frames ({(frames - 1) / fps:,.0f} s at {fps} fps) of "
+            f"{joints} joints would take about {needed / 2 ** 30:,.0f} GiB; the most a bake "
+            f"takes is {MOST_CLIP_BYTES / 2 ** 30:g} GiB (about {hours:.1f} hours at {fps} fps): "
+            "ask for fewer seconds or cycles, or a lower fps")
 
 
 # Frames posed at a time: bounds the working memory of long clips (every array of a pose is a few
@@ -229,28 +264,31 @@ CHECKED_NEAR_LANDING = (0.1, 0.2, 0.8, 0.9)
 
 
 def keyed_pose(track: Track, skeleton: Skeleton, frames: np.ndarray,
-               with_layer: bool = True) -> tuple[np.ndarray, Pose]:
-    """The key times (K,) and the pose at them: every frame of `frames`, and the keys between
-    frames that the hooves need (_split_where_hooves_stray), judged on the travelling pose,
-    where planted hooves stand still. CHUNK_FRAMES frames at a time, so that long clips keep
+               with_layer: bool = True) -> tuple[np.ndarray, Pose, float]:
+    """The key times (K,), the pose at them (every frame of `frames`, and the keys between
+    frames that the hooves need: _split_where_hooves_stray, judged on the travelling pose,
+    where planted hooves stand still) and the most (m) a hoof strays between them where the
+    split checked. CHUNK_FRAMES frames at a time, so that long clips keep
     bounded working memory; rotations hemisphere-continuous along the whole clip; `unreached`
     of the frames alone."""
     last = len(frames) - 1
     keys = _Keys(skeleton.joint_count)
     unreached = []
     previous = None
+    worst = 0.0
     for start in range(0, last, CHUNK_FRAMES):
         stop = min(start + CHUNK_FRAMES, last)  # frames start ..= stop; the next chunk starts at stop
         posed = pose(track, skeleton, frames[start:stop + 1], with_layer)
-        times, translations, rotations = _split_where_hooves_stray(
+        times, translations, rotations, strays = _split_where_hooves_stray(
             track, skeleton, frames[start:stop + 1], posed, with_layer)
+        worst = max(worst, strays)
         rotations = quat.hemisphere_continuous(rotations, previous)
         keep = slice(None) if stop == last else slice(0, -1)
         keys.append(times[keep], translations[keep], rotations[keep],
                     expected=round(len(times) / (stop - start) * (last - start)))
         unreached.append(posed.unreached[keep if stop == last else slice(0, -1)])
         previous = rotations[keep][-1]
-    return keys.times(), Pose(*keys.pose(), np.concatenate(unreached))
+    return keys.times(), Pose(*keys.pose(), np.concatenate(unreached)), worst
 
 
 class _Keys:
@@ -283,20 +321,25 @@ class _Keys:
 
 
 def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
-                              with_layer: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Key times, translations and rotations of one chunk, with the keys its hooves need. A
-    chord's error grows with the square of its span, so a span that strays e is cut into
-    ceil(sqrt(e / BETWEEN_KEYS_M)) equal parts at once; the new spans are checked again."""
+                              with_layer: bool
+                              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Key times, translations and rotations of one chunk, with the keys its hooves need, and
+    the most (m) any hoof strays between them where checked. A chord's error grows with the
+    square of its span, so a span that strays e is cut into ceil(sqrt(e / BETWEEN_KEYS_M))
+    equal parts at once; the new spans are checked again."""
     translations, rotations = keyed.local_translations, keyed.local_rotations
     check = np.arange(len(times) - 1)
-    for _ in range(SPLITS):
+    worst = 0.0  # of the spans that are kept
+    for round_ in range(SPLITS + 1):
         drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
                                   rotations, check, played_at=CHECKED_AT,
                                   also_where_landing=CHECKED_NEAR_LANDING)
         stray = np.max(np.maximum(drift, sink), axis=1)
         bad = stray > BETWEEN_KEYS_M
-        if not bad.any():
+        if round_ == SPLITS or not bad.any():  # the spans of the last cuts, checked, are kept
+            worst = max(worst, float(stray.max(initial=0.0)))
             break
+        worst = max(worst, float(stray[~bad].max(initial=0.0)))
         check, parts = check[bad], np.minimum(np.ceil(np.sqrt(stray[bad] / BETWEEN_KEYS_M)),
                                               MOST_PARTS).astype(int)
         span_of = np.repeat(np.arange(len(check)), parts - 1)
@@ -313,21 +356,22 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
         # The new spans: each cut span's parts, at their new places.
         placed = np.argsort(order)[len(order) - len(added_times):]
         check = np.unique(np.concatenate([placed - 1, placed]))
-    return times, translations, rotations
+    return times, translations, rotations, worst
 
 
 def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> BakeResult:
     """Sample the gait into a clip, keyed at every frame and between frames where a planted
     hoof needs it; its report measures what came out."""
-    track, frames, frames_per_stride = sampling(gait, settings)
-    times, result = keyed_pose(track, skeleton, frames)
+    track, frames, frames_per_stride = sampling(gait, settings, skeleton.joint_count)
+    times, result, between_keys_m = keyed_pose(track, skeleton, frames)
     clip = _clip(track, skeleton, times, result, settings)
     base = None
     if settings.base_layer:
         base_pose = pose_in_chunks(track, skeleton, times, with_layer=False)
         base = replace(_clip(track, skeleton, times, base_pose, settings),
                        name=f"{track.name}_base")
-    return BakeResult(clip, base, track, skeleton, frames_per_stride, result.unreached)
+    return BakeResult(clip, base, track, skeleton, frames_per_stride, result.unreached,
+                      between_keys_m)
 
 
 def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
@@ -343,7 +387,7 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
     metadata = {
         "generator": "quadbake",
         "gait": track.name,
-        "root_motion": settings.root_motion,
+        "root_motion": settings.root_motion.replace("_", "-"),  # as the command line spells it
         "speed_m_s": float(travel[-1] - travel[0]) / duration if duration > 0 else 0.0,
         "fps": settings.fps,
         "looping": track.is_steady,

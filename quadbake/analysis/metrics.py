@@ -112,7 +112,7 @@ class HoofEvents:
 
     heights: (F, L) m, the toes' heights at every key. stances: per leg name, [(touchdown s,
     lift-off s, slip m)] with times from the clip's start (a stance across the loop's seam ends
-    after `period`). speed: m/s, the root's travel plus the planted hooves' slide. slips: per
+    after `period`). speed: m/s, the body's travel plus the planted hooves' slide. slips: per
     leg name, the largest slip (m) of any stretch on the ground, the stances at a clip's ends
     included, which a clip that does not loop leaves out of `stances`.
     """
@@ -141,9 +141,12 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     hooves = positions[:, rig.hoof_joints]
     heights = hooves[..., 1]
 
-    # Speed: the root's travel, plus how fast planted hooves slide back (an in-place clip). The
-    # median over frames on the ground ignores the odd frame of a hoof just touching down.
-    root_travel = positions[-1, 0] - positions[0, 0]
+    # Speed: the body's travel (the pelvis's, which carries it in every root motion mode; the
+    # root's where the rig has no pelvis), plus how fast planted hooves slide back (an in-place
+    # clip). The median over frames on the ground ignores the odd frame of a hoof just touching
+    # down.
+    body = body_joint(rig)
+    root_travel = positions[-1, body] - positions[0, body]
     down = heights < CONTACT_HEIGHT
     planted = down[:-1] & down[1:]
     velocity = np.diff(hooves[..., 2], axis=0) / step
@@ -309,12 +312,29 @@ def _body_rhythm(clip: Clip, rig: Rig, positions: np.ndarray, strides: int) -> d
     return result
 
 
+def body_joint(rig: Rig) -> int:
+    """The joint whose travel is the body's: the pelvis (in every root motion mode), else the
+    root."""
+    found = rig.find(TRUNK_JOINTS[0])
+    return found[0] if found else 0
+
+
 def loop_seam_error(clip: Clip, rig: Rig) -> float:
-    """Largest distance (m) between any joint's first and last pose, relative to the root."""
+    """Largest distance (m) between any joint's first and last pose, the loop's travel left out
+    (whichever of root and pelvis carries it)."""
     positions, _ = forward_kinematics(rig.parents, clip.local_translations[[0, -1]],
                                       clip.local_rotations[[0, -1]])
-    relative = positions - positions[:, :1]
-    return float(np.max(np.linalg.norm(relative[1] - relative[0], axis=-1)))
+    moved = positions[1] - positions[0]
+    travel = moved[body_joint(rig)]
+    travel[1] = 0.0  # the travel is along the ground; a seam in height is an error
+    below = np.zeros(rig.joint_count, dtype=bool)
+    below[body_joint(rig)] = True
+    for joint, parent in enumerate(rig.parents):
+        below[joint] |= parent >= 0 and below[parent]
+    # Joints that the travelling pelvis carries move by its travel; the others (the root in
+    # pelvis mode) by the root's.
+    expected = np.where(below[:, None], travel, moved[0] * [1.0, 0.0, 1.0])
+    return float(np.max(np.linalg.norm(moved - expected, axis=-1)))
 
 
 def between_keys(clip: Clip, rig: Rig) -> dict:

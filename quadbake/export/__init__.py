@@ -75,6 +75,16 @@ def format_of(path: Path) -> str:
     return check_format(path.suffix, str(path))
 
 
+def check_agrees(path: Path, name: str) -> None:
+    """A QuadbakeError where the path's suffix names another known format than `name` (a .glb
+    holding USD would be read by nothing); a suffix no format has is the user's choice."""
+    named = path.suffix.lower().lstrip(".")
+    if named in FORMATS and named != name:
+        raise QuadbakeError(f"the name says {named} and the format asked for is {name}; name "
+                            f"the file .{name} (or leave the format out)", file=str(path),
+                            argument="formats")
+
+
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | None = None,
           options: Options = Options()) -> None:
     """Write clips of one skeleton to `path` (atomically) in `format_name`, by default the

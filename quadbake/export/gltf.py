@@ -215,6 +215,8 @@ def read(path: Path) -> tuple[Rig, list[Clip]]:
     names. Joints the animation does not key keep their node's rest transform."""
     import pygltflib as gl  # for reading only
 
+    if path.suffix.lower() not in (".glb", ".gltf"):
+        raise QuadbakeError("is not glTF; expected a .glb or .gltf file", file=str(path))
     try:
         document = gl.GLTF2().load(str(path))
     except FileNotFoundError:

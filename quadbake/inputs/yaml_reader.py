@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,6 +20,11 @@ import yaml
 from ..errors import QuadbakeError
 from ..model.parameters import REQUIRED
 from ..model.spec import Keys
+from ..settings import LONGEST_S
+
+# A number as YAML 1.2 (and JSON) writes it: PyYAML follows YAML 1.1, whose floats need a dot
+# and a signed exponent, so `1e3` or `1.0e0` would be read as text.
+_NUMBER = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
 
 
 @dataclass(frozen=True)
@@ -171,8 +177,11 @@ class Reader:
                 raise self.fail(f"{value!r} is not a {field.key}; expected "
                                 f"{' or '.join(field.choices)}", node, path)
             return value
-        if field.kind == "number" and isinstance(value, dict) and field.animatable:
-            return self.keys(node, field, path)
+        if isinstance(value, dict) and field.kind in ("number", "integer"):
+            if field.kind == "number" and field.animatable:
+                return self.keys(node, field, path)
+            raise self.fail(f"cannot change over time (keys); expected {expectation(field)}",
+                            node, path)
         if field.kind == "vector3":
             items = value if isinstance(value, list) else None
             if items is None or len(items) != 3:
@@ -211,12 +220,19 @@ class Reader:
             if not math.isfinite(time) or time < 0 or (times and time <= times[-1]):
                 raise self.fail(f"key time {time_text!r} is out of order; expected seconds "
                                 ">= 0, increasing", value, path)
+            if time > LONGEST_S:
+                raise self.fail(f"key time {time_text!r} is past the longest clip; expected "
+                                f"seconds up to {LONGEST_S:g}", value, path)
             times.append(time)
             values.append(self.number(value, field, f"{path}[{time_text}]"))
         return Keys(tuple(times), tuple(values))
 
     def number(self, node: Located, field: Field, path: str) -> float | int:
         value = node.value
+        if isinstance(value, str) and _NUMBER.fullmatch(value.strip()):
+            number = float(value)
+            value = int(number) if number.is_integer() and "." not in value \
+                and "e" not in value.lower() else number
         is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
         if not is_number or (field.kind == "integer" and not isinstance(value, int)):
             raise self.fail(f"{describe(value)} is not {article(field.kind)}; "

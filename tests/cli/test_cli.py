@@ -40,7 +40,7 @@ def test_in_place_records_the_speed_in_the_file(tmp_path, cli_run):
     output = tmp_path / "walk.gltf"
     assert cli_run("--gait", "walk", "--in-place", "-o", str(output)).exit_code == 0
     extras = pygltflib.GLTF2().load(str(output)).animations[0].extras
-    assert extras["root_motion"] == "in_place" and extras["speed_m_s"] == 1.5
+    assert extras["root_motion"] == "in-place" and extras["speed_m_s"] == 1.5
 
 
 def test_an_in_place_sequence_records_its_changing_speed(tmp_path, cli_run):
@@ -49,7 +49,7 @@ def test_an_in_place_sequence_records_its_changing_speed(tmp_path, cli_run):
                      str(output))
     assert result.exit_code == 0, result.stderr
     extras = json.loads(output.read_text())["animations"][0]["extras"]
-    assert extras["root_motion"] == "in_place"
+    assert extras["root_motion"] == "in-place"
     speeds = dict((t, v) for t, v in extras["speed_keys_s_m_s"])
     assert speeds[0.0] == pytest.approx(1.5) and speeds[12.0] == pytest.approx(5.5)
 

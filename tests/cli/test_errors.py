@@ -35,8 +35,8 @@ def bad_inputs(tmp_path: Path):
         "unknown format": (["--gait", "trot", "-o", str(tmp_path / "out.fbx")],
                            "unknown output format"),
         "missing output": (["--gait", "trot"], "missing -o"),
-        "missing folder": (["--gait", "trot", "-o", str(tmp_path / "no" / "out.glb")],
-                           "does not exist"),
+        "folder under a file": (["--gait", "trot", "-o", spec_file("x") + "/no/out.glb"],
+                                "is a file; expected a folder"),
         "folder output is a file": (["--gait", "trot", "-o", spec_file("x") + "/"],
                                     "expected a folder"),
         "unknown skeleton": (["--gait", "trot", "--skeleton", "zebra", "-o", out],
@@ -49,7 +49,7 @@ def bad_inputs(tmp_path: Path):
 
 
 CASES = ["missing gait file", "unknown preset", "yaml syntax", "misspelt key", "out of range",
-         "bad option", "bad value", "unknown format", "missing output", "missing folder",
+         "bad option", "bad value", "unknown format", "missing output", "folder under a file",
          "folder output is a file", "unknown skeleton", "report not json",
          "tolerance below float32"]
 

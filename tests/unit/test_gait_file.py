@@ -179,7 +179,8 @@ def test_bad_layers_and_keys(write_yaml, addition, key, words):
     ("speed_m_s: 1.5 ", "speed_m_s: {2: 1.5, 1: 1.6} ", "speed_m_s", "out of order"),
     ("speed_m_s: 1.5 ", "speed_m_s: {0: 1.5, 4: 30} ", "speed_m_s[4]", "out of range"),
     ("speed_m_s: 1.5 ", "speed_m_s: {} ", "speed_m_s", "has no keys"),
-    ("cycle: 1 ", "cycle: {0: 1} ", "cycle", "not a number"),
+    ("cycle: 1 ", "cycle: {0: 1} ", "cycle", "cannot change over time"),
+    ("speed_m_s: 1.5 ", "speed_m_s: {0: 1.5, 1e6: 1.6} ", "speed_m_s", "past the longest clip"),
 ])
 def test_bad_animated_values(write_yaml, old, new, key, words):
     text = resources.find_gait("walk").read_text()

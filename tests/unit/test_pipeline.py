@@ -74,7 +74,7 @@ def quat_angle(a, b):
 
 def test_frames_computed_one_at_a_time_equal_all_at_once(preset):
     gait = gait_file.load(resources.find_gait(preset))
-    track, times, _ = pipeline.sampling(gait, Settings())
+    track, times, _ = pipeline.sampling(gait, Settings(), horse().joint_count)
     together = pipeline.pose(track, horse(), times)
     for index in (0, 3, len(times) // 2, len(times) - 1):
         alone = pipeline.pose(track, horse(), times[index:index + 1])
@@ -90,7 +90,7 @@ def test_in_place_keeps_the_root_and_the_pose(preset):
     assert np.array_equal(in_place.clip.local_rotations, travelling.clip.local_rotations)
     assert np.array_equal(in_place.clip.local_translations[:, 1:],
                           travelling.clip.local_translations[:, 1:])
-    assert in_place.clip.metadata["root_motion"] == "in_place"
+    assert in_place.clip.metadata["root_motion"] == "in-place"
     assert in_place.clip.metadata["speed_m_s"] == gait_file.load(resources.find_gait(preset)).speed
     # Measured in the world the metadata describes, in place still plants its hooves.
     for name in LEGS:
@@ -113,7 +113,7 @@ def test_seconds_gives_a_steady_gait_the_nearest_whole_strides():
 
 def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
     gait = gait_file.load(resources.find_gait("walk_trot_canter"))
-    track, times, _ = pipeline.sampling(gait, Settings())
+    track, times, _ = pipeline.sampling(gait, Settings(), horse().joint_count)
     whole = pipeline.pose_in_chunks(track, horse(), times)
     monkeypatch.setattr(pipeline, "CHUNK_FRAMES", 37)
     pieces = pipeline.pose_in_chunks(track, horse(), times)
@@ -136,7 +136,7 @@ def test_every_root_motion_mode_gives_the_same_model_space_pose(gait):
             result.clip.local_translations[:, carrier, 2]
             - result.clip.local_translations[0, carrier, 2])
         poses[mode] = positions - travel[:, None, None] * np.array([0.0, 0.0, 1.0])
-        assert result.clip.metadata["root_motion"] == mode
+        assert result.clip.metadata["root_motion"] == mode.replace("_", "-")
         if mode != "travel":
             assert np.all(result.clip.local_translations[:, 0] == 0.0)
     # Every joint but the root, which in two of the modes stays behind by design.

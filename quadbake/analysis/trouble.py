@@ -1,0 +1,87 @@
+"""What a bake measured that its user should hear about: one line per problem, naming the clip,
+the leg and the figure. Cheap enough to run after every bake (the full report is not needed):
+the hooves' contacts and the loop's seam at the clip's frames, and the strays between keys that
+the bake itself checked."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..rig.clip import Clip, on_frames
+from ..rig.legs import LEG_NAMES
+from ..rig.playback import hoof_strays
+from ..rig.skeleton import Rig
+from . import metrics
+
+# What the bake promises (m): planted hooves within this of their spot, toes no deeper below the
+# ground, a loop's last pose within this of its first, keys that hold hooves within this.
+LIMIT_M = 1e-3
+# How far outside a gait's published duty factors (horse_gaits.yaml) a clip may go before it is
+# called out: a walk whose hooves are down for under half the stride is no walk, nor a trot
+# whose are down for over half.
+DUTY_MARGIN = 0.05
+
+
+def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: float,
+                 looping: bool, frames_only: bool = False) -> list[str]:
+    """Every problem the bake measured, one line each: IK targets out of reach, slip, toes below
+    the ground, duty factors outside those published for a gait of the clip's name, a loop that
+    does not close, hooves straying between keys.
+
+    unreached (F, L) bool: the frames whose hoof target a leg could not reach. between_keys_m:
+    the most a hoof strays between the clip's keys as the bake checked them. frames_only: the
+    clip is written at its whole frames alone (BVH), whose strays between frames are measured
+    here instead."""
+    lines = []
+    for leg, name in enumerate(LEG_NAMES):
+        if unreached[:, leg].any():
+            lines.append(f"{name}: {int(unreached[:, leg].sum())} frames whose hoof target the "
+                         "leg could not reach (clamped)")
+    events = metrics.hoof_events(clip, rig, looping=looping)
+    for leg, name in enumerate(LEG_NAMES):
+        if events.slips[name] > LIMIT_M:
+            lines.append(f"{name}: a planted hoof slips {events.slips[name] * 1e3:.1f} mm")
+        lowest = float(events.heights[:, leg].min())
+        if lowest < -LIMIT_M:
+            lines.append(f"{name}: its toe goes {-lowest * 1e3:.1f} mm below the ground")
+    band = _published_duty(clip.name)
+    for name, (low, high) in band.items():
+        found = [liftoff - touchdown for touchdown, liftoff, _ in events.stances[name]]
+        duty = float(np.mean(found)) / events.stride_period if found else None
+        if duty is not None and not low - DUTY_MARGIN <= duty <= high + DUTY_MARGIN:
+            lines.append(f"{name}: duty factor {duty:.2f}, outside the published {low:g}-"
+                         f"{high:g} of a horse's {clip.name}")
+    if looping:
+        seam = metrics.loop_seam_error(clip, rig)
+        if seam > LIMIT_M:
+            lines.append(f"its loop does not close: the last pose is {seam * 1e3:.1f} mm from "
+                         "the first")
+    if frames_only:
+        frames = on_frames(clip)
+        drift, sink = hoof_strays(rig.parents, rig.hoof_joints, frames.local_translations,
+                                  frames.local_rotations)
+        between_keys_m = float(np.max(np.maximum(drift, sink), initial=0.0))
+        where = "between its frames (BVH keys every frame and no more)"
+    else:
+        where = "between its keys"
+    if between_keys_m > LIMIT_M:
+        lines.append(f"hooves stray up to {between_keys_m * 1e3:.1f} mm {where}")
+    return [f"{clip.name}: {line}" for line in lines]
+
+
+def _published_duty(gait: str) -> dict[str, tuple[float, float]]:
+    """Per leg, the published duty factor band of a horse's gait of this name ({} for others):
+    a single figure is its own band."""
+    from .reference import gait as published
+    duty = published(gait).get("duty_factor")
+    if duty is None:
+        return {}
+
+    def band(value) -> tuple[float, float]:
+        return (float(value[0]), float(value[1])) if isinstance(value, list) else \
+            (float(value), float(value))
+
+    if isinstance(duty, dict):
+        return {name: band(duty["fore" if name.startswith("front") else "hind"])
+                for name in LEG_NAMES}
+    return {name: band(duty) for name in LEG_NAMES}
