@@ -1,16 +1,30 @@
-"""Asking for a speed instead of a gait: the gait a horse uses at that speed, its stride set by
-dynamic similarity.
+"""Asking for a speed instead of a gait: the gait a horse uses at that speed, its stride fitted
+to the bundled figures.
 
-Animals of different size move alike at equal Froude number Fr = v^2 / (g h), h the hip height.
-The gait comes from Fr bands, the stride length from the reference's law
-stride / h = 2.3 Fr^0.3 (Alexander 1976), the stride frequency is speed / stride length, and each
-hoof stays down while the body covers the same ground as in the preset (stance length is set by
-the leg), so duty factors fall as speed rises, as measured in horses (0.47 to 0.39 over Froude
-0.5 to 1 at the trot; the law gives 0.47 to 0.38), within the bounds of walking or running.
+Animals of different size move alike at equal Froude number Fr = v^2 / (g h), h the hip height:
+the gait comes from Fr bands. The stride follows the published figures (quadbake/reference/
+horse_gaits.yaml), so that a preset at its own speed is itself (to within 5 %):
+- the trot's stride length and duty factor follow J Exp Biol 209:455 (2006): stride / leg length
+  1.43 at Froude 0.5 to 1.66 at 1.0, duty factor 0.47, 0.44, 0.39 at Froude 0.5, 0.75, 1.0
+  (linear between, the stride extrapolated along the same line beyond, stances keeping the
+  nearest figure's length). At the trot preset's 3.25 m/s that is 1.56 strides/s and 0.43
+  (the preset: 1.50 and 0.43). Above about 3.3 m/s these strides need more strides a second
+  than the 1.57 that tops the reference's trot stride frequencies (Groppi 2008, other horses):
+  the two published figures disagree for a 1.32 m hip; the stride lengths are kept;
+- any other gait's stride frequency rises with speed as a power of it, fitted through the
+  spec's own (speed, frequency) and the corners of the gait's published speed and stride
+  frequency ranges (the walk's 1.4-1.8 m/s at 0.85-0.95 Hz, ...), and each hoof stays down
+  while the body covers the same ground as in the spec (stance length is set by the leg), so
+  duty factors fall as speed rises, within the bounds of walking or running.
+Alexander's law (stride / h = 2.3 Fr^0.3, the reference's scaling.stride_vs_speed) gives the
+trot strides 15-25 % longer than horses trot (2.82 m at 3.25 m/s, where the trot preset and
+the 2006 figures give 2.1-2.2); its exponent remains the fallback for a gait with no published
+ranges.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
@@ -18,9 +32,19 @@ from ..errors import QuadbakeError
 
 GRAVITY = 9.81  # m/s^2, for Froude numbers
 # Stride length from the Froude number (Alexander 1976, the bundled reference's
-# scaling.stride_vs_speed): stride / hip height = 2.3 * Froude^0.3.
+# scaling.stride_vs_speed): stride / hip height = 2.3 * Froude^0.3, so stride frequency goes as
+# speed^0.4: the fallback for gaits without published ranges.
 STRIDE_LAW_GAIN = 2.3
 STRIDE_LAW_POWER = 0.3
+FALLBACK_FREQUENCY_POWER = 1.0 - 2.0 * STRIDE_LAW_POWER
+# The trot, J Exp Biol 209:455 (2006), as horse_gaits.yaml quotes it: (Froude, stride / leg
+# length) and (Froude, duty factor).
+TROT_RELATIVE_STRIDE = ((0.5, 1.43), (1.0, 1.66))
+TROT_DUTY = ((0.5, 0.47), (0.75, 0.44), (1.0, 0.39))
+# The powers of speed a stride frequency may rise with: the published ranges' corners can sit
+# close to a preset's speed (the trot's slowest, 3.2 m/s, beside its 3.25), which would make
+# the fitted power absurd.
+FREQUENCY_POWER_RANGE = (0.0, 1.0)
 
 if TYPE_CHECKING:  # a batch's parent checks --speed without numpy (see batch.py)
     from .spec import GaitSpec
@@ -36,9 +60,33 @@ def froude(speed: float, hip_height: float) -> float:
     return speed ** 2 / (GRAVITY * hip_height)
 
 
-def stride_length(froude_number: float, hip_height: float) -> float:
-    """Metres per stride at a Froude number, by the stride-length law."""
-    return STRIDE_LAW_GAIN * hip_height * froude_number ** STRIDE_LAW_POWER
+def _interpolate(points: tuple[tuple[float, float], ...], x: float) -> float:
+    """Linear through the points, extended along the first and last segments."""
+    (x0, y0), (x1, y1) = points[0], points[1]
+    if x > points[-1][0]:
+        (x0, y0), (x1, y1) = points[-2], points[-1]
+    else:
+        for (x0, y0), (x1, y1) in zip(points, points[1:]):
+            if x <= x1:
+                break
+    return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+
+
+def stride_frequency(spec: GaitSpec, speed: float) -> float:
+    """Strides a second of `spec` (a gait other than the trot) at `speed`: a power of the speed
+    through the spec's own (speed, frequency), the power fitted to the corners of its gait's
+    published ranges (speed_m_s and stride_hz) on the side `speed` lies, where given."""
+    from ..analysis.reference import gait as published
+    figures = published(spec.name)
+    speeds, frequencies = figures.get("speed_m_s"), figures.get("stride_hz")
+    power = FALLBACK_FREQUENCY_POWER
+    if isinstance(speeds, list) and isinstance(frequencies, list):
+        corner = 1 if speed > spec.speed else 0
+        if abs(speeds[corner] - spec.speed) > 1e-9:
+            power = math.log(frequencies[corner] / spec.stride_frequency) / math.log(
+                speeds[corner] / spec.speed)
+            power = min(max(power, FREQUENCY_POWER_RANGE[0]), FREQUENCY_POWER_RANGE[1])
+    return spec.stride_frequency * (speed / spec.speed) ** power
 
 
 def gait_for(speed: float, hip_height: float) -> str:
@@ -64,13 +112,27 @@ LOWEST_EXTRA_DROP = 0.08  # m
 
 
 def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
-    """The gait moved to `speed`: stride length by the Froude law, stance lengths kept."""
+    """The gait moved to `speed`: its stride from the published figures (see the module's
+    notes); the trunk lowered where longer stances or strides need the legs' reach."""
     check(speed)
-    stride = stride_length(froude(speed, hip_height), hip_height)
+    number = froude(speed, hip_height)
+    trot = spec.name == "trot"
+    if trot:
+        stride = _interpolate(TROT_RELATIVE_STRIDE, number) * hip_height
+    else:
+        stride = speed / stride_frequency(spec, speed)
 
     def duty(leg) -> float:
         low, high = WALKING_DUTY if leg.duty_factor > 0.5 else RUNNING_DUTY
-        return min(high, max(low, leg.duty_factor * spec.stride_length / stride))
+        if trot:
+            # Inside the published Froude numbers, their duty factors; beyond, the stance
+            # keeps the length it has at the nearest one.
+            edge = min(max(number, TROT_DUTY[0][0]), TROT_DUTY[-1][0])
+            value = _interpolate(TROT_DUTY, edge) * _interpolate(
+                TROT_RELATIVE_STRIDE, edge) * hip_height / stride
+        else:
+            value = leg.duty_factor * spec.stride_length / stride
+        return min(high, max(low, value))
     legs = tuple(replace(leg, duty_factor=duty(leg)) for leg in spec.legs)
     # Where those bounds make a stance longer than the preset's, or a longer stride carries the
     # swinging hooves further out, the trunk comes down so the legs reach: about 0.3 m lower per

@@ -16,9 +16,9 @@ from conftest import REFERENCE, horse
 
 
 @pytest.mark.parametrize("metres_per_second, gait", [
-    (1.2, "walk"), (2.0, "walk"), (2.5, "trot"), (4.5, "trot"), (6.0, "canter"),
-    (7.5, "canter"), (9.0, "gallop"), (14.0, "gallop")])
-def test_speed_picks_the_gait_and_sets_the_stride_by_dynamic_similarity(
+    (1.2, "walk"), (1.8, "walk"), (2.0, "walk"), (2.5, "trot"), (3.25, "trot"), (4.5, "trot"),
+    (6.0, "canter"), (7.5, "canter"), (9.0, "gallop"), (14.0, "gallop"), (17.0, "gallop")])
+def test_speed_picks_the_gait_and_sets_the_stride_from_the_published_figures(
         tmp_path, cli_run, metres_per_second, gait):
     report_path = tmp_path / "report.json"
     result = cli_run("--speed", str(metres_per_second), "-o", str(tmp_path / "horse.glb"),
@@ -28,15 +28,38 @@ def test_speed_picks_the_gait_and_sets_the_stride_by_dynamic_similarity(
     assert report["gait"] == gait
     hip = skeleton.hip_height(horse())
     froude = metres_per_second ** 2 / (metrics.GRAVITY * hip)
-    law = 2.3 * hip * froude ** 0.3  # the reference's lambda / h = 2.3 * Froude^0.3
     assert report["speed_m_s"] == pytest.approx(metres_per_second, rel=1e-6)
-    # The stride rounds to whole frames at 30 fps: the measured stride is within a frame's worth.
-    assert report["stride_length_m"] == pytest.approx(law, rel=1 / 15)
     assert report["froude"] == pytest.approx(froude, rel=1e-6)
+    published = REFERENCE["gaits"][gait]
+    # The stride rounds to whole frames at 30 fps: within a frame's worth (1/15 of a stride).
+    frame = 1 / 15
+    low, high = published["speed_m_s"]
+    # Inside the gait's published speeds, its published stride frequencies (the trot's only up
+    # to 3.3 m/s: above, its published relative strides need more, and are kept; speed.py).
+    if low <= metres_per_second <= (3.3 if gait == "trot" else high):
+        f_low, f_high = published["stride_hz"]
+        assert f_low * (1 - frame) <= report["stride_frequency_hz"] <= f_high * (1 + frame)
+    if gait == "trot" and 0.5 <= froude <= 1.0:
+        r_low, r_high = published["relative_stride_length"]
+        assert r_low * (1 - frame) <= report["relative_stride_length"] <= r_high * (1 + frame)
     assert all(leg["unreached_ik_frames"] == 0 for leg in report["legs"].values())
     assert report["max_stance_slip_m"] < 1e-3
     walking = gait == "walk"
     assert (min(report["duty_factor"].values()) > 0.5) == walking
+
+
+@pytest.mark.parametrize("gait", ["walk", "trot", "canter", "gallop"])
+def test_a_presets_own_speed_gives_that_preset(gait):
+    """--speed at a preset's speed bakes that preset: stride frequency and duty factors within
+    5 % of its own."""
+    from quadbake.inputs import gait_file, resources
+    preset = gait_file.load(resources.find_gait(gait))
+    hip = skeleton.hip_height(horse())
+    assert speed.gait_for(preset.speed, hip) == gait
+    moved = speed.at_speed(preset, preset.speed, hip)
+    assert moved.stride_frequency == pytest.approx(preset.stride_frequency, rel=0.05)
+    for new, old in zip(moved.legs, preset.legs):
+        assert new.duty_factor == pytest.approx(old.duty_factor, rel=0.05)
 
 
 def test_the_bands_follow_the_reference_walk_to_trot_froude():
