@@ -10,6 +10,7 @@ imported.
 from __future__ import annotations
 
 import os
+import unicodedata
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -56,6 +57,7 @@ def expand_gaits(names: list[str]) -> list[Path]:
     """Each gait: a folder (every *.yaml in it, sorted), a spec file, or a preset name."""
     paths: list[Path] = []
     for name in names:
+        resources.check_name(name, "gait")
         path = Path(name)
         if path.is_dir():
             found = sorted(path.glob("*.yaml"))
@@ -82,6 +84,9 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
     `<folder>/<gait>.png` for each gait; a plot file takes one gait. With a speed and no gait,
     the gait is the one a horse uses at that speed.
     """
+    resources.check_name(output, "output")
+    if plot is not None:
+        resources.check_name(plot, "plot")
     if speed_m_s is not None:
         from .model import speed
         if gait_names:
@@ -101,6 +106,12 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
             raise QuadbakeError(f"the base layer is written as a second animation, which "
                                 f"{', '.join(single)} cannot hold; expected glTF (glb, gltf)",
                                 argument="layers")
+    for path, name in (output for job in jobs for output in job.outputs):
+        # A .usdz is packaged through USD asset paths, which take no control character.
+        if name == "usdz" and any(unicodedata.category(c) == "Cc" for c in str(path)):
+            raise QuadbakeError(f"{str(path)!r} holds a control character, which a usdz "
+                                "package's path cannot; expected a name without one",
+                                file=output)
     return [replace(job, plots=tuple(plots[gaits.index(gait)] for gait in job.gaits),
                     speed=speed_m_s) for job in jobs]
 
@@ -198,6 +209,9 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
                 if not (isinstance(gait_spec, GaitSpec) and gait_spec.is_steady):
                     raise QuadbakeError("a speed moves a steady gait; this is a sequence or has "
                                         "animated values", file=str(gait), argument="speed")
+                if gait_spec.speed <= 0:  # its stride is scaled from its own speed
+                    raise QuadbakeError("a speed moves a moving gait; this one stands "
+                                        "(speed_m_s 0)", file=str(gait), argument="speed")
                 gait_spec = speed.at_speed(gait_spec, job.speed, hip_height(skeleton))
             result = pipeline.bake(gait_spec, skeleton, settings)
             clips.extend(result.clips)

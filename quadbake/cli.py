@@ -89,8 +89,13 @@ def run() -> None:
 
 
 def _fail(message: str) -> None:
-    click.echo(f"quadbake: error: {' '.join(message.split())}", err=True)
+    _say(f"quadbake: error: {message}")
     sys.exit(2)
+
+
+def _say(line: str) -> None:
+    """A line on stderr, one line whatever it names (a file or key with a line break in it)."""
+    click.echo(" ".join(line.split()), err=True)
 
 
 @click.command(cls=_OneLineErrors, epilog=EXAMPLES,
@@ -222,6 +227,7 @@ def _mode(context: click.Context) -> str:
 def _check_report(report: Path | None) -> None:
     """Before any bake, not after: the report's name and folder."""
     if report is not None:
+        resources.check_name(str(report), "report")
         if report.suffix.lower() != ".json":
             raise QuadbakeError("expected a .json file", file=str(report), argument="report")
         check_folder(report)
@@ -256,9 +262,9 @@ def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, 
     for outcome in outcomes:
         if not (strict and outcome.errors):  # under --strict the warnings are the errors
             for warning in outcome.warnings:
-                click.echo(f"quadbake: warning: {warning.one_line(FLAGS)}", err=True)
+                _say(f"quadbake: warning: {warning.one_line(FLAGS)}")
     for error in (error for outcome in failed for error in outcome.errors):
-        click.echo(f"quadbake: error: {error.one_line(FLAGS)}", err=True)
+        _say(f"quadbake: error: {error.one_line(FLAGS)}")
     if report is not None:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
@@ -271,12 +277,11 @@ def _bake(gait_names, skeleton_name, output, formats, fps, cycles, root_motion, 
                 + (f", {kept} joint keys kept by --tolerance" if kept is not None else "")
                 if len(clips) == 1 else
                 f"{len(clips)} clips: {', '.join(name for name, *_ in clips)}")
-        click.echo(f"quadbake: wrote {', '.join(map(str, written))} ({what})", err=True)
+        _say(f"quadbake: wrote {', '.join(map(str, written))} ({what})")
     elif len(outcomes) > 1:
-        click.echo(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
-                   f"{len(outcomes)} gaits into {output}"
-                   + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}"
-                      if failed else ""), err=True)
+        _say(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
+             f"{len(outcomes)} gaits into {output}"
+             + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}" if failed else ""))
     if failed:
         sys.exit(2)
 

@@ -50,11 +50,20 @@ def whole_number(argument: str, value, low: int, high: int) -> None:
                             f"[{low}, {high}]", argument=argument)
 
 
+def finite(value: int | float) -> bool:
+    """Not NaN nor infinite, and within a float's range (an integer past 1.8e308, which
+    math.isfinite cannot even convert, is not)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
 def number(argument: str, value, low: float, high: float, low_open: bool = False,
            unit: str = "") -> None:
     """A QuadbakeError naming `argument` unless value is a finite number in its range."""
     is_number = isinstance(value, (int, float)) and not isinstance(value, bool)
-    if not is_number or not math.isfinite(value) or value > high or \
+    if not is_number or not finite(value) or value > high or \
             (value <= low if low_open else value < low):
         raise QuadbakeError(f"{value!r} is out of range; expected a number in "
                             f"{'(' if low_open else '['}{low:g}, {high:g}]"

@@ -171,7 +171,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
         slips[name] = max([slip for _, _, slip in stances[name]] + [
             float(np.max(np.linalg.norm(world[first:last + 1, index] - world[first, index],
                                         axis=-1)))
-            for first, last in contact_runs(down[:, index])])
+            for first, last in contact_runs(down[:, index])], default=0.0)  # 0: never down
     if looping:
         strides = max(1, len(stances["hind_left"]))
         stride_period = period / strides

@@ -61,7 +61,8 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
         drift, sink = hoof_strays(rig.parents, rig.hoof_joints, frames.local_translations,
                                   frames.local_rotations)
         between_keys_m = float(np.max(np.maximum(drift, sink), initial=0.0))
-        where = "between its frames (BVH keys every frame and no more)"
+        where = ("between its frames (BVH keys every frame and no more: a higher --fps holds "
+                 "them closer)")
     else:
         where = "between its keys"
     if between_keys_m > LIMIT_M:

@@ -36,8 +36,9 @@ LAYER_FIELDS = {
     "joint": Field("joint", "string", REQUIRED, "", "the joint's name in the skeleton"),
     "rotate_deg": Field("rotate_deg", "vector3", (0.0, 0.0, 0.0), "deg",
                         "local rotation about X, then Y, then Z"),
+    # Bounded, unlike the angles (which wrap): 1e39 m would be infinite in a glTF's float32.
     "translate_m": Field("translate_m", "vector3", (0.0, 0.0, 0.0), "m",
-                         "translation in the parent's space"),
+                         "translation in the parent's space", -100.0, 100.0),
     "mode": Field("mode", "string", "add", "",
                   "add (on top of the procedural pose) or replace (instead of it)",
                   choices=("add", "replace")),
@@ -142,7 +143,7 @@ def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
 
 
 def _load_sequence(path: Path, root: Located) -> Sequence:
-    from .resources import find_gait
+    from .resources import check_name, find_gait
     reader = Reader(str(path))
     entries = reader.mapping(root, "", ["name", "sequence", "user_layer"])
     items = []
@@ -157,17 +158,20 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
                               f"{values['seconds']:g} s", fields_["blend"], f"{key}.blend")
         beside = path.parent / values["gait"]
         try:
+            check_name(str(beside))
             gait_path = beside if beside.is_file() else find_gait(values["gait"])
         except QuadbakeError as error:  # named where the sequence names it
             raise reader.fail(f"{values['gait']!r}: {error.message}", fields_["gait"],
                               f"{key}.gait") from None
-        gait = load(gait_path)
-        if isinstance(gait, Sequence):
+        gait_root = read_yaml(gait_path)
+        if isinstance(gait_root.value, dict) and "sequence" in gait_root.value:
+            # Told before it is loaded: a sequence naming itself would load without end.
             raise reader.fail(f"{values['gait']!r} is a sequence; expected a single gait",
                               fields_["gait"], f"{key}.gait")
-        items.append(SequenceItem(gait, values["seconds"], values["blend"]))
-    name_node = entries.get("name")
-    return Sequence(name=name_node.value if name_node else path.stem, source=str(path),
+        items.append(SequenceItem(_load_gait(gait_path, gait_root), values["seconds"],
+                                  values["blend"]))
+    name = reader.field(entries.get("name"), NAME, "")
+    return Sequence(name=name or path.stem, source=str(path),
                     items=tuple(items), user_layer=_load_layer(reader, entries.get("user_layer")))
 
 
@@ -181,7 +185,7 @@ def reference_text() -> str:
              "user_layer:",
              "  - joint: head                 # a joint of the skeleton",
              "    rotate_deg: [0, 0, 0]       # local rotation about X, then Y, then Z (deg)",
-             "    translate_m: [0, 0, 0]      # translation in the parent's space (m)",
+             "    translate_m: [0, 0, 0]      # translation in the parent's space (m, -100..100)",
              "    mode: add                   # add (on top of the procedural pose) or replace",
              "    weight: 1                   # 0..1, or keys: {0: 0, 1: 1, 3: 1, 4: 0}"]
     sequence = ["", "# A sequence instead of a single gait: one continuous clip.",

@@ -34,14 +34,14 @@ def _scalar(field: Field) -> dict[str, Any]:
         schema: dict[str, Any] = {"type": "string", "minLength": 1}
         if field.choices:
             schema = {"enum": list(field.choices)}
-    elif field.kind == "vector3":
-        schema = {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}
     else:
-        schema = {"type": field.kind}
+        number: dict[str, Any] = {"type": "number" if field.kind == "vector3" else field.kind}
         if field.low is not None:
-            schema["exclusiveMinimum" if field.low_open else "minimum"] = field.low
+            number["exclusiveMinimum" if field.low_open else "minimum"] = field.low
         if field.high is not None:
-            schema["exclusiveMaximum" if field.high_open else "maximum"] = field.high
+            number["exclusiveMaximum" if field.high_open else "maximum"] = field.high
+        schema = number if field.kind != "vector3" else \
+            {"type": "array", "items": number, "minItems": 3, "maxItems": 3}
     schema["description"] = description
     if field.default not in (None, REQUIRED):
         schema["default"] = list(field.default) if isinstance(field.default, tuple) else \

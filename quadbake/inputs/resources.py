@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from ..errors import QuadbakeError
@@ -24,8 +25,26 @@ def names(folder: Path) -> list[str]:
     return sorted(path.stem for path in folder.glob("*.yaml"))
 
 
+def check_name(name: str, argument: str | None = None) -> None:
+    """A QuadbakeError where the system cannot look up a file of that name at all (a NUL
+    character, a name longer than it takes, a folder on the way it may not search), which
+    pathlib's checks would raise as OSError or take for a missing file; a missing file is no
+    error here."""
+    try:
+        os.stat(name)
+    except (FileNotFoundError, NotADirectoryError):
+        pass
+    except ValueError:
+        raise QuadbakeError("holds a NUL character, which no file name can",
+                            file=name.replace("\0", "\\0"), argument=argument) from None
+    except OSError as error:
+        raise QuadbakeError(f"cannot be looked up ({error.strerror})", file=name,
+                            argument=argument) from None
+
+
 def find(name_or_path: str, folder: Path, what: str) -> Path:
     """A path as given if it exists, else the bundled `<name>.yaml` in `folder`."""
+    check_name(name_or_path, what)
     path = Path(name_or_path)
     if path.exists():
         return path

@@ -20,7 +20,7 @@ import yaml
 from ..errors import QuadbakeError
 from ..model.parameters import REQUIRED
 from ..model.spec import Keys
-from ..settings import LONGEST_S
+from ..settings import LONGEST_S, finite
 
 # A number as YAML 1.2 (and JSON) writes it: PyYAML follows YAML 1.1, whose floats need a dot
 # and a signed exponent, so `1e3` or `1.0e0` would be read as text.
@@ -66,15 +66,36 @@ def read_yaml(path: Path) -> Located:
 _SCALARS = yaml.SafeLoader("")
 # libyaml's parser where PyYAML was built with it: the same nodes, several times faster.
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+# A spec or template holds a few hundred values, nested a few deep; aliases (*name) repeat what
+# an anchor (&name) holds, so a few lines could hold billions ("a billion laughs"). Past these,
+# a file is refused.
+MOST_VALUES = 100_000
+MOST_DEPTH = 64
 
 
-def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None) -> Located:
-    """Nodes -> Located values; a mapping entry carries the line of its key."""
+def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None,
+            inside: tuple = (), counted: list | None = None) -> Located:
+    """Nodes -> Located values; a mapping entry carries the line of its key. inside: the
+    mappings and lists around this node; counted: [values located so far]."""
     line = line or node.start_mark.line + 1
+    counted = [0] if counted is None else counted
+    counted[0] += 1
+    if counted[0] > MOST_VALUES:
+        raise QuadbakeError(f"the file holds more than {MOST_VALUES:,} values (aliases "
+                            "repeating aliases?); expected a gait spec or skeleton template",
+                            file=file, line=line, key=path or None)
+    if len(inside) > MOST_DEPTH:
+        raise QuadbakeError(f"is nested more than {MOST_DEPTH} deep; expected a gait spec or "
+                            "skeleton template", file=file, line=line,
+                            key=path.split("[")[0] or None)
+    if any(node is around for around in inside):
+        raise QuadbakeError("is an alias of a mapping or list that holds it, which never ends",
+                            file=file, line=line, key=path or None)
+    inside += (node,)
     if isinstance(node, yaml.MappingNode):
         entries: dict[str, Located] = {}
         for key_node, value_node in node.value:
-            key = _SCALARS.construct_object(key_node)
+            key = _scalar(key_node, file, path)
             key_line = key_node.start_mark.line + 1
             if isinstance(key, (int, float)) and not isinstance(key, bool):
                 key = str(key)  # the times of animated values: {0: 1.4, 6: 1.8}
@@ -84,12 +105,31 @@ def _locate(node: yaml.Node, file: str, path: str = "", line: int | None = None)
             if key in entries:
                 raise QuadbakeError(f"is given twice (first on line {entries[key].line})",
                                     file=file, line=key_line, key=dotted(path, key))
-            entries[key] = _locate(value_node, file, dotted(path, key), key_line)
+            entries[key] = _locate(value_node, file, dotted(path, key), key_line, inside,
+                                   counted)
         return Located(entries, line)
     if isinstance(node, yaml.SequenceNode):
-        return Located([_locate(item, file, f"{path}[{index}]")
+        return Located([_locate(item, file, f"{path}[{index}]", None, inside, counted)
                         for index, item in enumerate(node.value)], line)
-    return Located(_SCALARS.construct_object(node), line)
+    return Located(_scalar(node, file, path, line), line)
+
+
+def _scalar(node: yaml.Node, file: str, path: str, line: int | None = None) -> Any:
+    """A node's value as PyYAML constructs it; text no value can be made of (`2001-13-45`,
+    `!!int x`, `!!python/name:os.system`, an integer past Python's 4300 digits) is a
+    QuadbakeError. PyYAML's constructors raise whatever they meet, hence the broad except."""
+    try:
+        return _SCALARS.construct_object(node)
+    except Exception as error:  # noqa: BLE001
+        text = str(node.value) if isinstance(node, yaml.ScalarNode) else "a mapping or list"
+        text = text if len(text) <= 40 else f"{text[:40]}... ({len(text)} characters)"
+        tag = node.tag.replace("tag:yaml.org,2002:", "!!")
+        reason = getattr(error, "problem", None) or str(error).split(": ")[0] \
+            if isinstance(error, (ValueError, yaml.YAMLError)) else ""
+        raise QuadbakeError(f"{text!r} cannot be read as {tag}" + (f" ({reason})" if reason
+                                                                    else ""),
+                            file=file, line=line or node.start_mark.line + 1,
+                            key=path or None) from None
 
 
 
@@ -237,7 +277,7 @@ class Reader:
         if not is_number or (field.kind == "integer" and not isinstance(value, int)):
             raise self.fail(f"{describe(value)} is not {article(field.kind)}; "
                             f"expected {expectation(field)}", node, path)
-        if not math.isfinite(value) or not in_range(value, field):
+        if not finite(value) or not in_range(value, field):
             raise self.fail(f"{value!r} is out of range; expected {expectation(field)}", node, path)
         return value if field.kind == "integer" else float(value)
 

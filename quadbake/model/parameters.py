@@ -27,6 +27,7 @@ DEGREES = "deg"  # degrees -> radians
 # lag: a whole cycle is none), or in (0, cycle] where it is a duration (low_open: never 0).
 CYCLE = "cycle units"
 PAPER_FREQUENCY = "rad/s"  # the paper's M_freq -> strides per second
+SLOWEST_STRIDE_HZ = 0.05  # strides/s: the slowest a gait may step (a 20 s stride)
 
 
 def strides_per_second(paper_motion_frequency: float) -> float:
@@ -113,12 +114,15 @@ SECTIONS = {
 }
 
 PARAMETERS = (
+    # From a 20 s stride (the timeline pads its clip by two of the slowest strides; a slower one
+    # would need minutes of padding): as slow as a resting horse's breath, the stand's stride.
     Parameter("stride_frequency", "", "stride_frequency_hz", None, "strides/s",
               "motion frequency, the GUI's 'Speed'; give this or paper_motion_frequency",
-              0.0, 5.0, low_open=True),
+              SLOWEST_STRIDE_HZ, 5.0),
     Parameter("stride_frequency", "", "paper_motion_frequency", None, "rad/s",
               "the paper's M_freq (the argument rate of its expressions); strides/s = "
-              "M_freq / 2pi", 0.0, 30.0, low_open=True, conversion=PAPER_FREQUENCY),
+              "M_freq / 2pi", 2.0 * math.pi * SLOWEST_STRIDE_HZ, 30.0,
+              conversion=PAPER_FREQUENCY),
     Parameter("speed", "", "speed_m_s", REQUIRED, "m/s",
               "forward speed; stride length = speed / stride frequency", 0.0, 20.0),
 

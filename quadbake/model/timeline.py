@@ -15,9 +15,13 @@ from functools import cached_property
 
 import numpy as np
 
-from .parameters import GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES
+from .parameters import (GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES,
+                         SLOWEST_STRIDE_HZ)
 from .spec import GaitSpec, Keys, LayerEntry, Sequence, numbers
 
+# A blend shorter than this (s) is a change at once (shorter ones would divide by next to
+# nothing).
+MOST_SUDDEN_BLEND_S = 1e-6
 # Samples per second of the integration grid: phases interpolate exactly for steady gaits and to
 # micro-strides for changing ones.
 GRID_RATE = 240
@@ -134,7 +138,7 @@ class Track:
         (smoothstep over its blend; the first segment: 1)."""
         arrivals = [np.ones(np.shape(times))]
         for segment in self.segments[1:]:
-            if segment.blend > 0:
+            if segment.blend > MOST_SUDDEN_BLEND_S:
                 x = np.clip((times - segment.start) / segment.blend, 0.0, 1.0)
                 arrivals.append(x * x * (3.0 - 2.0 * x))
             else:
@@ -191,7 +195,7 @@ class Track:
     @cached_property
     def _grid(self) -> dict:
         slowest = min(min(_each(segment.spec.stride_frequency)) for segment in self.segments)
-        pad = 2.0 / max(slowest, 0.05) + 1.0
+        pad = 2.0 / max(slowest, SLOWEST_STRIDE_HZ) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
         times = -pad + np.arange(count) / GRID_RATE
         values = self.values(times, ("stride_frequency", "speed") + PER_STRIDE)
