@@ -77,6 +77,9 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
         if not (isinstance(spec, GaitSpec) and spec.is_steady):
             raise QuadbakeError("a speed moves a steady gait; this is a sequence or has animated "
                                 "values", file=spec.source, argument="speed")
+        if spec.speed <= 0:  # its stride is scaled from its own speed
+            raise QuadbakeError("a speed moves a moving gait; this one stands (speed_m_s 0)",
+                                file=spec.source, argument="speed")
         spec = speeds.at_speed(spec, speed, hip_height(rig))
     return pipeline.bake(spec, rig, settings)
 

@@ -136,7 +136,7 @@ class BakeResult:
         hooves straying between keys (between whole frames alone where `frames_only`: BVH)."""
         from .analysis.trouble import bake_trouble
         return bake_trouble(self.clip, self.skeleton, self.unreached, self.between_keys_m,
-                            self.frames_per_stride is not None, frames_only)
+                            self.frames_per_stride, frames_only)
 
     @cached_property
     def report(self) -> dict:
@@ -204,11 +204,12 @@ def sampling(gait: GaitSpec | Sequence, settings: Settings,
     return track, np.arange(frames + 1) / settings.fps, None
 
 
-# The most memory (bytes) a clip's keys may take while it is baked and written: its pose (3 + 4
-# float64 a joint a key), the keys between frames and the writer's own copy take about twice
-# that. 8 GiB: about eight hours of the horse at 60 fps.
+# The most memory (bytes) a bake may take: its pose (3 + 4 float64 a joint a key), the keys
+# between frames, the writer's own copy and the checks after the bake. An hour of the horse at
+# 60 fps peaked at 1.09 GB written as glb and 1.48 GB as BVH (make bench's machine): 163 bytes
+# a joint a frame at most; 176 here. 8 GiB: about five hours of the horse at 60 fps.
 MOST_CLIP_BYTES = 8 * 2 ** 30
-BYTES_PER_JOINT_FRAME = 2 * 7 * 8
+BYTES_PER_JOINT_FRAME = 22 * 8
 
 
 def check_size(frames: int, joints: int, fps: int) -> None:
@@ -219,7 +220,7 @@ def check_size(frames: int, joints: int, fps: int) -> None:
         hours = MOST_CLIP_BYTES / (joints * BYTES_PER_JOINT_FRAME * fps * 3600)
         raise QuadbakeError(
             f"a clip of {frames:,} frames ({(frames - 1) / fps:,.0f} s at {fps} fps) of "
-            f"{joints} joints would take about {needed / 2 ** 30:,.0f} GiB; the most a bake "
+            f"{joints} joints would take about {needed / 2 ** 30:,.1f} GiB; the most a bake "
             f"takes is {MOST_CLIP_BYTES / 2 ** 30:g} GiB (about {hours:.1f} hours at {fps} fps): "
             "ask for fewer seconds or cycles, or a lower fps")
 

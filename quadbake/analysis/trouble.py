@@ -20,18 +20,25 @@ LIMIT_M = 1e-3
 # called out: a walk whose hooves are down for under half the stride is no walk, nor a trot
 # whose are down for over half.
 DUTY_MARGIN = 0.05
+# Spans played at a time for BVH's strays between frames: bounds the working memory of long clips.
+CHUNK = 8192
 
 
 def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: float,
-                 looping: bool, frames_only: bool = False) -> list[str]:
+                 frames_per_stride: int | None, frames_only: bool = False) -> list[str]:
     """Every problem the bake measured, one line each: IK targets out of reach, slip, toes below
     the ground, duty factors outside those published for a gait of the clip's name, a loop that
     does not close, hooves straying between keys.
 
     unreached (F, L) bool: the frames whose hoof target a leg could not reach. between_keys_m:
-    the most a hoof strays between the clip's keys as the bake checked them. frames_only: the
-    clip is written at its whole frames alone (BVH), whose strays between frames are measured
-    here instead."""
+    the most a hoof strays between the clip's keys as the bake checked them. frames_per_stride:
+    of a looping clip (whose strides are all alike, so its first is measured), else None.
+    frames_only: the clip is written at its whole frames alone (BVH), whose strays between
+    frames are measured here instead."""
+    looping = frames_per_stride is not None
+    whole = clip
+    if looping:
+        clip = first_stride(clip, frames_per_stride)
     lines = []
     for leg, name in enumerate(LEG_NAMES):
         if unreached[:, leg].any():
@@ -52,15 +59,17 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
             lines.append(f"{name}: duty factor {duty:.2f}, outside the published {low:g}-"
                          f"{high:g} of a horse's {clip.name}")
     if looping:
-        seam = metrics.loop_seam_error(clip, rig)
+        seam = metrics.loop_seam_error(whole, rig)
         if seam > LIMIT_M:
             lines.append(f"its loop does not close: the last pose is {seam * 1e3:.1f} mm from "
                          "the first")
     if frames_only:
         frames = on_frames(clip)
-        drift, sink = hoof_strays(rig.parents, rig.hoof_joints, frames.local_translations,
-                                  frames.local_rotations)
-        between_keys_m = float(np.max(np.maximum(drift, sink), initial=0.0))
+        spans = np.arange(frames.key_count - 1)
+        between_keys_m = max((float(np.max(np.maximum(*hoof_strays(
+            rig.parents, rig.hoof_joints, frames.local_translations, frames.local_rotations,
+            part)), initial=0.0)) for part in np.array_split(spans, 1 + len(spans) // CHUNK)),
+            default=0.0)
         where = ("between its frames (BVH keys every frame and no more: a higher --fps holds "
                  "them closer)")
     else:
@@ -68,6 +77,13 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
     if between_keys_m > LIMIT_M:
         lines.append(f"hooves stray up to {between_keys_m * 1e3:.1f} mm {where}")
     return [f"{clip.name}: {line}" for line in lines]
+
+
+def first_stride(clip: Clip, frames_per_stride: int) -> Clip:
+    """The keys of a looping clip's first stride, its last frame included: a loop of its own."""
+    keep = clip.times <= frames_per_stride / clip.fps + 1e-3 / clip.fps
+    return Clip(clip.name, clip.fps, clip.times[keep], clip.local_translations[keep],
+                clip.local_rotations[keep], {**clip.metadata, "strides": 1})
 
 
 def _published_duty(gait: str) -> dict[str, tuple[float, float]]:

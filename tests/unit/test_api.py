@@ -133,3 +133,10 @@ def test_bake_batch_reports_each_outcome_in_order(tmp_path):
     assert [(finished, total) for _, finished, total in seen] == [(1, 2), (2, 2)]
     assert all(not outcome.errors and len(outcome.written) == 2 and outcome.reports
                for outcome in outcomes)
+
+
+def test_a_speed_for_a_standing_gait_is_an_error_naming_the_argument():
+    import quadbake
+    with pytest.raises(quadbake.QuadbakeError) as caught:
+        quadbake.bake("stand", speed=1.0)
+    assert caught.value.argument == "speed" and "stands" in caught.value.message
