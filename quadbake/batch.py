@@ -41,8 +41,8 @@ class Job:
 @dataclass(frozen=True)
 class Outcome:
     """What became of a job: the files written, (name, frames, keys, joint keys kept by key
-    reduction or None) of each clip baked, what each bake measured (where asked), each error (the bake's, or each failed
-    output's) and each warning (a problem the bake measured, or an option that had no effect on
+    reduction or None) of each clip baked, what each bake measured (where asked), each error
+    (the bake's, or each failed output's) and each warning (a problem the bake measured, or an option that had no effect on
     it)."""
 
     job: Job
@@ -133,6 +133,8 @@ def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
 
 
 def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[Job]:
+    stems = [gait.stem for gait in gaits]
+    twice = ", ".join(sorted({stem for stem in stems if stems.count(stem) > 1}))
     names = [format_name.strip() for format_name in formats or [] if format_name.strip()]
     chosen = [export.check_format(name) for name in names]
     if len(set(chosen)) != len(chosen):
@@ -142,10 +144,8 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
         if folder.exists() and not folder.is_dir():
             raise QuadbakeError("is a file; expected a folder", file=output)
         check_can_make(folder, output)
-        stems = [gait.stem for gait in gaits]
-        twice = sorted({stem for stem in stems if stems.count(stem) > 1})
         if twice:
-            raise QuadbakeError(f"two gaits would write the same files: {', '.join(twice)}",
+            raise QuadbakeError(f"two gaits would write the same files: {twice}",
                                 argument="gait")
         chosen = chosen or ["glb"]
         return [Job((gait,), tuple((folder / f"{gait.stem}.{name}", name) for name in chosen))
@@ -159,11 +159,9 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
     if len(gaits) > 1 and not export.FORMATS[name].several_clips:
         raise QuadbakeError(f"{name} holds one clip per file; give a folder (out/) for "
                             f"{len(gaits)} gaits", file=output)
-    stems = [gait.stem for gait in gaits]
-    twice = sorted({stem for stem in stems if stems.count(stem) > 1})
     if twice:
-        raise QuadbakeError(f"two animations in one file would both be named "
-                            f"{', '.join(twice)}", file=output, argument="gait")
+        raise QuadbakeError(f"two animations in one file would both be named {twice}",
+                            file=output, argument="gait")
     check_folder(path)
     return [Job(tuple(gaits), ((path, name),))]
 
@@ -201,6 +199,8 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
     clips: list[Clip] = []
     plots: list[Path] = []
     warnings: list[QuadbakeError] = []
+    # BVH keys whole frames alone: its hooves stray as its frames let them.
+    frames_only = any(name == "bvh" for _, name in job.outputs)
     try:
         skeleton = skeleton_file.load(resources.find_skeleton(skeleton_name))
         for gait, plot_path in zip(job.gaits, job.plots or [None] * len(job.gaits)):
@@ -218,8 +218,6 @@ def bake_job(job: Job, skeleton_name: str, settings: Settings, measure: bool = F
             clip_keys.append((result.clip.name, result.clip.frame_count, result.clip.key_count,
                               None))
             warnings.extend(_ignored(gait_spec, settings, str(gait)))
-            # BVH keys whole frames alone: its hooves stray as its frames let them.
-            frames_only = any(name == "bvh" for _, name in job.outputs)
             warnings.extend(QuadbakeError(line) for line in result.warnings(frames_only))
             if measure:
                 reports.append(result.report)

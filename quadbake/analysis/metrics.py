@@ -343,11 +343,18 @@ def between_keys(clip: Clip, rig: Rig) -> dict:
     planted hoof from its spot and the deepest any toe sinks below the ground, mm."""
     result = {}
     for name, played in (("keys", clip), ("frames", on_frames(clip))):
-        drift, sink = (np.concatenate(parts) for parts in zip(*(
-            hoof_strays(rig.parents, rig.hoof_joints, played.local_translations,
-                        played.local_rotations, spans)
-            for spans in np.array_split(np.arange(played.key_count - 1),
-                                        1 + played.key_count // _CHUNK))))
-        result[name] = {"keys": played.key_count, "planted_drift_mm": float(drift.max()) * 1e3,
-                        "sink_mm": float(sink.max()) * 1e3}
+        drift, sink = strays(played, rig)
+        result[name] = {"keys": played.key_count, "planted_drift_mm": drift * 1e3,
+                        "sink_mm": sink * 1e3}
     return result
+
+
+def strays(clip: Clip, rig: Rig) -> tuple[float, float]:
+    """The largest drift of a planted hoof and the deepest sink of any toe (m) as an engine
+    plays `clip` between its keys, _CHUNK spans at a time (bounded working memory)."""
+    drift, sink = (np.concatenate(parts) for parts in zip(*(
+        hoof_strays(rig.parents, rig.hoof_joints, clip.local_translations,
+                    clip.local_rotations, spans)
+        for spans in np.array_split(np.arange(clip.key_count - 1),
+                                    1 + clip.key_count // _CHUNK))))
+    return float(drift.max(initial=0.0)), float(sink.max(initial=0.0))

@@ -9,7 +9,6 @@ import numpy as np
 
 from ..rig.clip import Clip, on_frames
 from ..rig.legs import LEG_NAMES
-from ..rig.playback import hoof_strays
 from ..rig.skeleton import Rig
 from . import metrics
 
@@ -20,8 +19,6 @@ LIMIT_M = 1e-3
 # called out: a walk whose hooves are down for under half the stride is no walk, nor a trot
 # whose are down for over half.
 DUTY_MARGIN = 0.05
-# Spans played at a time for BVH's strays between frames: bounds the working memory of long clips.
-CHUNK = 8192
 
 
 def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: float,
@@ -64,12 +61,7 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
             lines.append(f"its loop does not close: the last pose is {seam * 1e3:.1f} mm from "
                          "the first")
     if frames_only:
-        frames = on_frames(clip)
-        spans = np.arange(frames.key_count - 1)
-        between_keys_m = max((float(np.max(np.maximum(*hoof_strays(
-            rig.parents, rig.hoof_joints, frames.local_translations, frames.local_rotations,
-            part)), initial=0.0)) for part in np.array_split(spans, 1 + len(spans) // CHUNK)),
-            default=0.0)
+        between_keys_m = max(metrics.strays(on_frames(clip), rig))
         where = ("between its frames (BVH keys every frame and no more: a higher --fps holds "
                  "them closer)")
     else:
