@@ -53,8 +53,8 @@ def load_skeleton(skeleton: str | os.PathLike = "horse",
 def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
          skeleton: str | os.PathLike | Skeleton | None = None, *, fps: int = 30, cycles: int = 1,
          seconds: float | None = None, root_motion: str = "travel",
-         speed: float | None = None, layers: bool = False,
-         rig_map: str | os.PathLike | None = None,
+         speed: float | None = None, turn: float | None = None, slope: float | None = None,
+         layers: bool = False, rig_map: str | os.PathLike | None = None,
          godot_loop_names: bool = False) -> BakeResult:
     """Bake one gait into a clip.
 
@@ -64,6 +64,7 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
     keys per second. cycles: strides of a steady gait's clip (it loops). seconds: the clip's
     length (a steady gait: the whole strides nearest it). root_motion: "travel", "in_place"
     (or "in-place") or "pelvis". speed (m/s): move the gait there by dynamic similarity.
+    turn (deg/s, left +) and slope (deg, uphill +): the gait's turn_deg_s and slope_deg.
     layers: also bake the procedural base alone (`result.base`), to compare with a user_layer.
     A skeleton that is a user's rig (a .glb or .gltf, `rig_map` naming its joints) bakes onto
     its own joints; `.save` writes the rig's file back with the clip added. godot_loop_names:
@@ -94,14 +95,7 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
         rig = load_skeleton(spec.skeleton or "horse")
     from .inputs.skeleton_file import fit
     spec = fit(spec, rig)
-    if speed is not None:
-        if not (isinstance(spec, GaitSpec) and spec.is_steady):
-            raise QuadbakeError("a speed moves a steady gait; this is a sequence or has animated "
-                                "values", file=spec.source, argument="speed")
-        if spec.speed <= 0:  # its stride is scaled from its own speed
-            raise QuadbakeError("a speed moves a moving gait; this one stands (speed_m_s 0)",
-                                file=spec.source, argument="speed")
-        spec = speeds.at_speed(spec, speed, hip_height(rig))
+    spec = speeds.steered(spec, hip_height(rig), speed, turn, slope)
     return pipeline.bake(spec, rig, settings)
 
 
@@ -118,7 +112,9 @@ def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
 def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, output: str,
                *, formats: Iterable[str] | None = None, skeleton: str | None = None,
                fps: int = 30, cycles: int = 1, seconds: float | None = None,
-               root_motion: str = "travel", speed: float | None = None, layers: bool = False,
+               root_motion: str = "travel", speed: float | Iterable[float] | None = None,
+               turn: float | Iterable[float] | None = None,
+               slope: float | Iterable[float] | None = None, layers: bool = False,
                tolerance_mm: float | None = None, bvh_units: str = "m", report: bool = False,
                plot: str | None = None, jobs: int | None = 1, strict: bool = False,
                rig_map: str | os.PathLike | None = None, godot_loop_names: bool = False,
@@ -127,6 +123,9 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
     """Bake gaits and write them, as the command line does.
 
     gaits: preset names, spec files or folders of them (None with a `speed`: the gait for it).
+    speed (m/s), turn (deg/s, left +), slope (deg, uphill +): each gait at that value, or at
+    each of several: a family of clips for a blend space, each named for its values
+    (`trot_turn_l30`), all starting at the same footfall with the same strides.
     output: a file (its suffix picks the format; several gaits go into one glTF as one
     animation each) or a folder ending in "/" (`<folder>/<gait>.<format>` for each format in
     `formats`, default glb). tolerance_mm: glTF key reduction. report: measure each clip (the
@@ -154,7 +153,8 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
         raise QuadbakeError("missing; expected a preset name, a spec file or a folder, or a "
                             "speed", argument="gait")
     planned = batch.plan(names, os.fspath(output), list(formats) if formats else None,
-                         plot=plot, speed_m_s=speed, skeleton_name=skeleton, base_layer=layers,
+                         plot=plot, speeds=_values(speed), turns=_values(turn),
+                         slopes=_values(slope), skeleton_name=skeleton, base_layer=layers,
                          rig_map=None if rig_map is None else os.fspath(rig_map))
     if tolerance_mm is not None and not any(export.FORMATS[name].several_clips
                                             for job in planned for _, name in job.outputs):
@@ -175,3 +175,10 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
     finally:
         results.close()  # a batch's workers stop with it, however it ends
     return outcomes
+
+
+def _values(given: float | Iterable[float] | None) -> list[float] | None:
+    """One value or several as a list (None: none given)."""
+    if given is None:
+        return None
+    return [float(given)] if isinstance(given, (int, float)) else [float(v) for v in given]

@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import unicodedata
 from dataclasses import dataclass, replace
+from itertools import product
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -27,15 +28,26 @@ if TYPE_CHECKING:
 
 
 @dataclass(frozen=True)
+class Variant:
+    """One way to bake a gait: at `speed` m/s (by dynamic similarity), turning at `turn`
+    deg/s, on a `slope` of deg, where given (model/speed.steered); `name` is what a family's
+    clip adds to its gait's name ("turn_l30"), empty for a gait baked one way."""
+
+    name: str = ""
+    speed: float | None = None
+    turn: float | None = None
+    slope: float | None = None
+
+
+@dataclass(frozen=True)
 class Job:
-    """Bake `gaits` (spec files) into one clip each and write them all to every output; draw
-    each clip's footfall plot where `plots` names a file for it; move each gait to `speed`
-    (m/s) by dynamic similarity where one is given."""
+    """Bake `gaits` (spec files) into one clip for each of `variants` and write them all to
+    every output; draw each gait's footfall plot where `plots` names a file for it."""
 
     gaits: tuple[Path, ...]
     outputs: tuple[tuple[Path, str], ...]  # (path, format name)
     plots: tuple[Path | None, ...] = ()
-    speed: float | None = None
+    variants: tuple[Variant, ...] = (Variant(),)
 
 
 @dataclass(frozen=True)
@@ -75,36 +87,43 @@ def is_folder_output(output: str) -> bool:
 
 
 def plan(gait_names: list[str], output: str, formats: list[str] | None,
-         plot: str | None = None, speed_m_s: float | None = None,
+         plot: str | None = None, speeds: list[float] | None = None,
          skeleton_name: str | None = None, base_layer: bool = False,
-         rig_map: str | None = None) -> list[Job]:
+         rig_map: str | None = None, turns: list[float] | None = None,
+         slopes: list[float] | None = None) -> list[Job]:
     """The jobs for one batch; every usage problem is a QuadbakeError before any bake.
 
-    A folder output gets `<folder>/<gait>.<format>` for each gait and format, one job per gait.
-    A file output gets one job: the format from `formats` or the suffix; several gaits only
-    where the format holds several clips (glTF), one animation each. A plot folder gets
-    `<folder>/<gait>.png` for each gait; a plot file takes one gait. With a speed and no gait,
-    the gait is the one the skeleton's species uses at that speed. A preset name is the
-    skeleton's species' preset (the horse's where no skeleton is named).
+    Each gait is baked once for each combination of `speeds`, `turns` and `slopes` given (its
+    Variants): a family for a blend space where any has several values, each clip named for
+    its values (`trot_turn_l30`). A folder output gets `<folder>/<clip>.<format>` for each clip
+    and format, one job a clip. A file output gets one job: the format from `formats` or the
+    suffix; several clips only where the format holds several (glTF), one animation each. A
+    plot folder gets `<folder>/<clip>.png` for each clip; a plot file takes one. With a speed
+    and no gait, the gait is the one the skeleton's species uses at that speed. A preset name
+    is the skeleton's species' preset (the horse's where no skeleton is named).
     """
     resources.check_name(output, "output")
     if plot is not None:
         resources.check_name(plot, "plot")
-    if speed_m_s is not None and not gait_names:  # one gait: a bake in this process
+    if speeds and not gait_names:  # one gait: a bake in this process
+        if len(speeds) > 1:
+            raise QuadbakeError("several speeds make a family of one gait; expected --gait",
+                                argument="speed")
         from .inputs import rig_file
         from .model import speed
         from .rig.skeleton import hip_height
         rig = rig_file.load_any(skeleton_name or resources.HORSE, rig_map)
-        gait_names = [speed.gait_for(speed_m_s, hip_height(rig), rig.species)]
+        gait_names = [speed.gait_for(speeds[0], hip_height(rig), rig.species)]
         species = rig.species
     else:
-        if speed_m_s is not None:
+        if speeds:
             from .model import speed
-            speed.check(speed_m_s)
+            for value in speeds:
+                speed.check(value)
         species = _species(skeleton_name, rig_map)
     gaits = expand_gaits(gait_names, species)
-    plots = _plots(plot, gaits)
-    jobs = _outputs(gaits, output, formats)
+    variants = family(speeds, turns, slopes)
+    jobs = _outputs(gaits, variants, output, formats)
     if base_layer:
         single = sorted({name for job in jobs for _, name in job.outputs
                          if not export.FORMATS[name].several_clips})
@@ -118,19 +137,52 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
             raise QuadbakeError(f"{str(path)!r} holds a control character, which a usdz "
                                 "package's path cannot; expected a name without one",
                                 file=output)
-    return [replace(job, plots=tuple(plots[gaits.index(gait)] for gait in job.gaits),
-                    speed=speed_m_s) for job in jobs]
+    plots = _plots(plot, [clip for job in jobs for clip in clip_stems(job)])
+    placed = iter(plots)
+    return [replace(job, plots=tuple(next(placed) for _ in clip_stems(job))) for job in jobs]
 
 
-def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
+def family(speeds: list[float] | None, turns: list[float] | None,
+           slopes: list[float] | None) -> tuple[Variant, ...]:
+    """Every combination of the values given, each named for the values of the lists that
+    have several (`speed_3p5_turn_l30`); one unnamed Variant where none has."""
+    lists = {"speed": speeds or [None], "turn": turns or [None], "slope": slopes or [None]}
+    for name, values in lists.items():
+        if len(set(values)) != len(values):
+            raise QuadbakeError(f"names a value twice: {','.join(f'{v:g}' for v in values)}",
+                                argument=name)
+    varied = [name for name, values in lists.items() if len(values) > 1]
+    return tuple(Variant("_".join(_value_name(name, values[name]) for name in varied),
+                         values["speed"], values["turn"], values["slope"])
+                 for values in (dict(zip(lists, chosen)) for chosen in product(*lists.values())))
+
+
+def _value_name(what: str, value: float) -> str:
+    """A family member's name part: turn_l30 (left) or turn_r30, slope_up8 or slope_down8,
+    speed_3p5; `p` for the point, which engines' asset names do not take."""
+    number = f"{abs(value):g}".replace(".", "p")
+    if what == "turn":
+        return f"turn_{'l' if value > 0 else 'r' if value < 0 else ''}{number}"
+    if what == "slope":
+        return f"slope_{'up' if value > 0 else 'down' if value < 0 else ''}{number}"
+    return f"speed_{number}"
+
+
+def clip_stems(job: Job) -> list[str]:
+    """The names of a job's clips, gait by gait and variant by variant, from its files."""
+    return [f"{gait.stem}_{variant.name}" if variant.name else gait.stem
+            for gait, variant in product(job.gaits, job.variants)]
+
+
+def _plots(plot: str | None, clips: list[str]) -> list[Path | None]:
     if plot is None:
-        return [None] * len(gaits)
+        return [None] * len(clips)
     if is_folder_output(plot):
         folder = Path(plot)
         check_can_make(folder, plot)
-        return [folder / f"{gait.stem}.png" for gait in gaits]
-    if len(gaits) > 1:
-        raise QuadbakeError(f"one plot file for {len(gaits)} gaits; give a folder (out/)",
+        return [folder / f"{clip}.png" for clip in clips]
+    if len(clips) > 1:
+        raise QuadbakeError(f"one plot file for {len(clips)} clips; give a folder (out/)",
                             file=plot, argument="plot")
     if Path(plot).suffix.lower() != ".png":
         raise QuadbakeError("expected a .png file or a folder", file=plot, argument="plot")
@@ -138,7 +190,8 @@ def _plots(plot: str | None, gaits: list[Path]) -> list[Path | None]:
     return [Path(plot)]
 
 
-def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[Job]:
+def _outputs(gaits: list[Path], variants: tuple[Variant, ...], output: str,
+             formats: list[str] | None) -> list[Job]:
     stems = [gait.stem for gait in gaits]
     twice = ", ".join(sorted({stem for stem in stems if stems.count(stem) > 1}))
     names = [format_name.strip() for format_name in formats or [] if format_name.strip()]
@@ -154,22 +207,25 @@ def _outputs(gaits: list[Path], output: str, formats: list[str] | None) -> list[
             raise QuadbakeError(f"two gaits would write the same files: {twice}",
                                 argument="gait")
         chosen = chosen or ["glb"]
-        return [Job((gait,), tuple((folder / f"{gait.stem}.{name}", name) for name in chosen))
-                for gait in gaits]
+        jobs = [Job((gait,), (), variants=(variant,))
+                for gait, variant in product(gaits, variants)]
+        return [replace(job, outputs=tuple((folder / f"{clip_stems(job)[0]}.{name}", name)
+                                           for name in chosen)) for job in jobs]
     path = Path(output)
     if len(chosen) > 1:
         raise QuadbakeError(f"several formats ({', '.join(chosen)}) need a folder (out/)",
                             file=output)
     name = chosen[0] if chosen else export.format_of(path)
     export.check_agrees(path, name)
-    if len(gaits) > 1 and not export.FORMATS[name].several_clips:
+    clips = len(gaits) * len(variants)
+    if clips > 1 and not export.FORMATS[name].several_clips:
         raise QuadbakeError(f"{name} holds one clip per file; give a folder (out/) for "
-                            f"{len(gaits)} gaits", file=output)
+                            f"{clips} clips", file=output)
     if twice:
         raise QuadbakeError(f"two animations in one file would both be named {twice}",
                             file=output, argument="gait")
     check_folder(path)
-    return [Job(tuple(gaits), ((path, name),))]
+    return [Job(tuple(gaits), ((path, name),), variants=variants)]
 
 
 @dataclass(frozen=True)
@@ -211,17 +267,13 @@ def bake_job(job: Job, skeleton_name: str | None, settings: Settings, measure: b
     try:
         specs = [gait_file.load(gait) for gait in job.gaits]
         skeleton = rig_file.load_any(skeleton_name or _named_skeleton(job, specs), rig_map)
-        for gait, gait_spec, plot_path in zip(job.gaits, specs,
-                                               job.plots or [None] * len(job.gaits)):
-            gait_spec = skeleton_file.fit(gait_spec, skeleton)
-            if job.speed is not None:
-                if not (isinstance(gait_spec, GaitSpec) and gait_spec.is_steady):
-                    raise QuadbakeError("a speed moves a steady gait; this is a sequence or has "
-                                        "animated values", file=str(gait), argument="speed")
-                if gait_spec.speed <= 0:  # its stride is scaled from its own speed
-                    raise QuadbakeError("a speed moves a moving gait; this one stands "
-                                        "(speed_m_s 0)", file=str(gait), argument="speed")
-                gait_spec = speed.at_speed(gait_spec, job.speed, hip_height(skeleton))
+        clips_asked = product(zip(job.gaits, specs), job.variants)
+        for ((gait, spec), variant), plot_path in zip(
+                clips_asked, job.plots or [None] * (len(job.gaits) * len(job.variants))):
+            gait_spec = speed.steered(skeleton_file.fit(spec, skeleton), hip_height(skeleton),
+                                      variant.speed, variant.turn, variant.slope)
+            if variant.name:  # one of a family: named for its value
+                gait_spec = replace(gait_spec, name=f"{gait_spec.name}_{variant.name}")
             result = pipeline.bake(gait_spec, skeleton, settings)
             clips.extend(result.clips)
             clip_keys.append((result.clip.name, result.clip.frame_count, result.clip.key_count,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import sys
 from contextlib import ExitStack
@@ -27,7 +28,9 @@ from .version import __version__  # noqa: E402
 FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": "--format",
          "fps": "--fps", "cycles": "--cycles", "seconds": "--seconds",
          "root_motion": "--root-motion", "layers": "--layers", "tolerance_mm": "--tolerance",
-         "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "report": "--report",
+         "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "speed_m_s": "--speed",
+         "turn": "--turn", "turn_deg_s": "--turn", "slope": "--slope", "slope_deg": "--slope",
+         "report": "--report",
          "plot": "--plot", "measure": "--measure", "strict": "--strict",
          "rig_map": "--rig-map"}
 
@@ -40,6 +43,8 @@ Examples:
   quadbake --gait gaits/ -o out/ --format glb,usdc,bvh   (every preset, every format)
   quadbake --gait walk --in-place --report walk.json -o walk.glb
   quadbake --speed 3.5 -o horse.glb                      (the gait a horse uses at 3.5 m/s)
+  quadbake --gait trot --turn=-40,0,40 -o trot_turns.glb (a family for a blend space)
+  quadbake --gait walk --slope 8 -o walk_uphill.glb
   quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
   quadbake --measure horse.glb                           (measure any glTF clip)
   quadbake --print-spec-reference > my_gait.yaml
@@ -148,9 +153,16 @@ def _say(line: str) -> None:
               help="Processes for a batch of gaits (default: the machine's cores).")
 @click.option("--bvh-units", type=click.Choice(list(export.BVH_UNITS)), default="m",
               show_default=True, help="Length unit of BVH files.")
-@click.option("--speed", "speed_m_s", type=float, metavar="M/S",
+@click.option("--speed", "speed_m_s", metavar="M/S[,M/S...]",
               help="Forward speed; without --gait, bake the gait a horse uses at that speed, "
-                   "with its stride set by dynamic similarity.")
+                   "with its stride set by dynamic similarity. Several (2,3,4): one clip each, "
+                   "a family for a blend space.")
+@click.option("--turn", "turn_deg_s", metavar="DEG/S[,DEG/S...]",
+              help="Turning rate, + to the left: the body follows an arc of radius speed / "
+                   "rate. Several (-30,0,30): one clip each (trot_turn_r30, ...).")
+@click.option("--slope", "slope_deg", metavar="DEG[,DEG...]",
+              help="The ground's slope along the way, uphill +. Several (-8,0,8): one clip "
+                   "each (walk_slope_down8, ...).")
 @click.option("--report", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.json",
               help="Write what each bake measured: duty factors, phases, footfalls, slip, IK, "
                    "Froude.")
@@ -184,8 +196,8 @@ def _say(line: str) -> None:
 @click.pass_context
 def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names,
          print_rig_map, output, formats, fps, cycles, root_motion,
-         in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to,
-         measure_paths, print_spec_reference, json_schema, strict, quiet, list_presets,
+         in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, turn_deg_s,
+         slope_deg, report, plot_to, measure_paths, print_spec_reference, json_schema, strict, quiet, list_presets,
          preset_table_kind):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     mode = _mode(context)
@@ -228,8 +240,9 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
             skeleton_name = rig_path
         _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles,
               "in_place" if in_place else root_motion.replace("-", "_"), seconds, layers,
-              tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to, strict, quiet,
-              godot_loop_names)
+              tolerance_mm, jobs, bvh_units, _numbers(speed_m_s, "speed_m_s"),
+              _numbers(turn_deg_s, "turn_deg_s"), _numbers(slope_deg, "slope_deg"), report,
+              plot_to, strict, quiet, godot_loop_names)
 
 
 # Each mode but baking, with the options it takes beside it.
@@ -269,9 +282,24 @@ def _check_report(report: Path | None) -> None:
         check_folder(report)
 
 
+def _numbers(text: str | None, name: str) -> list[float] | None:
+    """A comma-separated list of numbers (one or several), or None where the option is not
+    given."""
+    if text is None:
+        return None
+    try:
+        values = [float(part) for part in text.split(",")]
+    except ValueError:
+        raise QuadbakeError(f"{text!r}: expected a number, or several separated by commas "
+                            "(-30,0,30)", argument=name) from None
+    if not all(map(math.isfinite, values)):
+        raise QuadbakeError(f"{text!r}: expected finite numbers", argument=name)
+    return values
+
+
 def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root_motion,
-          seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to, strict,
-          quiet, godot_loop_names) -> None:
+          seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, turn_deg_s, slope_deg,
+          report, plot_to, strict, quiet, godot_loop_names) -> None:
     if not gait_names and speed_m_s is None:
         raise click.UsageError("missing --gait (a preset name, a YAML file or a folder) or "
                                "--speed")
@@ -292,7 +320,8 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
         outcomes = api.bake_batch(
             list(gait_names), output, formats=formats.split(",") if formats else None,
             skeleton=skeleton_name, fps=fps, cycles=cycles, seconds=seconds,
-            root_motion=root_motion, speed=speed_m_s, layers=layers, tolerance_mm=tolerance_mm,
+            root_motion=root_motion, speed=speed_m_s, turn=turn_deg_s, slope=slope_deg,
+            layers=layers, tolerance_mm=tolerance_mm,
             bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
             strict=strict, rig_map=rig_map, godot_loop_names=godot_loop_names,
             on_outcome=show)

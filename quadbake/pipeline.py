@@ -22,11 +22,12 @@ from .model.spec import GaitSpec, Sequence
 from .model.timeline import Track, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
-from .rig.kinematics import forward_kinematics, solve_legs
+from .rig.kinematics import forward_kinematics, solve_legs, wrap
 from .rig.legs import LEG_NAMES
+from .rig.ground import LEVEL
 from .rig.playback import hoof_strays
 from .rig.retarget import Retargeted, to_rig
-from .rig.skeleton import Skeleton, rest_model_transforms
+from .rig.skeleton import Skeleton, hip_height, rest_model_transforms
 from .settings import Settings
 
 
@@ -63,7 +64,14 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     def cycles(harmonic: str) -> np.ndarray:
         return track.cycles(harmonic, times)
 
-    translations[:, 0, 2] += track.travel(times)
+    travel = track.travel(times)
+    path = track.path
+    if path is None:
+        translations[:, 0, 2] += travel
+    else:  # the root on the way, heading along it
+        way_x, way_height, way_z, heading, slope = path.at(travel)
+        translations[:, 0] += np.stack([way_x, way_height, way_z], axis=-1)
+        rotations[:, 0] = quat.multiply(quat.about_y(heading), rotations[:, 0])
     pitch = procedural.trunk_pitch(values, cycles("pitches_per_stride"))
     # Pitching about a point `pitch_pivot` of the way from sacrum to withers: the pelvis rises
     # as the nose goes down (positive pitch) by the pivot's distance times the sine. (The
@@ -92,6 +100,10 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
 
+    if path is not None:
+        curvature = procedural.body_curvature(values, trunk_length(skeleton))
+        body_yaw = _on_the_way(skeleton, values, curvature, slope, translations, rotations)
+
     body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
                                          skeleton.layer_aliases)
     layers.compose(body_layer, skeleton, translations, rotations)
@@ -102,16 +114,81 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     rest_toes = rest_positions[skeleton.hoof_joints]
     toes = procedural.toe_targets(values, cycle, rest_toes)
     hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
+    aimed_toes, aimed_pitch = procedural.blade_aim(
+        values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
+    hoof_yaw = aimed_yaw = twist = None
+    if path is not None:
+        # The straight way's hooves laid on the path: each keeps its spot, turned to the way's
+        # heading there and flat on its slope; each leg turns about its own length at the hip
+        # or shoulder by as much as its hoof's heading differs from its girdle's.
+        *_, hoof_yaw, toe_slope = path.at(toes[..., 2])
+        *_, aimed_yaw, aimed_slope = path.at(aimed_toes[..., 2])
+        toes, aimed_toes = path.place(toes), path.place(aimed_toes)
+        hoof_pitch, aimed_pitch = hoof_pitch - toe_slope, aimed_pitch - aimed_slope
+        girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
+                   for leg in skeleton.legs]
+        twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
     leg_rotations, unreached = solve_legs(
         skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
-        blade_aim=procedural.blade_aim(values, cycle, rest_toes, translations[:, 0, 2], toes,
-                                       hoof_pitch),
+        blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
         carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
-        coffin_flex=procedural.coffin_flex(values, cycle, is_fore))
+        coffin_flex=procedural.coffin_flex(values, cycle, is_fore), hoof_yaw=hoof_yaw,
+        leg_twist=twist)
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
+
+
+def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.ndarray,
+                translations: np.ndarray, rotations: np.ndarray) -> np.ndarray:
+    """Bend the body along an arc of `curvature` (F,) 1/m through the root, lean it into the
+    turn and pitch its trunk with the ground's `slope` (F,) rad, in place on the pose's
+    local (F, J, 3) translations and (F, J, 4) rotations. Returns each joint's yaw (F, J) rad
+    off the root's heading (0 off the body's midline): the body's heading at each girdle.
+
+    Each midline joint (pelvis, spine, neck, head, tail) turns to the arc's heading at the
+    middle of its bone, so the spine, neck and tail bend into the turn and the head looks along
+    it. The whole body leans about the line on the ground of its outside hooves; the trunk
+    pitches about its middle (above the root), so the legs stay upright and the hips and
+    withers keep their height over the ground beneath them; head and neck take back the slope's
+    pitch, half each, so the head is carried as on the level."""
+    rest_positions, _ = rest_model_transforms(skeleton)
+    along = rest_positions[:, 2] - rest_positions[0, 2]  # m ahead of the root, at rest
+    yaw = np.zeros((len(curvature), skeleton.joint_count))
+    # Forward from the pelvis to the head, and back along the tail: each joint takes the arc's
+    # heading at the middle of its bone (at the joint itself, for the head and the tail's tip).
+    for chain in ((skeleton.pelvis, *skeleton.spine, *skeleton.neck, skeleton.head),
+                  skeleton.tail):
+        for joint, after in zip(chain, chain[1:] + (None,)):
+            place = along[joint] if after is None else 0.5 * (along[joint] + along[after])
+            yaw[:, joint] = curvature * place
+            if joint != skeleton.pelvis:
+                rotations[:, joint] = quat.multiply(rotations[:, joint], quat.about_y(
+                    yaw[:, joint] - yaw[:, skeleton.parents[joint]]))
+    pelvis = skeleton.pelvis
+    translations[:, pelvis, 1] -= procedural.slope_crouch(values, slope)
+    left, ahead = procedural.arc_point(curvature,
+                                       rest_positions[pelvis, 2] - rest_positions[0, 2])
+    offset = translations[:, pelvis] + np.stack([left, np.zeros_like(left), ahead], axis=-1)
+    behind = offset[:, 2].copy()
+    offset[:, 1] += behind * np.sin(slope)
+    offset[:, 2] = behind * np.cos(slope)
+    # About +Z by minus the lean tips the body's top toward +X, its left. It leans about the
+    # line of its outside hooves, which so keep their legs' length (about the middle, the
+    # outside legs would have to grow by the track's half-width times the lean's sine).
+    leaning = procedural.turn_lean(values)
+    lean = quat.about_z(-leaning)
+    track_half_width = np.mean(np.abs(rest_positions[skeleton.hoof_joints, 0]))
+    pivot = np.zeros_like(offset)
+    pivot[:, 0] = -np.sign(leaning) * track_half_width
+    translations[:, pelvis] = quat.rotate(lean, offset - pivot) + pivot
+    rotations[:, pelvis] = quat.multiply(
+        quat.multiply(lean, quat.about_x(-slope)),
+        quat.multiply(quat.about_y(yaw[:, pelvis]), rotations[:, pelvis]))
+    for joint in (skeleton.neck[0], skeleton.head):
+        rotations[:, joint] = quat.multiply(rotations[:, joint], quat.about_x(0.5 * slope))
+    return yaw
 
 
 @dataclass(frozen=True)
@@ -341,12 +418,14 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     square of its span, so a span that strays e is cut into ceil(sqrt(e / BETWEEN_KEYS_M))
     equal parts at once; the new spans are checked again."""
     translations, rotations = keyed.local_translations, keyed.local_rotations
+    ground = LEVEL if track.path is None else track.path.ground()
     check = np.arange(len(times) - 1)
     worst = 0.0  # of the spans that are kept
     for round_ in range(SPLITS + 1):
         drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
                                   rotations, check, played_at=CHECKED_AT,
-                                  also_where_landing=CHECKED_NEAR_LANDING)
+                                  also_where_landing=CHECKED_NEAR_LANDING,
+                                  ground=ground)
         stray = np.max(np.maximum(drift, sink), axis=1)
         bad = stray > BETWEEN_KEYS_M
         if round_ == SPLITS or not bad.any():  # the spans of the last cuts, checked, are kept
@@ -382,6 +461,9 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
         clip = to_rig(skeleton, played.clip, played.track.layer(played.clip.times))
         return replace(played, clip=clip, base=base, skeleton=skeleton, played=played)
     track, frames, frames_per_stride = sampling(gait, settings, skeleton.joint_count)
+    problem = track.check_turns(hip_height(skeleton))
+    if problem:
+        raise QuadbakeError(problem, file=track.source, key="turn_deg_s")
     times, result, between_keys_m = keyed_pose(track, skeleton, frames)
     clip = _clip(track, skeleton, times, result, settings)
     base = None
@@ -420,12 +502,27 @@ def footfalls(track: Track, start: float, duration: float, looping: bool) -> dic
 def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
           settings: Settings, name: str | None = None) -> Clip:
     translations = result.local_translations  # pose_in_chunks made it for this clip alone
-    travel = translations[:, 0, 2] - skeleton.rest_translations[0, 2]
-    if settings.root_motion != "travel":
-        travel = travel.copy()
-        translations[:, 0] = skeleton.rest_translations[0]
-    if settings.root_motion == "pelvis":
-        translations[:, skeleton.pelvis, 2] += travel
+    rotations = result.local_rotations
+    if track.path is None:
+        travel = translations[:, 0, 2] - skeleton.rest_translations[0, 2]
+        if settings.root_motion != "travel":
+            travel = travel.copy()
+            translations[:, 0] = skeleton.rest_translations[0]
+        if settings.root_motion == "pelvis":
+            translations[:, skeleton.pelvis, 2] += travel
+    else:
+        travel = track.travel(times)  # along the way, on the ground
+        if settings.root_motion != "travel":
+            # The root's way, its translation and heading (its rest rotation is none), taken
+            # off it: to nowhere, or onto the pelvis.
+            moved = translations[:, 0] - skeleton.rest_translations[0]
+            heading = rotations[:, 0].copy()
+            translations[:, 0] = skeleton.rest_translations[0]
+            rotations[:, 0] = skeleton.rest_rotations[0]
+            if settings.root_motion == "pelvis":
+                pelvis = skeleton.pelvis
+                translations[:, pelvis] = moved + quat.rotate(heading, translations[:, pelvis])
+                rotations[:, pelvis] = quat.multiply(heading, rotations[:, pelvis])
     duration = float(times[-1] - times[0])
     metadata = {
         "generator": "quadbake",
@@ -440,12 +537,20 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
         spec = track.segments[0].spec
         metadata.update(speed_m_s=spec.speed, stride_frequency_hz=spec.stride_frequency,
                         stride_length_m=spec.stride_length, strides=settings.cycles)
+        if track.path is not None:
+            metadata.update(turn_deg_s=float(np.degrees(spec.turn)),
+                            slope_deg=float(np.degrees(spec.slope)))
     else:
-        # The speed as it changes, four times a second: what an in-place clip's user drives the
-        # character with.
+        # The speed (and turn and slope) as it changes, four times a second: what an in-place
+        # clip's user drives the character with.
         at = np.arange(0.0, duration + 1e-9, 0.25)
-        metadata["speed_keys_s_m_s"] = [[float(t), float(v)] for t, v in
-                                        zip(at, track.values(at).speed)]
+        values = track.values(at)
+        metadata["speed_keys_s_m_s"] = [[float(t), float(v)] for t, v in zip(at, values.speed)]
+        if track.path is not None:
+            metadata["turn_keys_s_deg_s"] = [[float(t), float(np.degrees(v))]
+                                             for t, v in zip(at, values.turn)]
+            metadata["slope_keys_s_deg"] = [[float(t), float(np.degrees(v))]
+                                            for t, v in zip(at, values.slope)]
     name = name or track.name
     if settings.godot_loop_names and track.is_steady:
         # Godot's importer loops an animation whose name starts or ends with `loop` or `cycle`
@@ -453,6 +558,5 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
         name = f"{name}-loop"
     return Clip(name=name, fps=settings.fps, times=frozen(times),
                 local_translations=frozen(translations),
-                local_rotations=frozen(result.local_rotations),
-                metadata=metadata)
+                local_rotations=frozen(rotations), metadata=metadata)
 

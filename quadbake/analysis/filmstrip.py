@@ -5,7 +5,8 @@ time of each pose is written under it. matplotlib is an optional extra
 (`pip install 'quadbake[plot]'`), imported only when a strip is drawn.
 
 `python -m quadbake.analysis.filmstrip FOLDER` (`make figures`) draws every steady moving preset
-and the standing horse into FOLDER/<gait>.png, the pictures of the README.
+and the standing horse into FOLDER/<gait>.png, the pictures of the README, and (STEERED) the
+walk and trot up and down a slope, side on, and turning, from above (write_plan).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from ..rig import quat
 from ..rig.clip import Clip, on_frames
 from ..rig.kinematics import forward_kinematics
 from ..rig.skeleton import Rig, size as rig_size
+from . import metrics
 from .plot import pyplot_for
 
 PLANTED = 0.001  # m: a toe lower than this is on the ground
@@ -81,9 +83,14 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
     positions, tips = _points(clip, skeleton, chosen)
     size = rig_size(skeleton)
     root = int(np.flatnonzero(np.asarray(skeleton.parents) < 0)[0])
-    shift = positions[:, root:root + 1, 2:3].copy()  # each pose about its own root
-    positions[..., 2:3] -= shift
-    tips[..., 2:3] -= shift
+    # Each pose about its own root, side on to its heading (a turning clip's turns), over the
+    # ground under the root (a slope's rises).
+    heading = metrics.heading(clip.local_rotations[chosen, root])[:, None]
+    back = quat.about_y(-heading)
+    shift = positions[:, root:root + 1].copy()
+    positions = quat.rotate(back, positions - shift)
+    tips = quat.rotate(back, tips - shift)
+    rise = np.tan(np.radians(clip.metadata.get("slope_deg", 0.0)))  # of the ground, m a m
     every = np.concatenate([positions, tips], axis=1)
     low, high = float(np.nanmin(every[..., 2])), float(np.nanmax(every[..., 2]))
     spacing = high - low + GAP * size
@@ -96,12 +103,14 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
     leaves = [joint for joint in range(skeleton.joint_count)
               if not np.isnan(tips[0, joint, 0])]
 
-    width, bottom = spacing * len(chosen), -0.28 * size
+    lowest = min(0.0, float(np.nanmin(every[..., 1])), rise * low, rise * high)
+    width, bottom = spacing * len(chosen), lowest - 0.28 * size
     ceiling = top + 0.22 * size
     figure = pyplot.figure(figsize=(width * SCALE / size, (ceiling - bottom) * SCALE / size))
     axes = figure.add_axes((0, 0, 1, 1))
     lines = {"far": [], "body": [], "near": []}
     soles = {"far": [], "near": []}
+    grounds = []  # the ground line under each pose
     for pose, frame in enumerate(chosen):
         offset = pose * spacing - low + GAP * size / 2
         at = np.stack([positions[pose, :, 2] + offset, positions[pose, :, 1]], axis=-1)
@@ -111,13 +120,16 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
         for joint in leaves:
             lines[sides[joint]].append((at[joint], ends[joint]))
         for joint in skeleton.hoof_joints:
-            if positions[pose, joint, 1] < PLANTED:  # the toe on the ground: a bar under it
+            ground = rise * positions[pose, joint, 2]
+            if positions[pose, joint, 1] - ground < PLANTED:  # on the ground: a bar under it
                 heel = ends[joint][0] if joint in leaves else at[joint][0] - 0.12 * size
                 soles["far" if sides[joint] == "far" else "near"].append(
-                    ((at[joint][0], SOLE * size), (heel, SOLE * size)))
+                    ((at[joint][0], ground + SOLE * size),
+                     (heel, ground + SOLE * size + rise * (heel - at[joint][0]))))
+        grounds.append(((low + offset, rise * low), (high + offset, rise * high)))
         axes.text(offset + (low + high) / 2, -0.09 * size, f"{clip.times[frame]:.2f} s",
                   ha="center", va="top", fontsize=8, color="#333333")
-    axes.axhline(0.0, color="#999999", linewidth=0.8, zorder=0)
+    axes.add_collection(LineCollection(grounds, colors="#999999", linewidths=0.8, zorder=0))
     for side, (colour, linewidth, order) in STYLES.items():
         axes.add_collection(LineCollection(lines[side], colors=colour, linewidths=linewidth,
                                            capstyle="round", joinstyle="round", zorder=order))
@@ -132,6 +144,11 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
     axes.text(0.03 * size, ceiling - 0.03 * size, title, ha="left", va="top", fontsize=9, color="#222222")
     axes.set_xlim(0.0, width)
     axes.set_ylim(bottom, ceiling)
+    _save(pyplot, figure, axes, path)
+
+
+def _save(pyplot, figure, axes, path: Path) -> None:
+    """The figure, to scale and without axes, written as a PNG (atomically) and closed."""
     axes.set_aspect("equal")
     axes.set_axis_off()
 
@@ -141,6 +158,56 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
         write_atomically(path, save)
     finally:
         pyplot.close(figure)
+
+
+def write_plan(path: Path, clip: Clip, skeleton: Rig, every_s: float = 0.5) -> None:
+    """Draw a clip from above into a PNG (atomically): the root's way, the body's midline and
+    legs every `every_s` s, and a print where each hoof stood (near side dark, far light)."""
+    pyplot = pyplot_for("a plan view")
+    from matplotlib.collections import LineCollection
+    path = Path(path)
+    clip = on_frames(clip)
+    positions = metrics.joint_world_positions(clip, skeleton)[..., [0, 2]]  # plan: x, z
+    hooves = metrics.joint_world_positions(clip, skeleton)[:, skeleton.hoof_joints]
+    down = metrics.ground_of(clip).heights(hooves) < PLANTED
+    size = rig_size(skeleton)
+    low, high = positions.reshape(-1, 2).min(axis=0), positions.reshape(-1, 2).max(axis=0)
+    margin = 0.4 * size
+    extent = high - low + 2 * margin
+    figure = pyplot.figure(figsize=tuple(extent * SCALE * 2.2 / size))
+    axes = figure.add_axes((0, 0, 1, 1))
+    sides = [_side(name) for name in skeleton.joint_names]
+    root = int(np.flatnonzero(np.asarray(skeleton.parents) < 0)[0])
+    lines = {"far": [], "body": [], "near": []}
+    step = max(1, int(round(every_s * clip.fps)))
+    for frame in range(0, clip.frame_count, step):
+        for joint, parent in enumerate(skeleton.parents):
+            if parent >= 0 and parent != root:
+                lines[sides[joint]].append((positions[frame, parent], positions[frame, joint]))
+    for side, (colour, linewidth, order) in STYLES.items():
+        axes.add_collection(LineCollection(lines[side], colors=colour, linewidths=linewidth * 0.7,
+                                           capstyle="round", zorder=order))
+    for leg, joint in enumerate(skeleton.hoof_joints):
+        for first, _ in metrics.contact_runs(down[:, leg]):
+            x, z = positions[first, joint]
+            axes.plot([x], [z], "o", color=PLANTED_COLOUR, ms=3.5, zorder=4,
+                      alpha=0.45 if sides[joint] == "far" else 1.0)
+    axes.plot(positions[:, root, 0], positions[:, root, 1], color="#999999", lw=0.8, zorder=0)
+    rate = clip.metadata.get("turn_deg_s")
+    title = clip.name + (f"   {rate:+g} deg/s" if rate else "")
+    axes.text(high[0] + margin * 0.8, high[1] + margin * 0.8, title, ha="left", va="top",
+              fontsize=9, color="#222222")
+    # Seen from above with +X (the animal's left) to the left: the plan mirrored in x.
+    axes.set_xlim(high[0] + margin, low[0] - margin)
+    axes.set_ylim(low[1] - margin, high[1] + margin)
+    _save(pyplot, figure, axes, path)
+
+
+# Beyond the presets: (picture, gait, its steering, strides, side view or plan).
+STEERED = (("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
+           ("trot_slope_down8", "trot", {"slope": -8.0}, 1, "side"),
+           ("walk_turn_l30", "walk", {"turn": 30.0}, 3, "plan"),
+           ("trot_turn_r40", "trot", {"turn": -40.0}, 4, "plan"))
 
 
 def presets() -> list[str]:
@@ -169,6 +236,11 @@ def main(argv: list[str] | None = None) -> int:
         result = quadbake.bake(name, fps=30)
         target = folder / f"{name.replace('/', '_')}.png"
         write(target, result.clip, result.skeleton)
+        print(f"{target} ({target.stat().st_size // 1024} KB)")
+    for picture, gait, steering, cycles, view in STEERED:
+        result = quadbake.bake(gait, fps=30, cycles=cycles, **steering)
+        target = folder / f"{picture}.png"
+        (write if view == "side" else write_plan)(target, result.clip, result.skeleton)
         print(f"{target} ({target.stat().st_size // 1024} KB)")
     return 0
 

@@ -175,11 +175,12 @@ def hoof_flight(heights: np.ndarray) -> dict:
 
 
 def measure(clip: Clip, rig: Rig, positions: np.ndarray, rotations: np.ndarray,
-            down: np.ndarray) -> dict:
+            down: np.ndarray, heights: np.ndarray) -> dict:
     """The kinematics block of a clip's report: limbs (where the rig's leg joints are known),
-    body lines, hoof flight. positions, rotations: world, (F, J, 3) and (F, J, 4); down (F, L)."""
+    body lines, hoof flight. positions, rotations: world, (F, J, 3) and (F, J, 4), turned to
+    head along +Z; down (F, L): the hoof on the ground; heights (F, L) m: the toes' above it."""
     loop = slice(0, max(1, clip.frame_count - 1))  # a looping clip's last key is its first
-    heights = positions[loop][:, rig.hoof_joints, 1]
+    heights = heights[loop]
     legs = leg_joints(rig)
     result = {"limbs": None if legs is None else limb_kinematics(positions[loop], legs,
                                                                  down[loop])}

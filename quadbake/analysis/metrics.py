@@ -16,9 +16,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model.speed import GRAVITY
+from ..rig import quat
 from ..rig.clip import Clip, on_frames
 from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
+from ..rig.ground import LEVEL, Ground, along_way
 from ..rig.playback import hoof_strays
 from ..rig.skeleton import Rig, hip_height
 from . import kinematics
@@ -127,19 +129,56 @@ class HoofEvents:
     slips: dict
 
 
+def heading(rotations: np.ndarray) -> np.ndarray:
+    """(...,) rad left of +Z of the forward axis of (..., 4) world rotations, unwrapped along
+    the first axis."""
+    forward = quat.rotate(rotations, np.array([0.0, 0.0, 1.0]))
+    return np.unwrap(np.arctan2(forward[..., 0], forward[..., 2]), axis=0)
+
+
+def mover(clip: Clip, rig: Rig) -> int:
+    """The joint that carries the clip's way over the ground: the root where it moves, else the
+    body joint (the pelvis, under a root that stays put)."""
+    moves = np.ptp(clip.local_translations[:, 0], axis=0).max() > 1e-9 or \
+        np.ptp(clip.local_rotations[:, 0], axis=0).max() > 1e-9
+    return 0 if moves else body_joint(rig)
+
+
+def turned(positions: np.ndarray, rotations: np.ndarray, joint: int) -> float:
+    """How far (rad, left +) the joint's heading turns from the first frame to the last."""
+    return float(np.diff(heading(rotations[[0, -1], joint]))[0])
+
+
+def ground_of(clip: Clip) -> Ground:
+    """The ground under a clip, read from it: where its root goes up or down a straight way,
+    the root's own path (a root stays on the ground); where its root stays put, the plane
+    through it of the slope its metadata states (an in-place clip on a slope); else level."""
+    root = clip.local_translations[:, 0]
+    if np.ptp(root[:, 1]) > 1e-9:
+        headings = heading(clip.local_rotations[:, 0])
+        if np.ptp(headings) < 1e-9:
+            return along_way(float(headings[0]), root[:, 0], root[:, 2], root[:, 1])
+    slope = np.radians(clip.metadata.get("slope_deg", 0.0))
+    if slope and np.ptp(root, axis=0).max() < 1e-9:
+        rise = float(np.tan(slope))
+        return along_way(0.0, root[:1, 0], root[:1, 2], root[:1, 1], rise, rise)
+    return LEVEL
+
+
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
-                looping: bool = True) -> HoofEvents:
+                looping: bool = True, rotations: np.ndarray | None = None) -> HoofEvents:
     """When each hoof is down. A looping clip is read as one period, stances found across its
-    seam; any other clip keeps only the stances that begin and end within it. `positions`,
-    where given, are the world positions at the clip's frames."""
+    seam; any other clip keeps only the stances that begin and end within it. `positions` and
+    `rotations`, where given, are the world transforms at the clip's frames."""
     clip = on_frames(clip)
-    if positions is None:
-        positions = joint_world_positions(clip, rig)
+    if positions is None or rotations is None:
+        positions, rotations = joint_world_transforms(clip, rig)
     samples = clip.frame_count - 1
     period = float(clip.times[-1] - clip.times[0])
     step = period / samples
     hooves = positions[:, rig.hoof_joints]
-    heights = hooves[..., 1]
+    ground = ground_of(clip)
+    heights = ground.heights(hooves)
 
     # Speed: the body's travel (the pelvis's, which carries it in every root motion mode; the
     # root's where the rig has no pelvis), plus how fast planted hooves slide back (an in-place
@@ -155,13 +194,26 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     world = hooves.copy()
     world[..., 2] += slide * clip.times[:, None]
     loop_travel = root_travel + np.array([0.0, 0.0, slide * period])
+    carrier = mover(clip, rig)
+    turn = turned(positions, rotations, carrier)
+
+    def next_loop(points: np.ndarray) -> np.ndarray:
+        """Where the points of one loop are in the next: carried on by its travel, and turned
+        by its turn about where the way starts."""
+        if not turn:
+            return points + loop_travel
+        return quat.rotate(quat.about_y(np.array(turn)), points - way[0]) + way[-1]
+
+    if turn:  # the speed along a turning clip's way
+        way = positions[:, carrier]
+        speed = float(np.sum(np.hypot(*np.diff(way[:, [0, 2]], axis=0).T))) / period
 
     stances: dict[str, list] = {}
     slips: dict[str, float] = {}
     for index, name in enumerate(LEG_NAMES):
         if looping:
             one = world[:-1, index]
-            repeated = np.concatenate([one, one + loop_travel, one + 2 * loop_travel])
+            repeated = np.concatenate([one, next_loop(one), next_loop(next_loop(one))])
             stances[name] = _stances(np.tile(heights[:-1, index], 3), repeated, step)
         else:
             stances[name] = _stances(heights[:, index], world[:, index], step, whole=True)
@@ -187,7 +239,7 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
     does not loop is measured over the stances and strides that lie wholly inside it."""
     keyed, clip = clip, on_frames(clip)
     positions, rotations = joint_world_transforms(clip, rig)
-    events = hoof_events(clip, rig, positions, looping)
+    events = hoof_events(clip, rig, positions, looping, rotations)
     period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
     heights = events.heights
     stride_period = events.stride_period
@@ -232,8 +284,9 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
         "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
         "loop_seam_error_m": loop_seam_error(clip, rig) if looping else None,
         "between_keys": between_keys(keyed, rig),
-        "kinematics": kinematics.measure(clip, rig, positions, rotations,
-                                         heights < CONTACT_HEIGHT),
+        "turn": turn(clip, rig, positions, rotations),
+        "kinematics": kinematics.measure(clip, rig, *_heading_up(clip, rig, positions, rotations),
+                                         heights < CONTACT_HEIGHT, heights),
         "legs": legs,
     }
     # How long a hoof stays down, as gait labs time stances (ms).
@@ -317,6 +370,35 @@ def _body_rhythm(clip: Clip, rig: Rig, positions: np.ndarray, strides: int) -> d
     return result
 
 
+def turn(clip: Clip, rig: Rig, positions: np.ndarray, rotations: np.ndarray) -> dict:
+    """How the clip's way turns: its mean rate (deg/s, left +) and the radius (m) of the circle
+    that fits its way best in plan (None where it turns less than a degree)."""
+    carrier = mover(clip, rig)
+    period = float(clip.times[-1] - clip.times[0])
+    angle = turned(positions, rotations, carrier)
+    radius = None
+    if abs(angle) > np.radians(1.0):
+        # The circle x^2 + z^2 = 2 a x + 2 b z + c nearest the way's points, least squares.
+        x, z = positions[:, carrier, 0], positions[:, carrier, 2]
+        (a, b, c), *_ = np.linalg.lstsq(np.stack([2 * x, 2 * z, np.ones_like(x)], axis=1),
+                                        x * x + z * z, rcond=None)
+        radius = float(np.sqrt(c + a * a + b * b))
+    return {"rate_deg_s": float(np.degrees(angle)) / period if period > 0 else 0.0,
+            "radius_m": radius}
+
+
+def _heading_up(clip: Clip, rig: Rig, positions: np.ndarray,
+                rotations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World transforms turned, frame by frame, about +Y so that the clip's way heads along +Z
+    (the sagittal plane the kinematics are read in); as they are where it goes straight."""
+    carrier = mover(clip, rig)
+    headings = heading(rotations[:, carrier])
+    if not np.any(np.abs(headings - headings[0]) > 1e-9):
+        return positions, rotations
+    back = quat.about_y(-headings)[:, None]
+    return quat.rotate(back, positions), quat.multiply(back, rotations)
+
+
 def body_joint(rig: Rig) -> int:
     """The joint whose travel is the body's: the pelvis (in every root motion mode), else the
     root."""
@@ -327,18 +409,28 @@ def body_joint(rig: Rig) -> int:
 def loop_seam_error(clip: Clip, rig: Rig) -> float:
     """Largest distance (m) between any joint's first and last pose, the loop's travel left out
     (whichever of root and pelvis carries it)."""
-    positions, _ = forward_kinematics(rig.parents, clip.local_translations[[0, -1]],
-                                      clip.local_rotations[[0, -1]])
+    positions, rotations = forward_kinematics(rig.parents, clip.local_translations[[0, -1]],
+                                              clip.local_rotations[[0, -1]])
+    # A turning clip loops in its way's own frame: its last pose turned back by the turn.
+    angle = turned(positions, rotations, mover(clip, rig))
+    if angle:
+        carrier = positions[:, mover(clip, rig)]
+        positions[1] = quat.rotate(quat.about_y(np.array(-angle)), positions[1] - carrier[1]) \
+            + carrier[1]
     moved = positions[1] - positions[0]
     travel = moved[body_joint(rig)]
-    travel[1] = 0.0  # the travel is along the ground; a seam in height is an error
+    # The travel is along the ground; a seam in height beyond the ground's rise is an error.
+    ground = ground_of(clip)
+    travel[1] = 0.0 if ground.is_level else float(
+        ground.under(positions[1, 0]) - ground.under(positions[0, 0]))
     below = np.zeros(rig.joint_count, dtype=bool)
     below[body_joint(rig)] = True
     for joint, parent in enumerate(rig.parents):
         below[joint] |= parent >= 0 and below[parent]
     # Joints that the travelling pelvis carries move by its travel; the others (the root in
     # pelvis mode) by the root's.
-    expected = np.where(below[:, None], travel, moved[0] * [1.0, 0.0, 1.0])
+    expected = np.where(below[:, None], travel, moved[0] * [1.0, 0.0, 1.0]
+                        + [0.0, travel[1], 0.0])
     return float(np.max(np.linalg.norm(moved - expected, axis=-1)))
 
 
@@ -348,18 +440,18 @@ def between_keys(clip: Clip, rig: Rig) -> dict:
     planted hoof from its spot and the deepest any toe sinks below the ground, mm."""
     result = {}
     for name, played in (("keys", clip), ("frames", on_frames(clip))):
-        drift, sink = strays(played, rig)
+        drift, sink = strays(played, rig, ground_of(clip))
         result[name] = {"keys": played.key_count, "planted_drift_mm": drift * 1e3,
                         "sink_mm": sink * 1e3}
     return result
 
 
-def strays(clip: Clip, rig: Rig) -> tuple[float, float]:
+def strays(clip: Clip, rig: Rig, ground: Ground | None = None) -> tuple[float, float]:
     """The largest drift of a planted hoof and the deepest sink of any toe (m) as an engine
     plays `clip` between its keys, _CHUNK spans at a time (bounded working memory)."""
     drift, sink = (np.concatenate(parts) for parts in zip(*(
         hoof_strays(rig.parents, rig.hoof_joints, clip.local_translations,
-                    clip.local_rotations, spans)
+                    clip.local_rotations, spans, ground=ground_of(clip) if ground is None else ground)
         for spans in np.array_split(np.arange(clip.key_count - 1),
                                     1 + clip.key_count // _CHUNK))))
     return float(drift.max(initial=0.0)), float(sink.max(initial=0.0))

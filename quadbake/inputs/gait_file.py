@@ -8,6 +8,7 @@ in. `quadbake --print-spec-reference` prints it as commented YAML.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 from ..errors import QuadbakeError
@@ -53,6 +54,14 @@ SEQUENCE_FIELDS = {
                      low_open=True, animatable=False),
     "blend": Field("blend", "number", 0.0, "s", "seconds spent changing from the gait before",
                    0.0, 60.0, animatable=False),
+    # The gait's own turn and slope, for this part of the sequence: walk, turn left 90 deg
+    # (30 deg/s for 3 s), trot on.
+    "turn_deg_s": Field("turn_deg_s", "number", None, "deg/s",
+                        "turning rate, + to the left (default: the gait's own)", -180.0, 180.0,
+                        animatable=False),
+    "slope_deg": Field("slope_deg", "number", None, "deg",
+                       "the ground's slope, uphill + (default: the gait's own)", -30.0, 30.0,
+                       animatable=False),
 }
 
 
@@ -169,7 +178,7 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
     entries = reader.mapping(root, "", ["name", "skeleton", "sequence", "user_layer"])
     items = []
     records = reader.records(entries["sequence"], "sequence", SEQUENCE_FIELDS,
-                             what="{gait, seconds, blend}")
+                             what="{gait, seconds, blend, turn_deg_s, slope_deg}")
     for index, (key, item, fields_, values) in enumerate(records):
         if index == 0 and values["blend"] > 0:
             raise reader.fail("the first gait has nothing to blend from; expected no blend",
@@ -193,8 +202,12 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
             # Told before it is loaded: a sequence naming itself would load without end.
             raise reader.fail(f"{values['gait']!r} is a sequence; expected a single gait",
                               fields_["gait"], f"{key}.gait")
-        items.append(SequenceItem(_load_gait(gait_path, gait_root), values["seconds"],
-                                  values["blend"]))
+        spec = _load_gait(gait_path, gait_root)
+        spec = replace(spec, **{attribute: math.radians(values[key])
+                                for attribute, key in (("turn", "turn_deg_s"),
+                                                       ("slope", "slope_deg"))
+                                if values[key] is not None})
+        items.append(SequenceItem(spec, values["seconds"], values["blend"]))
     name = reader.field(entries.get("name"), NAME, "")
     # The sequence's own skeleton, else its first gait's.
     skeleton = (_skeleton(reader, path, entries["skeleton"]) if "skeleton" in entries
@@ -224,5 +237,7 @@ def reference_text() -> str:
                 "#   - gait: trot",
                 "#     seconds: 4",
                 "#     blend: 1.0                # seconds spent changing from the gait before",
+                "#     turn_deg_s: 30            # this part turns (deg/s, + left; the gait's own)",
+                "#     slope_deg: 8              # this part climbs (deg, uphill +; the gait's own)",
                 "# Any number above may also be keys over time, {seconds: value}, eased between."]
     return "\n".join(header + reference(SCHEMA) + layer + sequence) + "\n"

@@ -125,6 +125,15 @@ PARAMETERS = (
               conversion=PAPER_FREQUENCY),
     Parameter("speed", "", "speed_m_s", REQUIRED, "m/s",
               "forward speed; stride length = speed / stride frequency", 0.0, 20.0),
+    # A horse turns on a 6 m circle at the walk (30 deg/s at 1.6 m/s) and a barrel racer's
+    # horse on 5 m at 7-8 m/s, some 90 deg/s; 180 bounds what a sane blend space asks.
+    Parameter("turn", "", "turn_deg_s", 0.0, "deg/s",
+              "turning rate, + to the left: the body follows an arc of radius speed / rate "
+              "(turning needs a speed: there is no turning on the spot yet)", -180.0, 180.0,
+              conversion=DEGREES),
+    Parameter("slope", "", "slope_deg", 0.0, "deg",
+              "the ground's slope along the way the body goes, uphill +; speed_m_s is along "
+              "the ground", -30.0, 30.0, conversion=DEGREES),
 
     Parameter("trunk_height", "body", "height_m", 0.0, "m",
               "raises (+) or lowers (-) the trunk from its rest height", -0.3, 0.1),
@@ -141,6 +150,9 @@ PARAMETERS = (
     Parameter("pitch_pivot", "body", "pitch_pivot", 0.0, "",
               "where along the trunk it pitches about: 0 the sacrum, 1 the withers (a walking "
               "horse's croup rises and falls more than its withers)", 0.0, 1.0),
+    Parameter("lean_share", "body", "lean_share", 1.0, "",
+              "how much of the lean into a turn its physics asks for, atan(speed x rate / g), "
+              "the body takes: rolling about the line on the ground under it", 0.0, 1.5),
     _degrees("high", "body", "high_deg", 0.0,
              "High: raises head, neck and tail relative to the spine and hips", -30.0, 30.0),
 

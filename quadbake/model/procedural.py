@@ -38,6 +38,13 @@ SWING_PEAK = 0.4
 BLADE_RETRACTION = 0.5
 # Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
 SWING_RAMP = 0.12
+# The most a turn bends the trunk from the sacrum to the withers (rad). A horse's back bends
+# little sideways (its thoracolumbar spine a few degrees, its ribs and the muscle over them
+# showing more); the body follows its path's arc up to about this bend and no further, the legs
+# reaching for the rest. The neck and tail, following the same arc ahead and behind, bend as
+# far again.
+MOST_TRUNK_BEND = np.radians(15.0)
+GRAVITY = 9.81  # m/s^2
 
 
 def _column(values: np.ndarray) -> np.ndarray:
@@ -99,6 +106,45 @@ def trunk_pitch(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     """Trunk pitch (F,) rad, nose down positive, furthest down at pitch_phase."""
     shift = values.pitches_per_stride * values.pitch_phase
     return values.pitch * np.cos(TAU * (cycles - shift))
+
+
+def body_curvature(values: GaitSpec, trunk_length: float) -> np.ndarray:
+    """The curvature (F,) 1/m (left +) of the arc the body bends along: its path's, turn /
+    speed, rounded off below MOST_TRUNK_BEND over `trunk_length` m."""
+    path = values.turn / np.maximum(values.speed, 1e-9)
+    most = MOST_TRUNK_BEND / trunk_length
+    return most * np.tanh(path / most)
+
+
+def turn_lean(values: GaitSpec) -> np.ndarray:
+    """How far (F,) rad the body leans into its turn, left +: lean_share of the angle whose
+    tangent is the turn's centripetal acceleration, speed x rate, over g, which keeps the
+    body's weight and its pull round the turn in line with the legs."""
+    return values.lean_share * np.arctan(values.speed * values.turn / GRAVITY)
+
+
+def slope_crouch(values: GaitSpec, slope: np.ndarray) -> np.ndarray:
+    """How far (F,) m the trunk is carried lower on ground of `slope` (F,) rad: by as much as
+    the ground falls over three quarters of a stance's travel, so the leg that reaches down
+    the slope (a fore hoof landing ahead downhill, a hind hoof leaving behind uphill) still
+    reaches it: half a stance is how far ahead of its rest place a hoof lands, and the rest a
+    margin for the knee and blade (half alone left a downhill trot's fore leg two frames
+    short)."""
+    duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
+    stance_travel = values.speed * duty / np.maximum(values.stride_frequency, 1e-9)
+    return 0.75 * stance_travel * np.abs(np.sin(slope))
+
+
+def arc_point(curvature: np.ndarray, along: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where the point `along` m ahead (behind, if negative) on an arc of `curvature` (F,) 1/m
+    through the origin, heading +Z, lies: (left of the origin (F,), ahead of it less `along`
+    (F,)) m."""
+    angle = curvature * along
+    small = np.abs(curvature) < 1e-9
+    safe = np.where(small, 1.0, curvature)
+    left = np.where(small, 0.5 * curvature * along ** 2, (1.0 - np.cos(angle)) / safe)
+    ahead = np.where(small, 0.0, np.sin(angle) / safe - along)
+    return left, ahead
 
 
 @dataclass(frozen=True)

@@ -170,7 +170,8 @@ def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
 def to_size(gait, ratio_of):
     """The gait (a GaitSpec or a Sequence) carried to an animal of another size by dynamic
     similarity (species_gaits.yaml, scaling_laws.froude_rescaling_rule): each spec's lengths
-    times its ratio, speeds times its square root, stride frequencies divided by it; phases,
+    times its ratio, speeds times its square root, stride frequencies and turning rates divided
+    by it; phases,
     durations and angles as they are. ratio_of(spec): the hip height baked on over the one the
     spec is set for (1 leaves a spec as it is)."""
     from .parameters import PARAMETERS
@@ -185,7 +186,9 @@ def to_size(gait, ratio_of):
         if abs(ratio - 1.0) < 1e-12:
             return spec
         factors = {p.attribute: ratio for p in PARAMETERS if p.unit == "m"}
-        factors.update(speed=math.sqrt(ratio), stride_frequency=1.0 / math.sqrt(ratio))
+        # A turn keeps its radius in body lengths: radius x r at speed x sqrt(r).
+        factors.update(speed=math.sqrt(ratio), stride_frequency=1.0 / math.sqrt(ratio),
+                       turn=1.0 / math.sqrt(ratio))
         legs = tuple(replace(leg, **{name: scaled(getattr(leg, name), factor)
                                      for name, factor in factors.items() if hasattr(leg, name)})
                      for leg in spec.legs)
@@ -213,3 +216,32 @@ def lowered(gait, drop: float):
         return replace(gait, items=tuple(replace(item, spec=one(item.spec))
                                          for item in gait.items))
     return one(gait)
+
+
+def steered(spec, hip_height: float, speed: float | None = None,
+            turn_deg_s: float | None = None, slope_deg: float | None = None):
+    """The gait as asked for beside its spec (the command line's --speed, --turn, --slope):
+    moved to `speed` m/s by dynamic similarity (at_speed), turning at `turn_deg_s` and on
+    ground of `slope_deg`, where given. Only a gait is steered: a sequence keys its own."""
+    from .parameters import PARAMETERS
+    from .spec import GaitSpec
+    if speed is not None:
+        if not (isinstance(spec, GaitSpec) and spec.is_steady):
+            raise QuadbakeError("a speed moves a steady gait; this is a sequence or has animated "
+                                "values", file=spec.source, argument="speed")
+        if spec.speed <= 0:  # its stride is scaled from its own speed
+            raise QuadbakeError("a speed moves a moving gait; this one stands (speed_m_s 0)",
+                                file=spec.source, argument="speed")
+        spec = at_speed(spec, speed, hip_height)
+    for attribute, value in (("turn", turn_deg_s), ("slope", slope_deg)):
+        if value is None:
+            continue
+        declared = next(p for p in PARAMETERS if p.attribute == attribute)
+        if not isinstance(spec, GaitSpec):
+            raise QuadbakeError(f"sets one gait's {declared.key}; this is a sequence, whose "
+                                f"gaits key their own", file=spec.source, argument=attribute)
+        if not declared.low <= value <= declared.high:
+            raise QuadbakeError(f"{value:g} {declared.unit} is out of range; expected "
+                                f"{declared.low:g} to {declared.high:g}", argument=attribute)
+        spec = replace(spec, **{attribute: math.radians(value)})
+    return spec

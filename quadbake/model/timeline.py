@@ -17,6 +17,7 @@ import numpy as np
 
 from .parameters import (GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES,
                          SLOWEST_STRIDE_HZ)
+from .path import Path, integrate
 from .spec import GaitSpec, Keys, LayerEntry, Sequence, numbers
 
 # A blend shorter than this (s) is a change at once (shorter ones would divide by next to
@@ -198,7 +199,7 @@ class Track:
         pad = 2.0 / max(slowest, SLOWEST_STRIDE_HZ) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
         times = -pad + np.arange(count) / GRID_RATE
-        values = self.values(times, ("stride_frequency", "speed") + PER_STRIDE)
+        values = self.values(times, ("stride_frequency", "speed", "turn", "slope") + PER_STRIDE)
 
         def integral(rate: np.ndarray) -> np.ndarray:
             steps = 0.5 * (rate[1:] + rate[:-1]) / GRID_RATE
@@ -208,6 +209,16 @@ class Track:
         frequency = values.stride_frequency
         grid = {"times": times, "stride_phase": integral(frequency),
                 "travel": integral(values.speed)}
+        # The way the body goes, where it turns or climbs (None: straight on the level).
+        grid["path"] = None
+        if np.any(values.turn != 0.0) or np.any(values.slope != 0.0):
+            grid["path"] = integrate(times, values.speed, values.turn, values.slope,
+                                     grid["travel"], integral)
+            grid["turning_still"] = times[(values.turn != 0.0) & (values.speed <= 0.0)]
+            moving = values.speed > 0.0
+            radii = values.speed[moving] / np.maximum(np.abs(values.turn[moving]), 1e-12)
+            grid["tightest_turn"] = (float(radii.min()), float(times[moving][np.argmin(radii)])) \
+                if moving.any() else (np.inf, 0.0)
         for name in PER_STRIDE:
             count = getattr(values, name)
             grid[name] = self._in_step(times, integral(count * frequency), count,
@@ -281,6 +292,30 @@ class Track:
     @property
     def events(self) -> LegEvents:
         return self._grid["events"]
+
+    @property
+    def path(self) -> Path | None:
+        """The way the body goes, where it turns or climbs anywhere; None where it goes
+        straight on the level (the model's own frame is then the world)."""
+        return self._grid["path"]
+
+    def check_turns(self, tightest_radius: float) -> str | None:
+        """What is wrong with the track's turns, or None: a turn at no speed (turning on the
+        spot is not modelled), or one tighter than `tightest_radius` m."""
+        if self.path is None:
+            return None
+        if np.any(self.path.heading != 0.0) and np.any(self.path.slope != 0.0):
+            return ("turns on a slope; expected turns on the level or slopes on a straight way "
+                    "(turning on a slope is not modelled yet)")
+        still = self._grid["turning_still"]
+        if len(still):
+            return (f"turns at {max(still[0], 0.0):.2f} s with no speed; expected a speed "
+                    "with every turn (turning on the spot is not modelled yet)")
+        radius, when = self._grid["tightest_turn"]
+        if radius < tightest_radius:
+            return (f"turns on a radius of {radius:.2f} m at {max(when, 0.0):.2f} s (speed / "
+                    f"rate); expected at least {tightest_radius:.2f} m, the animal's hip height")
+        return None
 
 
 def _each(value) -> tuple:

@@ -146,16 +146,22 @@ def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, 
 
 def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: np.ndarray,
                toe_targets: np.ndarray, hoof_pitch: np.ndarray,
-               blade_aim: tuple[np.ndarray, np.ndarray], carpus_flex: np.ndarray,
-               coffin_flex: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
+               blade_aim: tuple[np.ndarray, np.ndarray, np.ndarray | None],
+               carpus_flex: np.ndarray, coffin_flex: np.ndarray,
+               hoof_yaw: np.ndarray | None = None,
+               leg_twist: np.ndarray | None = None) -> tuple[dict[int, np.ndarray], np.ndarray]:
     """Local rotations of every leg joint that put each toe on its target.
 
     body_positions (F, J, 3), body_rotations (F, J, 4): world transforms with the legs still at
     rest (only the leg frames, chest and pelvis, matter). toe_targets (F, L, 3) world m.
     hoof_pitch (F, L) rad: the pastern's pitch about the world lateral axis X (the body faces +Z;
-    0 flat, positive heel up / toe back). blade_aim: (toes (F, L, 3), pitch (F, L)), where each
-    fore leg's shoulder blade aims the leg below it (procedural.blade_aim). carpus_flex (F, L) rad: the fore knee bend asked for,
-    lessened where the leg would otherwise fall short. coffin_flex (F, L) rad.
+    0 flat, positive heel up / toe back), or about the lateral axis of its heading `hoof_yaw`
+    (F, L) rad (left of +Z) where one is given. blade_aim: (toes (F, L, 3), pitch (F, L), yaw
+    (F, L) or None), where each fore leg's shoulder blade aims the leg below it
+    (procedural.blade_aim). carpus_flex (F, L) rad: the fore knee bend asked for, lessened
+    where the leg would otherwise fall short. coffin_flex (F, L) rad. leg_twist (F, L) rad:
+    where given, each leg turns about its girdle's vertical axis by it at its IK root (the
+    humerus or femur), so its joints hinge across its hoof's heading.
     Returns {joint: (F, 4) local rotation} for every leg joint (leg joints have no rest
     rotation, skeleton.load sees to that), and unreached (F, L) bool.
     """
@@ -165,11 +171,15 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     rest_positions, rest_rotations = rest_model_transforms(skeleton)
     size = skeleton_size(skeleton)
 
-    pastern_world = quat.about_x(hoof_pitch)
+    def headed(pitch: np.ndarray, yaw: np.ndarray | None) -> np.ndarray:
+        return quat.about_x(pitch) if yaw is None else quat.multiply(quat.about_y(yaw),
+                                                                     quat.about_x(pitch))
+
+    pastern_world = headed(hoof_pitch, hoof_yaw)
     hoof_offsets = np.stack([offsets[leg.joint("hoof")] for leg in legs])
     fetlock_targets = toe_targets - quat.rotate(pastern_world, hoof_offsets)
-    aimed_toes, aimed_pitch = blade_aim
-    aimed_fetlocks = aimed_toes - quat.rotate(quat.about_x(aimed_pitch), hoof_offsets)
+    aimed_toes, aimed_pitch, aimed_yaw = blade_aim
+    aimed_fetlocks = aimed_toes - quat.rotate(headed(aimed_pitch, aimed_yaw), hoof_offsets)
     bend_signs = rest_bend_signs(skeleton)
 
     # The frame each leg's IK root hangs from, and where the root is.
@@ -225,7 +235,9 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
                                                        shoulder_reach)
 
-    reach = quat.rotate(quat.conjugate(parent_rotations), fetlock_targets - root_positions)
+    twisted = parent_rotations if leg_twist is None else quat.multiply(
+        parent_rotations, quat.about_y(leg_twist))
+    reach = quat.rotate(quat.conjugate(twisted), fetlock_targets - root_positions)
     abduction = np.arctan2(reach[..., 0], -reach[..., 1])
     target = -np.hypot(reach[..., 0], reach[..., 1]) + 1j * reach[..., 2]
     upper, lower = _segments(skeleton, carpus_flex)
@@ -236,6 +248,8 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
                 skeleton, leg, target[:, leg_index], bend[:, leg_index])
 
     root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
+    if leg_twist is not None:
+        root_rotations = quat.multiply(quat.about_y(leg_twist), root_rotations)
     bend_rotations = quat.about_x(bend)
     identity = np.broadcast_to(quat.IDENTITY, (frames, 4))
     for leg_index, leg in enumerate(legs):

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quat
+from .ground import LEVEL, Ground
 
 # Where each span between keys is played to look for error: a span's error is near its middle
 # (a chord's), so these find its largest to within a few per cent.
@@ -38,7 +39,8 @@ def _between(translations: np.ndarray, rotations: np.ndarray, span: np.ndarray,
 def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.ndarray,
                 rotations: np.ndarray, spans: np.ndarray | None = None,
                 played_at: tuple[float, ...] = PLAYED_AT,
-                also_where_landing: tuple[float, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
+                also_where_landing: tuple[float, ...] = (),
+                ground: Ground = LEVEL) -> tuple[np.ndarray, np.ndarray]:
     """How far each hoof strays between keys: (S, L) drift and (S, L) sink, m, per span.
 
     translations (K, J, 3), rotations (K, J, 4): the keys of a clip, local; spans (S,): the
@@ -47,7 +49,7 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     dip below the ground near the planted end) at `also_where_landing` too. Drift: how far a toe
     down at both keys of a span strays from the line between where they put it (a planted toe:
     from its spot; an in-place clip's sliding toe: from its slide), 0 for the others; sink: how
-    far any toe goes below the ground (0 where it stays above).
+    far any toe goes below the ground (0 where it stays above). Heights are above `ground`.
     """
     spans = np.arange(len(translations) - 1) if spans is None else np.asarray(spans)
     # Only the hooves' chains matter: the joints from the root down to each hoof.
@@ -56,11 +58,12 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     keys, at = np.unique(np.concatenate([spans, spans + 1]), return_inverse=True)
     key_toes = _toes(chain_parents, chain_hooves, translations[keys], rotations[keys])[at]
     first, last = key_toes[:len(spans)], key_toes[len(spans):]
-    planted = (first[..., 1] < PLANTED_HEIGHT) & (last[..., 1] < PLANTED_HEIGHT)
+    first_down = ground.heights(first) < PLANTED_HEIGHT
+    last_down = ground.heights(last) < PLANTED_HEIGHT
+    planted = first_down & last_down
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
-    landing = np.flatnonzero(np.any((first[..., 1] < PLANTED_HEIGHT)
-                                    != (last[..., 1] < PLANTED_HEIGHT), axis=1))
+    landing = np.flatnonzero(np.any(first_down != last_down, axis=1))
     plays = [(slice(None), along) for along in played_at]
     if len(landing):
         plays += [(landing, along) for along in also_where_landing]
@@ -71,7 +74,7 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
         chord = first[which] + along * (last[which] - first[which])
         drift[which] = np.maximum(drift[which], np.where(
             planted[which], np.linalg.norm(toes - chord, axis=-1), 0.0))
-        sink[which] = np.maximum(sink[which], -toes[..., 1])
+        sink[which] = np.maximum(sink[which], -ground.heights(toes))
     return drift, sink
 
 

@@ -34,6 +34,20 @@ def to_blender(positions: np.ndarray) -> np.ndarray:
     return np.stack([x, -z, y], axis=-1)
 
 
+def assert_poses_match(seen: dict, clip, keys: list[int], first_frame: int, suffix: str):
+    """Every horse joint Blender posed at each key's frame is where quadbake's forward
+    kinematics puts it, within 1 mm (Blender's frames are the clip's; keys between play
+    between)."""
+    frames = on_frames(clip)
+    expected, _ = kinematics.forward_kinematics(horse().parents, frames.local_translations,
+                                                frames.local_rotations)
+    for key in keys:
+        heads = seen["heads"][str(first_frame + key)]
+        for joint, name in enumerate(horse().joint_names):
+            error = np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint]))
+            assert error < 1e-3, (suffix, key, name, error)
+
+
 @pytest.mark.parametrize("suffix, first_frame", [("glb", 0), ("usdc", 0), ("bvh", 1)])
 def test_blender_builds_the_armature_and_action_and_poses_match(tmp_path, suffix, first_frame):
     result = baked("trot", cycles=2)
@@ -50,15 +64,25 @@ def test_blender_builds_the_armature_and_action_and_poses_match(tmp_path, suffix
     assert action["frame_range"] == [first_frame, first_frame + clip.frame_count - 1]
     assert seen["scene_fps"] == clip.fps
 
-    frames = on_frames(clip)  # Blender's frames are the clip's; the keys between play between
-    expected, _ = kinematics.forward_kinematics(horse().parents, frames.local_translations,
-                                                frames.local_rotations)
-    for key in keys:
-        heads = seen["heads"][str(first_frame + key)]
-        for joint, name in enumerate(horse().joint_names):
-            error = np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint]))
-            assert error < 1e-3, (suffix, key, name, error)
+    assert_poses_match(seen, clip, keys, first_frame, suffix)
 
+
+
+@pytest.mark.parametrize("gait, steering, suffix, first_frame", [
+    ("trot", {"turn": -40.0}, "glb", 0), ("walk", {"slope": 8.0}, "usdc", 0),
+    ("walk", {"turn": 30.0}, "bvh", 1)])
+def test_blender_plays_turns_and_slopes_as_quadbake_does(tmp_path, gait, steering, suffix,
+                                                        first_frame):
+    """A turning clip (its root turning about +Y as it goes) and a climbing one (rising along
+    the slope), through each of Blender's importers: every joint where quadbake's forward
+    kinematics puts it, at frames across the clip."""
+    import quadbake
+    clip = quadbake.bake(gait, cycles=2, **steering).clip
+    path = tmp_path / f"{gait}.{suffix}"
+    export.write(path, horse(), [clip])
+    keys = [0, 7, 16, clip.frame_count - 1]
+    seen = blender_import(path, clip.fps, [first_frame + key for key in keys])
+    assert_poses_match(seen, clip, keys, first_frame, suffix)
 
 
 def test_blender_builds_the_dogs_armature_and_poses_match(tmp_path):

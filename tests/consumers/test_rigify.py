@@ -161,3 +161,27 @@ def test_blender_plays_the_rigify_horse_with_its_contacts_where_quadbake_puts_th
             ours = to_blender(world[frame, file_rig.index(name)])
             theirs = np.array(seen["heads"][str(frame)][name])
             assert np.abs(ours - theirs).max() < 1e-3, (frame, name, ours, theirs)
+
+
+@pytest.mark.parametrize("steering", [{"turn": -40.0}, {"slope": 8.0}])
+def test_the_rigify_horse_turns_and_climbs_with_its_contacts_planted(rigs, tmp_path, steering):
+    """Turning (the rig's own roots, every leg one, turning about +Y) and climbing, the
+    deform rig's contacts stay planted as a viewer plays the file, none below the ground."""
+    source = rigs["horse", "deform"]
+    rig = api.load_skeleton(source)
+    out = tmp_path / "horse_trot.glb"
+    api.bake("trot", skeleton=rig, cycles=2, **steering).save(out)
+    assert validate_gltf(out)[0]["errors"] == 0
+    points, _ = contacts_in_world(out, rig, "trot")
+    # The ground: a plane rising `rise` a metre along +Z (the way's heading). Each leg's
+    # lowest reading of it must be the same plane, within 1 mm: every hoof stands on it.
+    rise = np.tan(np.radians(steering.get("slope", 0.0)))
+    above = points[..., 1] - rise * points[..., 2]
+    assert np.ptp(above.min(axis=0)) < 1e-3, above.min(axis=0)
+    heights = above - above.min()
+    down = heights < 1e-3
+    for leg in range(4):
+        assert down[:, leg].any()
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], down[:, leg], [0]]).astype(int)))
+        for start, stop in zip(edges[::2], edges[1::2]):
+            assert np.ptp(points[start:stop, leg][:, [0, 2]], axis=0).max() < 1e-3

@@ -8,6 +8,7 @@ import json
 
 import pytest
 
+import quadbake
 from quadbake import export
 from quadbake.analysis import metrics
 
@@ -22,9 +23,16 @@ def stated(path) -> dict:
     return animation["extras"]["footfalls"]
 
 
-@pytest.mark.parametrize("name", PRESETS + SPECIES_STEADY + ["walk_trot_canter"])
-def test_the_file_states_every_stance_where_the_clip_has_it(tmp_path, name):
-    result = baked(name, fps=60, cycles=2)
+# Turning and climbing too (issue 18): (gait, its steering).
+STEERED = [("walk", {"turn": 30.0}), ("trot", {"turn": -40.0}), ("walk", {"slope": 8.0}),
+           ("trot", {"slope": -8.0})]
+
+
+@pytest.mark.parametrize("name, steering", [(name, {}) for name in PRESETS + SPECIES_STEADY + [
+    "walk_trot_canter", "walk_turn_trot", "walk_uphill_trot"]] + STEERED)
+def test_the_file_states_every_stance_where_the_clip_has_it(tmp_path, name, steering):
+    result = quadbake.bake(name, fps=60, cycles=2, **steering) if steering else \
+        baked(name, fps=60, cycles=2)
     path = tmp_path / "clip.glb"
     export.write(path, skeleton_for(name), [result.clip])
     footfalls = stated(path)

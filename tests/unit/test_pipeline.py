@@ -155,7 +155,8 @@ def test_between_keys_as_an_engine_plays_them_planted_hooves_hold_within_a_milli
     clip = baked(gait, fps=fps).clip
     drift, sink = playback.hoof_strays(horse().parents, horse().hoof_joints,
                                        clip.local_translations, clip.local_rotations,
-                                       played_at=tuple(np.linspace(0.05, 0.95, 19)))
+                                       played_at=tuple(np.linspace(0.05, 0.95, 19)),
+                                       ground=metrics.ground_of(clip))
     assert drift.max() <= 1e-3 and sink.max() <= 1e-3, (drift.max(), sink.max())
 
 

@@ -202,3 +202,19 @@ def test_the_layer_names_the_templates_joints_and_turns_them_in_their_own_frames
     with pytest.raises(api.QuadbakeError, match="did you mean 'ear_l'"):
         spec.write_text(spec.read_text().replace("joint: ear_l", "joint: ear_k"))
         api.bake(spec, skeleton=rig)
+
+
+@pytest.mark.parametrize("steering", [{"turn": 30.0}, {"slope": -8.0}])
+def test_a_retargeted_template_turns_and_climbs_as_the_plain_one(tmp_path, steering):
+    """Turning (its root turning about +Y) or on a slope, a template with rest rotations moves
+    every shared joint where the plain horse's goes."""
+    rig = api.load_skeleton(blender_like(tmp_path))
+    plain, turned = api.bake("walk", **steering), api.bake("walk", skeleton=rig, **steering)
+    ours = metrics.joint_world_positions(plain.clip, horse())
+    theirs = metrics.joint_world_positions(turned.clip, rig)
+    shared = [name for name in horse().joint_names
+              if name in rig.joint_names and name != "hind_hoof_l"]
+    difference = (ours[:, [horse().index(n) for n in shared]]
+                  - theirs[:, [rig.index(n) for n in shared]])
+    assert np.abs(difference).max() < 1e-6
+    assert turned.report["max_stance_slip_m"] < 1e-3

@@ -131,14 +131,15 @@ CHANGING = [name for name in ALL_PRESETS if name not in PRESETS]
 
 @pytest.mark.parametrize("name", CHANGING)
 def test_hooves_are_lifted_and_set_down_never_slid(name):
-    """Over every bundled sequence, a start and a stop included: each stretch a hoof spends on
-    the ground (its toe below 1 mm) it spends in one place, at every frame; the report says
-    so; no leg falls short."""
+    """Over every bundled sequence, a start and a stop, a turn and slopes included: each stretch
+    a hoof spends on the ground (its toe below 1 mm) it spends in one place, at every frame; the
+    report says so; no leg falls short."""
     result = baked_spec(name)
     clip = on_frames(result.clip)
     hooves = metrics.joint_world_positions(clip, horse())[:, horse().hoof_joints]
+    heights = metrics.ground_of(clip).heights(hooves)  # on a slope, above it
     for leg in range(4):
-        down = hooves[:, leg, 1] < metrics.CONTACT_HEIGHT
+        down = heights[:, leg] < metrics.CONTACT_HEIGHT
         for first, last in metrics.contact_runs(down):
             drift = np.linalg.norm(hooves[first:last + 1, leg] - hooves[first, leg], axis=-1)
             assert drift.max() < 1e-3, (name, leg, clip.times[first], drift.max())
