@@ -85,18 +85,74 @@ def gltf_joint_paths(path: Path, animation: int = 0) -> tuple[list[str], np.ndar
     return [document.nodes[j].name for j in skin.joints], out
 
 
+def gltf_skinned(source: Path, baked: Path, name: str, fps: int
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """The source rig's mesh (its one primitive) at each whole frame of the animation `name` of
+    `baked` (a file with the source's nodes and skin, and that animation): (F, V, 3) world
+    positions as glTF defines skinning (each influence's joint world matrix times its inverse
+    bind matrix, weighted), and the (4, 4) world matrix of the node the skin's joints hang
+    from (its armature)."""
+    document, accessor = gltf_document(source)
+    (primitive,) = document.meshes[0].primitives
+    points = np.c_[accessor(primitive.attributes.POSITION).astype(float),
+                   np.ones(document.accessors[primitive.attributes.POSITION].count)]
+    slots = accessor(primitive.attributes.JOINTS_0).astype(int)
+    weights = accessor(primitive.attributes.WEIGHTS_0).astype(float)
+    skin = document.skins[0]
+    inverse_binds = np.swapaxes(accessor(skin.inverseBindMatrices).reshape(-1, 4, 4), 1, 2)
+    out, out_accessor = gltf_document(baked)
+    animation = next(a for a in out.animations if a.name == name)
+    times = out_accessor(animation.samplers[0].input).astype(float)
+    frames = np.flatnonzero(np.isclose(times * fps, np.round(times * fps), atol=1e-4))
+    keys = {(c.target.node, c.target.path): out_accessor(animation.samplers[c.sampler].output)
+            for c in animation.channels}
+    parent_of = {child: i for i, node in enumerate(out.nodes) for child in node.children or []}
+    armature = parent_of[next(j for j in skin.joints if parent_of.get(j) not in skin.joints)]
+    posed = []
+    for frame in frames:
+        locals_ = {}
+        for index, node in enumerate(out.nodes):
+            translation, rotation = ((keys[index, path][frame] if (index, path) in keys
+                                      else rest) for path, rest in (
+                ("translation", node.translation or [0, 0, 0]),
+                ("rotation", node.rotation or [0, 0, 0, 1])))
+            locals_[index] = trs_matrix(translation, rotation) @ np.diag(
+                list(node.scale or [1, 1, 1]) + [1])
+        world = node_globals(out, locals_)
+        skinning = np.array([world[joint] @ inverse_binds[slot]
+                             for slot, joint in enumerate(skin.joints)])  # (S, 4, 4)
+        posed.append(np.einsum("vk,vkab,vb->va", weights, skinning[slots], points)[:, :3])
+    return np.array(posed), world[armature]
+
+
+def placed(world: np.ndarray, armature: np.ndarray, rig) -> np.ndarray:
+    """Points (..., 3) of a rig file's world taken into quadbake's frame, where its USD and BVH
+    stand: the armature's (4, 4) world transform undone, then the placement quadbake read the
+    rig with (rig.rig_file: placed = scale * turn(model) + shift) applied."""
+    user = rig.rig_file
+    placing = trs_matrix(user.shift, user.turn)
+    placing[:3, :3] *= user.scale
+    matrix = placing @ np.linalg.inv(armature)
+    return world @ matrix[:3, :3].T + matrix[:3, 3]
+
+
 # --- USD --------------------------------------------------------------------------------------
+
+def _skel_query(path: Path):
+    """(stage, UsdSkel.Cache populated from its default prim, the SkeletonQuery of its
+    skeleton)."""
+    from pxr import Usd, UsdSkel
+    stage = Usd.Stage.Open(str(path))
+    cache = UsdSkel.Cache()
+    cache.Populate(UsdSkel.Root(stage.GetDefaultPrim()), Usd.PrimDefaultPredicate)
+    skeleton = UsdSkel.Skeleton([p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)][0])
+    return stage, cache, cache.GetSkelQuery(skeleton)
+
 
 def usd_joint_paths(path: Path, codes=None) -> tuple[list[str], np.ndarray]:
     """Joint names and skeleton-space positions (F, J, 3) at every whole time code from start to
     end, or at `codes` (fractional ones included), via UsdSkel."""
-    from pxr import Usd, UsdSkel
-    stage = Usd.Stage.Open(str(path))
-    cache = UsdSkel.Cache()
-    root = UsdSkel.Root(stage.GetDefaultPrim())
-    cache.Populate(root, Usd.PrimDefaultPredicate)
-    skeleton = UsdSkel.Skeleton([p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)][0])
-    query = cache.GetSkelQuery(skeleton)
+    stage, cache, query = _skel_query(path)
     start, end = int(stage.GetStartTimeCode()), int(stage.GetEndTimeCode())
     codes = range(start, end + 1) if codes is None else [float(code) for code in codes]
     out = np.array([[list(matrix.ExtractTranslation())
@@ -104,6 +160,25 @@ def usd_joint_paths(path: Path, codes=None) -> tuple[list[str], np.ndarray]:
                     for time in codes])
     names = [str(token).split("/")[-1] for token in query.GetJointOrder()]
     return names, out
+
+
+def usd_skinned_points(path: Path) -> dict[str, np.ndarray]:
+    """Each skinned mesh's points (F, V, 3) at every whole time code, skinned by UsdSkel's own
+    queries (its skinning transforms and linear blend skinning), by mesh prim name."""
+    from pxr import UsdGeom, Vt
+    stage, cache, query = _skel_query(path)
+    start, end = int(stage.GetStartTimeCode()), int(stage.GetEndTimeCode())
+    out = {}
+    for prim in (p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)):
+        skinning = cache.GetSkinningQuery(prim)
+        frames = []
+        for time in range(start, end + 1):
+            points = Vt.Vec3fArray(UsdGeom.Mesh(prim).GetPointsAttr().Get())
+            assert skinning.ComputeSkinnedPoints(query.ComputeSkinningTransforms(time), points,
+                                                 time)
+            frames.append(np.array(points))
+        out[prim.GetName()] = np.array(frames)
+    return out
 
 
 # --- BVH --------------------------------------------------------------------------------------

@@ -90,18 +90,20 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     """Write clips of one skeleton to `path` (atomically) in `format_name`, by default the
     format its suffix names."""
     name = format_name or format_of(path)
-    if getattr(skeleton, "rig_file", None) is not None:  # a user's rig: into their file
-        if name not in ("glb", "gltf"):
-            raise QuadbakeError(f"a rig read from a glTF file is written back into glTF; {name} "
-                                "cannot hold its mesh yet: expected glb or gltf", file=str(path))
+    if len(clips) > 1 and not FORMATS[name].several_clips:
+        raise QuadbakeError(f"{name} holds one clip per file; {len(clips)} clips need a file "
+                            "each, or glTF", file=str(path))
+    if getattr(skeleton, "rig_file", None) is not None:  # a user's rig
         if any(clip.kept is not None for clip in clips):
             raise QuadbakeError("a rig's file is written back with every key; --tolerance does "
                                 "not reduce them yet: expected no --tolerance with --rig",
                                 file=str(path))
-        from .gltf import write_onto
-        write_onto(path, skeleton, clips, name)
-        return
-    if len(clips) > 1 and not FORMATS[name].several_clips:
-        raise QuadbakeError(f"{name} holds one clip per file; {len(clips)} clips need a file "
-                            "each, or glTF", file=str(path))
+        if name in ("glb", "gltf"):  # into the rig's own file
+            from .gltf import write_onto
+            write_onto(path, skeleton, clips, name)
+            return
+        if name in ("usda", "usdc", "usdz"):  # with the rig's own meshes, read from its file
+            body = skeleton.rig_file.body(skeleton)
+            import_writer(name).write(path, skeleton, clips, name, options, body)
+            return
     import_writer(name).write(path, skeleton, clips, name, options)

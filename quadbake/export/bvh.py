@@ -13,6 +13,7 @@ options scale them (`--bvh-units cm`). Axes are quadbake's: +Y up, facing +Z.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +22,7 @@ from ..files import write_atomically
 from ..rig import quat
 from ..rig.clip import Clip, frame_keys, on_frames
 from ..rig.skeleton import Skeleton
+from .naming import unique
 
 ROTATION_CHANNELS = "Zrotation Yrotation Xrotation"
 POSITION_CHANNELS = "Xposition Yposition Zposition"
@@ -48,8 +50,17 @@ def translating_joints(skeleton: Skeleton, clip: Clip) -> np.ndarray:
     return moved
 
 
+def joint_names(skeleton: Skeleton) -> list[str]:
+    """BVH's names: a name is one word, so a user's rig's white space and braces become `_`
+    (made unique where that makes two alike); quadbake's own names are kept as they are."""
+    taken: set[str] = set()
+    return [unique(re.sub(r"[\s{}]", "_", name) or "joint", taken)
+            for name in skeleton.joint_names]
+
+
 def hierarchy(skeleton: Skeleton, translating: np.ndarray, scale: float) -> list[str]:
     lines = ["HIERARCHY"]
+    names = joint_names(skeleton)
 
     def vector(values) -> str:
         return " ".join(f"{value * scale:.6f}" for value in values)
@@ -57,7 +68,7 @@ def hierarchy(skeleton: Skeleton, translating: np.ndarray, scale: float) -> list
     def emit(joint: int, depth: int) -> None:
         pad = "  " * depth
         keyword = "ROOT" if joint == 0 else "JOINT"
-        lines.append(f"{pad}{keyword} {skeleton.joint_names[joint]}")
+        lines.append(f"{pad}{keyword} {names[joint]}")
         lines.append(f"{pad}{{")
         lines.append(f"{pad}  OFFSET {vector(skeleton.rest_translations[joint])}")
         if translating[joint]:

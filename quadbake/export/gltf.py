@@ -30,6 +30,7 @@ from ..rig.legs import HOOF_JOINTS, PAW_JOINTS
 from ..rig.proxy import proxy_mesh
 from ..rig.skeleton import Rig, Skeleton, rest_model_transforms
 from ..version import __version__
+from .naming import unique
 
 _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -98,8 +99,8 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
     joints = skeleton.joint_count
     mesh_node, armature_node, first_joint = 0, 1, 2
     taken = set(skeleton.joint_names)
-    mesh_name = _unique(f"{skeleton.name}_proxy", taken)
-    armature_name = _unique(skeleton.name, taken)
+    mesh_name = unique(f"{skeleton.name}_proxy", taken)
+    armature_name = unique(skeleton.name, taken)
 
     nodes = [{"name": mesh_name, "mesh": 0, "skin": 0},
              {"name": armature_name, "children": [first_joint]}]
@@ -159,7 +160,7 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": first_joint + joint, "path": path}})
-        animations.append({"name": _unique(clip.name, names), "channels": channels,
+        animations.append({"name": unique(clip.name, names), "channels": channels,
                            "samplers": samplers, "extras": dict(clip.metadata)})
 
     document = {
@@ -204,16 +205,6 @@ def _write_document(path: Path, document: dict, parts: list[bytes], length: int,
             for part in parts:
                 out.write(part)
     write_atomically(path, write_glb)
-
-
-def _unique(name: str, taken: set[str]) -> str:
-    """name, or name_2, name_3 ... if taken; records the result as taken."""
-    candidate, number = name, 1
-    while candidate in taken:
-        number += 1
-        candidate = f"{name}_{number}"
-    taken.add(candidate)
-    return candidate
 
 
 def open_document(path: Path):
@@ -401,7 +392,7 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": user.nodes[joint], "path": target}})
-        animations.append({"name": _unique(clip.name, taken), "channels": channels,
+        animations.append({"name": unique(clip.name, taken), "channels": channels,
                            "samplers": samplers, "extras": dict(clip.metadata)})
     for view in appended.views:
         views.append(view)

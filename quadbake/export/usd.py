@@ -7,6 +7,12 @@ paths, parents first; world bind transforms, local rest transforms), the SkelAni
 joint's translation, rotation and scale at every time code) and the skinned proxy mesh, with
 UsdSkel.BindingAPI applied to the skeleton (its animation source) and to the mesh. A .usdz is
 the .usdc packaged by UsdUtils. usd-core is imported here only, when a USD file is written.
+
+A user's rig (`--rig`) brings its own body (rig/body.Body) in place of the proxy: a Mesh per
+surface, skinned with every influence a vertex has, bound in the rig's bind pose, UVs as
+`primvars:st`, each material a UsdPreviewSurface of its factors. Joint names that are not USD
+identifiers (Blender's `DEF-spine.001`) become ones in the joint paths (`DEF_spine_001`); the
+skeleton's `jointNames` keep them as the rig has them.
 """
 
 from __future__ import annotations
@@ -18,13 +24,15 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from pxr import Gf, Sdf, Usd, UsdGeom, UsdSkel, Vt, Work
+from pxr import Gf, Sdf, Usd, UsdGeom, UsdShade, UsdSkel, Vt, Work
 
 from ..files import write_atomically
 from ..rig import quat
+from ..rig.body import Body, Material
 from ..rig.clip import Clip
 from ..rig.proxy import proxy_mesh
 from ..rig.skeleton import Skeleton, rest_model_transforms
+from .naming import unique
 
 # One thread: a clip's stage is too small for usd-core to share out, and the thread pool it
 # starts at the first stage (one per core) spins after each use, taking the other core's time
@@ -34,11 +42,13 @@ if "PXR_WORK_THREAD_LIMIT" not in os.environ:
 
 
 def joint_paths(skeleton: Skeleton) -> list[str]:
-    """UsdSkel joint tokens: each joint's path from the root, e.g. 'root/pelvis/spine_1'."""
+    """UsdSkel joint tokens: each joint's path from the root, e.g. 'root/pelvis/spine_1', each
+    name made a USD identifier, unique among its siblings."""
     paths: list[str] = []
+    taken: set[str] = set()
     for joint, parent in enumerate(skeleton.parents):
-        name = skeleton.joint_names[joint]
-        paths.append(name if parent < 0 else f"{paths[parent]}/{name}")
+        above = "" if parent < 0 else f"{paths[parent]}/"
+        paths.append(unique(above + _prim_name(skeleton.joint_names[joint]), taken))
     return paths
 
 
@@ -51,7 +61,9 @@ def _matrices(rotations: np.ndarray, translations: np.ndarray) -> Vt.Matrix4dArr
     return Vt.Matrix4dArray.FromNumpy(matrices)
 
 
-def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
+def build(skeleton: Skeleton, clip: Clip, body: Body | None = None) -> Usd.Stage:
+    """The stage of one clip: the skeleton bound in its rest pose with its proxy mesh, or in
+    the body's bind pose with the body's meshes."""
     stage = Usd.Stage.CreateInMemory()
     UsdGeom.SetStageUpAxis(stage, UsdGeom.Tokens.y)
     UsdGeom.SetStageMetersPerUnit(stage, 1.0)
@@ -65,7 +77,7 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
         key: json.dumps(value) if isinstance(value, (list, dict)) else value
         for key, value in clip.metadata.items()}}
 
-    root_path = Sdf.Path(f"/{skeleton.name}")
+    root_path = Sdf.Path(f"/{_prim_name(skeleton.name)}")
     skel_root = UsdSkel.Root.Define(stage, root_path)
     stage.SetDefaultPrim(skel_root.GetPrim())
 
@@ -74,7 +86,11 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
     skel = UsdSkel.Skeleton.Define(stage, root_path.AppendChild("Skeleton"))
     skel.CreateJointsAttr(joints)
     skel.CreateJointNamesAttr(Vt.TokenArray(list(skeleton.joint_names)))
-    skel.CreateBindTransformsAttr(_matrices(rest_rotations, rest_positions))
+    if body is None:
+        skel.CreateBindTransformsAttr(_matrices(rest_rotations, rest_positions))
+    else:  # column vectors -> USD's row vectors
+        skel.CreateBindTransformsAttr(Vt.Matrix4dArray.FromNumpy(
+            np.ascontiguousarray(np.swapaxes(body.bind_transforms, -1, -2))))
     skel.CreateRestTransformsAttr(_matrices(skeleton.rest_rotations,
                                             skeleton.rest_translations))
 
@@ -98,31 +114,86 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
     skel_binding = UsdSkel.BindingAPI.Apply(skel.GetPrim())
     skel_binding.CreateAnimationSourceRel().SetTargets([animation.GetPath()])
 
-    proxy = proxy_mesh(skeleton)
-    mesh = UsdGeom.Mesh.Define(stage, root_path.AppendChild("Proxy"))
-    mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(proxy.positions.astype(np.float32)))
-    mesh.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(proxy.normals.astype(np.float32)))
-    mesh.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
-    mesh.CreateFaceVertexCountsAttr(Vt.IntArray([3] * len(proxy.triangles)))
+    if body is None:
+        proxy = proxy_mesh(skeleton)
+        count = len(proxy.joints)
+        _mesh(stage, root_path.AppendChild("Proxy"), skel, proxy.positions, proxy.normals,
+              proxy.triangles, proxy.joints[:, None], np.ones((count, 1)))
+        return stage
+    folder = root_path.AppendChild("Materials")
+    if body.materials:
+        UsdGeom.Scope.Define(stage, folder)
+    names: set[str] = set()
+    materials = [_material(stage, folder, material, names) for material in body.materials]
+    taken: set[str] = {"Skeleton", "Materials", animation.GetPath().name}
+    for surface in body.meshes:
+        path = root_path.AppendChild(unique(_prim_name(surface.name), taken))
+        mesh = _mesh(stage, path, skel, surface.positions, surface.normals, surface.triangles,
+                     surface.joints, surface.weights)
+        if surface.uvs is not None:
+            st = UsdGeom.PrimvarsAPI(mesh).CreatePrimvar(
+                "st", Sdf.ValueTypeNames.TexCoord2fArray, UsdGeom.Tokens.vertex)
+            st.Set(Vt.Vec2fArray.FromNumpy(surface.uvs.astype(np.float32)))
+        if surface.material is not None:
+            binding = UsdShade.MaterialBindingAPI.Apply(mesh.GetPrim())
+            binding.Bind(materials[surface.material])
+            material = body.materials[surface.material]
+            mesh.CreateDoubleSidedAttr(material.double_sided)
+    return stage
+
+
+def _mesh(stage: Usd.Stage, path: Sdf.Path, skel: UsdSkel.Skeleton, positions: np.ndarray,
+          normals: np.ndarray | None, triangles: np.ndarray, joints: np.ndarray,
+          weights: np.ndarray) -> UsdGeom.Mesh:
+    """A triangle mesh skinned to the skeleton: positions (V, 3) and normals (V, 3) in the
+    bind pose's model space (geomBindTransform identity), joints and weights (V, K)."""
+    mesh = UsdGeom.Mesh.Define(stage, path)
+    mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(positions.astype(np.float32)))
+    if normals is not None:
+        mesh.CreateNormalsAttr(Vt.Vec3fArray.FromNumpy(normals.astype(np.float32)))
+        mesh.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
+    mesh.CreateFaceVertexCountsAttr(Vt.IntArray.FromNumpy(
+        np.full(len(triangles), 3, dtype=np.int32)))
     mesh.CreateFaceVertexIndicesAttr(Vt.IntArray.FromNumpy(
-        proxy.triangles.reshape(-1).astype(np.int32)))
+        triangles.reshape(-1).astype(np.int32)))
     mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
-    low, high = proxy.positions.min(axis=0), proxy.positions.max(axis=0)
+    low, high = positions.min(axis=0), positions.max(axis=0)
     mesh.CreateExtentAttr(Vt.Vec3fArray([Gf.Vec3f(*low), Gf.Vec3f(*high)]))
-    mesh_binding = UsdSkel.BindingAPI.Apply(mesh.GetPrim())
-    mesh_binding.CreateSkeletonRel().SetTargets([skel.GetPath()])
-    mesh_binding.CreateJointIndicesPrimvar(False, 1).Set(
-        Vt.IntArray.FromNumpy(proxy.joints.astype(np.int32)))
-    mesh_binding.CreateJointWeightsPrimvar(False, 1).Set(
-        Vt.FloatArray.FromNumpy(np.ones(len(proxy.joints), dtype=np.float32)))
-    mesh_binding.CreateGeomBindTransformAttr(Gf.Matrix4d(1.0))
+    binding = UsdSkel.BindingAPI.Apply(mesh.GetPrim())
+    binding.CreateSkeletonRel().SetTargets([skel.GetPath()])
+    influences = joints.shape[1]
+    binding.CreateJointIndicesPrimvar(False, influences).Set(
+        Vt.IntArray.FromNumpy(joints.reshape(-1).astype(np.int32)))
+    binding.CreateJointWeightsPrimvar(False, influences).Set(
+        Vt.FloatArray.FromNumpy(weights.reshape(-1).astype(np.float32)))
+    binding.CreateGeomBindTransformAttr(Gf.Matrix4d(1.0))
+    return mesh
+
+
+def _material(stage: Usd.Stage, folder: Sdf.Path, material: Material,
+              taken: set[str]) -> UsdShade.Material:
+    """A UsdPreviewSurface of a material's factors (colour and opacity, metallic, roughness)."""
+    usd_material = UsdShade.Material.Define(
+        stage, folder.AppendChild(unique(_prim_name(material.name), taken)))
+    shader = UsdShade.Shader.Define(stage, usd_material.GetPath().AppendChild("PreviewSurface"))
+    shader.CreateIdAttr("UsdPreviewSurface")
+    red, green, blue, alpha = (float(value) for value in material.base_color)
+    shader.CreateInput("diffuseColor", Sdf.ValueTypeNames.Color3f).Set(
+        Gf.Vec3f(red, green, blue))
+    shader.CreateInput("opacity", Sdf.ValueTypeNames.Float).Set(alpha)
+    shader.CreateInput("metallic", Sdf.ValueTypeNames.Float).Set(material.metallic)
+    shader.CreateInput("roughness", Sdf.ValueTypeNames.Float).Set(material.roughness)
+    usd_material.CreateSurfaceOutput().ConnectToSource(shader.ConnectableAPI(), "surface")
+    return usd_material
+
+
     return stage
 
 
 def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str = "usdc",
-          options=None) -> None:
+          options=None, body: Body | None = None) -> None:
     (clip,) = clips
-    stage = build(skeleton, clip)
+    stage = build(skeleton, clip, body)
     if format_name != "usdz":
         write_atomically(path, lambda temporary: _export(stage, temporary, format_name))
         return

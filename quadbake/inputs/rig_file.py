@@ -28,7 +28,8 @@ The rig is placed in quadbake's frame: metres (the scale of the nodes above its 
 facing +Z (turned about Y from where its head points), the ground at its lowest contact,
 a root joint of its own at the origin carrying the travel; its legs are solved in their sagittal
 planes. Its clips are carried back through the same placement onto its own nodes
-(export/gltf.write_onto).
+(export/gltf.write_onto); USD and BVH take them in quadbake's frame, USD with the rig's meshes
+read into a format-free body (`body`, rig/body.py).
 """
 
 from __future__ import annotations
@@ -42,10 +43,11 @@ import numpy as np
 
 from ..errors import QuadbakeError
 from ..rig import quat
+from ..rig.body import Body, Material, SkinnedMesh
 from ..rig.clip import frozen
 from ..rig.legs import FORE_CHAIN, HIND_CHAIN, LEG_NAMES
 from ..rig.retarget import Retargeted, Unfit, retargeted
-from ..rig.skeleton import LegChain, Skeleton
+from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
 from .yaml_reader import Field, Reader, read_yaml
 
 # Contacts may stand this far (a share of the hip height) above the lowest: farther, the rig is
@@ -69,6 +71,11 @@ class UserRig:
     scale: float
     turn: np.ndarray
     shift: np.ndarray
+
+    def body(self, skeleton: Retargeted) -> Body:
+        """The meshes of the file, placed as `skeleton` (the rig read from it) stands (`body`):
+        read when a format that carries them (USD) is written, not at every load."""
+        return body(skeleton)
 
 
 def _local(node) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -188,11 +195,15 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
     contacts = np.array([quat.rotate(quat.conjugate(placed_rotations[leg.joints[-1]]),
                                      point - placed[leg.joints[-1]])
                          for leg, point in zip(legs, contacts_placed)])
+    # glTF stores no bone lengths: a leg's last bone ends at its contact (BVH's End Site; the
+    # lever key reduction turns it by), every other leaf at its joint.
+    tips = np.zeros((count, 3))
+    tips[[leg.joints[-1] for leg in shifted]] = contacts
     rig = Skeleton(
         name=path.stem, species=species, source=str(path),
         joint_names=tuple([ROOT_NAME] + names), parents=frozen(np.array(all_parents)),
         rest_translations=frozen(offsets), rest_rotations=frozen(quat.normalize(rests)),
-        tips=frozen(np.zeros((count, 3))), pelvis=pelvis + 1,
+        tips=frozen(tips), pelvis=pelvis + 1,
         spine=tuple(index[name] + 1 for name in parts["spine"]),
         neck=tuple(index[name] + 1 for name in parts["neck"]), head=head + 1,
         tail=tuple(index[name] + 1 for name in parts.get("tail") or ()), legs=tuple(shifted))
@@ -431,38 +442,150 @@ def _contact_point(leg: LegChain, contact, placed, placed_rotations, document, b
     if not isinstance(contact, str):
         return placed[last] + quat.rotate(placed_rotations[last], contact)
     lowest = None
-    file_joint = joints[last]
-    for mesh_node in (node for node in document.nodes if node.mesh is not None
-                      and node.skin is not None and document.skins[node.skin] is skin):
-        for primitive in document.meshes[mesh_node.mesh].primitives:
-            attributes = primitive.attributes
-            if attributes.JOINTS_0 is None or attributes.WEIGHTS_0 is None:
-                continue
-            positions = accessor_values(document, blob, attributes.POSITION, path)
-            influences = accessor_values(document, blob, attributes.JOINTS_0, path).astype(int)
-            weights = accessor_values(document, blob, attributes.WEIGHTS_0, path)
-            slot = skin.joints.index(file_joint)
-            weight = np.where(influences == slot, weights, 0.0).sum(axis=1)
-            moved = weight >= 0.5
-            if not moved.any():
-                continue
-            # The skin's inverse bind matrix takes a vertex into its joint's frame (file
-            # units); the joint's rest transform, placed, takes it on into quadbake's frame.
-            if skin.inverseBindMatrices is None:  # glTF's default: identity matrices
-                inverse = np.eye(4)
-            else:
-                inverse = accessor_values(document, blob, skin.inverseBindMatrices,
-                                          path)[slot].reshape(4, 4).T  # column-major
-            in_joint = (inverse[:3, :3] @ positions[moved].T).T + inverse[:3, 3]
-            points = placed[last] + scale * quat.rotate(placed_rotations[last], in_joint)
-            # The sole's front: a hoof breaks over, and a paw rolls, about its toe.
-            low = points[points[:, 1] <= points[:, 1].min() + 0.002]
-            candidate = low[low[:, 2] >= low[:, 2].max() - 0.002].mean(axis=0)
-            if lowest is None or candidate[1] < lowest[1]:
-                lowest = candidate
+    slot = skin.joints.index(joints[last])
+    inverse = _inverse_binds(document, blob, skin, path)[slot]
+    for _, _, primitive in _skinned_primitives(document, skin):
+        attributes = primitive.attributes
+        positions = accessor_values(document, blob, attributes.POSITION, path)
+        influences = accessor_values(document, blob, attributes.JOINTS_0, path).astype(int)
+        weights = accessor_values(document, blob, attributes.WEIGHTS_0, path)
+        weight = np.where(influences == slot, weights, 0.0).sum(axis=1)
+        moved = weight >= 0.5
+        if not moved.any():
+            continue
+        # The skin's inverse bind matrix takes a vertex into its joint's frame (file
+        # units); the joint's rest transform, placed, takes it on into quadbake's frame.
+        in_joint = (inverse[:3, :3] @ positions[moved].T).T + inverse[:3, 3]
+        points = placed[last] + scale * quat.rotate(placed_rotations[last], in_joint)
+        # The sole's front: a hoof breaks over, and a paw rolls, about its toe.
+        low = points[points[:, 1] <= points[:, 1].min() + 0.002]
+        candidate = low[low[:, 2] >= low[:, 2].max() - 0.002].mean(axis=0)
+        if lowest is None or candidate[1] < lowest[1]:
+            lowest = candidate
     if lowest is None:
         return placed[last]  # no mesh moves it: the joint itself
     return lowest
+
+
+def _skinned_primitives(document, skin):
+    """(mesh node, mesh, primitive) of every primitive skinned to `skin` (JOINTS_0 and
+    WEIGHTS_0 given), in the file's node order."""
+    for node in document.nodes:
+        if node.mesh is None or node.skin is None or document.skins[node.skin] is not skin:
+            continue
+        mesh = document.meshes[node.mesh]
+        for primitive in mesh.primitives:
+            if (primitive.attributes.JOINTS_0 is not None
+                    and primitive.attributes.WEIGHTS_0 is not None):
+                yield node, mesh, primitive
+
+
+def _inverse_binds(document, blob: bytes, skin, path: Path) -> np.ndarray:
+    """(S, 4, 4) the skin's inverse bind matrices, row-major (column vectors), file units:
+    each takes a vertex from the mesh's bind space into its joint's frame."""
+    from ..export.gltf import accessor_values
+    if skin.inverseBindMatrices is None:  # glTF's default: identity matrices
+        return np.tile(np.eye(4), (len(skin.joints), 1, 1))
+    matrices = accessor_values(document, blob, skin.inverseBindMatrices, path)
+    return np.swapaxes(matrices.reshape(-1, 4, 4), -1, -2)  # stored column-major
+
+
+# glTF's primitive modes: only triangle lists are read as a body (Blender writes no other).
+_TRIANGLES = 4
+
+
+def body(skeleton: Retargeted) -> Body:
+    """The meshes skinned to a rig's skin in its file (skeleton.rig_file), in the skeleton's
+    placed model space (m, facing +Z, on the ground): every influence a vertex has (JOINTS_n,
+    WEIGHTS_n) remapped to the skeleton's joint order, UVs (TEXCOORD_0), normals, and each
+    material's base colour, metallic and roughness factors (textures are left out).
+
+    The bind pose is the file's: a joint's inverse bind matrix, scaled to metres, takes a
+    vertex into the placed joint's frame (S @ IBM, S the armature's scale); every vertex is
+    placed by Q = rest(k) @ S @ IBM(k) of one joint k (the pelvis) and each joint bound at
+    Q @ inverse(S @ IBM(j)), so that rest(j) @ inverse(bind(j)) @ Q = rest(j) @ S @ IBM(j):
+    each influence moves its vertices as it does in the file, in any pose (and bind(j) is the
+    joint's placed rest transform where the file's rest pose is its bind pose)."""
+    from ..export.gltf import accessor_values, open_document
+    user = skeleton.rig_file
+    path = user.path
+    document, blob = open_document(path)
+    skin = document.skins[0]
+    # Skin slot -> the skeleton's joint (index 0 is quadbake's own root, in no skin).
+    joint_of = np.array([user.nodes.index(node) for node in skin.joints])
+    to_metres = np.diag([user.scale, user.scale, user.scale, 1.0])
+    in_joint = to_metres @ _inverse_binds(document, blob, skin, path)  # (S, 4, 4)
+    positions, rotations = rest_model_transforms(skeleton)
+    rest = np.zeros((skeleton.joint_count, 4, 4))
+    rest[:, :3, :3] = quat.to_matrix(rotations)
+    rest[:, :3, 3] = positions
+    rest[:, 3, 3] = 1.0
+    reference = int(np.flatnonzero(joint_of == skeleton.pelvis)[0])
+    placing = rest[skeleton.pelvis] @ in_joint[reference]
+    bind = rest.copy()  # quadbake's root, in no skin: bound where it stands
+    bind[joint_of] = placing @ np.linalg.inv(in_joint)
+    normal_matrix = np.linalg.inv(placing[:3, :3]).T
+
+    def values(index: int) -> np.ndarray:
+        return accessor_values(document, blob, index, path)
+
+    materials = []
+    for number, material in enumerate(document.materials or []):
+        pbr = material.pbrMetallicRoughness
+        factors = (pbr.baseColorFactor if pbr and pbr.baseColorFactor is not None
+                   else [1.0, 1.0, 1.0, 1.0])
+        materials.append(Material(
+            material.name or f"material_{number}", frozen(np.array(factors, dtype=float)),
+            float(pbr.metallicFactor if pbr and pbr.metallicFactor is not None else 1.0),
+            float(pbr.roughnessFactor if pbr and pbr.roughnessFactor is not None else 1.0),
+            bool(material.doubleSided)))
+    meshes = []
+    for node, mesh, primitive in _skinned_primitives(document, skin):
+        name = mesh.name or node.name or f"mesh_{node.mesh}"
+        if (primitive.mode if primitive.mode is not None else _TRIANGLES) != _TRIANGLES:
+            raise QuadbakeError(f"mesh {name!r} draws other primitives than triangles "
+                                f"(mode {primitive.mode}); expected triangles (mode 4)",
+                                file=str(path))
+        attributes = primitive.attributes
+        points = values(attributes.POSITION)
+        count = len(points)
+        sets = [number for number in range(8)
+                if getattr(attributes, f"JOINTS_{number}", None) is not None
+                and getattr(attributes, f"WEIGHTS_{number}", None) is not None]
+        slots = np.concatenate([values(getattr(attributes, f"JOINTS_{number}"))
+                                for number in sets], axis=1).astype(np.int64)
+        weights = np.concatenate([values(getattr(attributes, f"WEIGHTS_{number}"))
+                                  for number in sets], axis=1)
+        if slots.max(initial=0) >= len(joint_of):
+            raise QuadbakeError(f"mesh {name!r} names joint {int(slots.max())} of a skin of "
+                                f"{len(joint_of)}; expected JOINTS_0 within the skin",
+                                file=str(path))
+        joints = np.where(weights > 0.0, joint_of[slots], 0)
+        weights = np.where(weights > 0.0, weights, 0.0)
+        total = weights.sum(axis=1, keepdims=True)
+        # glTF asks for weights summing to 1; written as bytes or shorts they miss it a little.
+        weights = np.where(total > 0.0, weights / np.where(total > 0.0, total, 1.0), 0.0)
+        if (total[:, 0] <= 0.0).any():  # a vertex no joint moves stays on quadbake's root
+            weights[total[:, 0] <= 0.0, 0] = 1.0
+        placed = points @ placing[:3, :3].T + placing[:3, 3]
+        normals = None
+        if attributes.NORMAL is not None:
+            normals = values(attributes.NORMAL) @ normal_matrix.T
+            normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+        uvs = None
+        if attributes.TEXCOORD_0 is not None:  # glTF's v runs down from the image's top
+            uvs = values(attributes.TEXCOORD_0) * [1.0, -1.0] + [0.0, 1.0]
+        indices = (np.arange(count) if primitive.indices is None
+                   else values(primitive.indices).astype(np.int64))
+        if len(indices) % 3 or (len(indices) and indices.max() >= count):
+            raise QuadbakeError(f"mesh {name!r} has {len(indices)} indices (up to "
+                                f"{int(indices.max(initial=0))}) for {count} vertices; "
+                                "expected whole triangles of its vertices", file=str(path))
+        meshes.append(SkinnedMesh(
+            name, frozen(placed), None if normals is None else frozen(normals),
+            frozen(indices.reshape(-1, 3)), None if uvs is None else frozen(uvs),
+            frozen(joints), frozen(weights), primitive.material))
+    return Body(tuple(meshes), tuple(materials), frozen(bind))
 
 
 def guessed_map(path: Path) -> str:

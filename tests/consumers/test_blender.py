@@ -18,10 +18,14 @@ from conftest import ROOT, TOOLS, baked, horse, skeleton_for
 BLENDER_PYTHON = ROOT / ".venv-blender" / "bin" / "python"
 
 
-def blender_import(path, fps: int, frames: list[int]) -> dict:
+def blender_import(path, fps: int, frames: list[int], meshes: bool = False,
+                   turns: bool = False) -> dict:
+    """What Blender builds from the file (tools/blender_probe.py); `meshes`: with its meshes'
+    deformed vertices, UV layers and colours; `turns`: with each bone's rotation from rest."""
     assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
+    flags = (["--meshes"] if meshes else []) + (["--turns"] if turns else [])
     done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path),
-                           str(fps), json.dumps(frames)],
+                           str(fps), json.dumps(frames)] + flags,
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     line = next(line for line in done.stdout.splitlines() if line.startswith("QUADBAKE_PROBE "))

@@ -13,6 +13,7 @@ import subprocess
 import numpy as np
 import pygltflib as gl
 import pytest
+from pxr import Usd, UsdGeom, UsdShade, UsdSkel, UsdValidation
 
 from quadbake import api
 from quadbake.export import gltf
@@ -22,7 +23,7 @@ from quadbake.rig.kinematics import forward_kinematics
 from quadbake.rig.skeleton import rest_model_transforms
 
 from conftest import TOOLS, validate_gltf
-from readers import glb_json
+from readers import glb_json, gltf_document, gltf_skinned, placed, read_bvh
 from test_blender import BLENDER_PYTHON, blender_import, to_blender
 
 # (Rigify metarig, a gait of its species): the horse's trot and gallop, the dog's trot and
@@ -84,6 +85,21 @@ def contacts_in_world(path, rig, name: str):
     return points[:-1], points[-1]
 
 
+def assert_planted(heights: np.ndarray, across: np.ndarray, ground: float) -> None:
+    """Contacts at heights (F, L) m, moving across the ground (F, L, 2), never below the ground
+    by over 1 mm, and planted: in each run of frames a contact stays within 1 mm of the ground,
+    it moves less than 1 mm across it. A rig's soles that stand higher at rest than its lowest
+    (by 1.6-3 mm on Rigify's rigs) stand so in stance too, above that band; at least a pair of
+    legs is down."""
+    assert heights.min() > ground - 1e-3
+    down = heights < ground + 1e-3
+    assert down.any(axis=0).sum() >= 2
+    for leg in range(heights.shape[1]):
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], down[:, leg], [0]]).astype(int)))
+        for start, stop in zip(edges[::2], edges[1::2]):
+            assert np.ptp(across[start:stop, leg], axis=0).max() < 1e-3, (leg, start, stop)
+
+
 @pytest.mark.parametrize("which", ["metarig", "deform"])
 @pytest.mark.parametrize("kind, gait", CASES)
 def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_path, cli_run,
@@ -128,13 +144,7 @@ def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_pa
         assert drift.max() * rig.rig_file.scale < 2e-3, (rig.joint_names[leg.joints[-1]],
                                                           drift.max())
     points, rest = contacts_in_world(out, rig, gait)
-    ground = rest[:, 1].min()  # the rig stands on its lowest contact
-    assert points[..., 1].min() > ground - 1e-3
-    down = points[..., 1] < ground + 1e-3
-    for leg in range(4):
-        edges = np.flatnonzero(np.diff(np.concatenate([[0], down[:, leg], [0]]).astype(int)))
-        for start, stop in zip(edges[::2], edges[1::2]):
-            assert np.ptp(points[start:stop, leg][:, [0, 2]], axis=0).max() < 1e-3
+    assert_planted(points[..., 1], points[..., [0, 2]], rest[:, 1].min())
 
 
 def test_blender_plays_the_rigify_horse_with_its_contacts_where_quadbake_puts_them(rigs,
@@ -161,3 +171,124 @@ def test_blender_plays_the_rigify_horse_with_its_contacts_where_quadbake_puts_th
             ours = to_blender(world[frame, file_rig.index(name)])
             theirs = np.array(seen["heads"][str(frame)][name])
             assert np.abs(ours - theirs).max() < 1e-3, (frame, name, ours, theirs)
+
+
+# USD of a rig, one format each: the horse's trot, the dog's trot on the wolf, the cat's gallop.
+USD_CASES = [("horse", "trot", "usdc"), ("wolf", "trot", "usda"), ("cat", "gallop", "usdz")]
+
+
+@pytest.mark.parametrize("which", ["metarig", "deform"])
+@pytest.mark.parametrize("kind, gait, suffix", USD_CASES)
+def test_usd_of_a_rigify_rig_holds_its_skinned_mesh_and_blender_plays_it_planted(
+        rigs, tmp_path, cli_run, kind, gait, suffix, which):
+    """`--rig R.glb -o out.usd*`: every OpenUSD validator passes; the stage holds the rig's
+    joints by their names under quadbake's root, its mesh (vertices, triangles, UVs, two
+    influences where the box meets the bone above) and its material's colour; Blender's USD
+    importer deforms every vertex where glTF's skinning of the same bake puts it, within 1 mm,
+    and the contacts (the front of each last bone's sole) stay planted and above the ground."""
+    source = rigs[kind, which]
+    out, glb = tmp_path / f"{kind}_{which}_{gait}.{suffix}", tmp_path / "same.glb"
+    for path in (out, glb):
+        result = cli_run("--gait", gait, "--rig", source, "-o", path)
+        assert result.exit_code == 0, result.stderr
+        assert "warning" not in result.stderr, result.stderr
+    validators = UsdValidation.ValidationRegistry().GetOrLoadAllValidators()
+    errors = UsdValidation.ValidationContext(validators).Validate(Usd.Stage.Open(str(out)))
+    assert [error.GetMessage() for error in errors] == []
+
+    stage = Usd.Stage.Open(str(out))
+    document, accessor = gltf_document(source)
+    skin_names = [document.nodes[joint].name for joint in document.skins[0].joints]
+    (skeleton,) = [UsdSkel.Skeleton(p) for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)]
+    names = list(skeleton.GetJointNamesAttr().Get())
+    assert names[0] == "quadbake_root" and sorted(names[1:]) == sorted(skin_names)
+    (mesh,) = [UsdGeom.Mesh(p) for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
+    (primitive,) = document.meshes[0].primitives
+    vertices = document.accessors[primitive.attributes.POSITION].count
+    assert len(mesh.GetPointsAttr().Get()) == vertices
+    assert len(mesh.GetFaceVertexIndicesAttr().Get()) == document.accessors[
+        primitive.indices].count
+    st = UsdGeom.PrimvarsAPI(mesh).GetPrimvar("st")
+    uvs = accessor(primitive.attributes.TEXCOORD_0)
+    assert np.allclose(np.array(st.Get()), uvs * [1, -1] + [0, 1])  # glTF's v runs down
+    binding = UsdSkel.BindingAPI(mesh)
+    weights = np.array(binding.GetJointWeightsPrimvar().Get()).reshape(vertices, -1)
+    assert ((weights > 0).sum(axis=1) == 2).sum() > vertices // 4  # the blended corners
+    material, _ = UsdShade.MaterialBindingAPI(mesh.GetPrim()).ComputeBoundMaterial()
+    shader = material.ComputeSurfaceSource()[0]
+    color = document.materials[0].pbrMetallicRoughness.baseColorFactor
+    assert np.allclose(shader.GetInput("diffuseColor").Get(), color[:3])
+
+    rig = api.load_skeleton(source)
+    clip = on_frames(api.bake(gait, skeleton=rig).clip)
+    frames = list(range(clip.frame_count))
+    seen = blender_import(out, clip.fps, frames, meshes=True)
+    assert sorted(seen["bones"]) == sorted(usd_names(skeleton))
+    ((name, built),) = seen["meshes"].items()
+    assert built["uv_layers"] and np.allclose(built["base_colors"][0], color, atol=1e-6)
+    theirs = np.array([seen["vertices"][str(frame)][name] for frame in frames])
+    expected = to_blender(placed(*gltf_skinned(source, glb, gait, clip.fps), rig))
+    assert expected.shape == theirs.shape
+    assert np.abs(theirs - expected).max() < 1e-3
+
+    # The contacts, as the README says where they are: the front of the lowest vertices each
+    # leg's last bone moves (weighted 0.5 or more), in Blender's Z-up world.
+    indices = np.array(binding.GetJointIndicesPrimvar().Get()).reshape(vertices, -1)
+    rest = np.array(mesh.GetPointsAttr().Get())
+    contacts, picked = [], []
+    for leg in rig.legs:
+        joint = names.index(rig.joint_names[leg.joints[-1]])
+        moved = np.flatnonzero(np.where(indices == joint, weights, 0.0).sum(axis=1) >= 0.5)
+        low = moved[rest[moved, 1] <= rest[moved, 1].min() + 0.002]
+        front = low[rest[low, 2] >= rest[low, 2].max() - 0.002]
+        contacts.append(theirs[:, front].mean(axis=1))
+        picked.append(front)
+    contacts = np.stack(contacts, axis=1)  # (F, L, 3)
+    ground = min(float(rest[front, 1].mean()) for front in picked)  # the lowest, at rest
+    assert_planted(contacts[..., 2], contacts[..., :2], ground)
+
+
+def usd_names(skeleton) -> list[str]:
+    """The bone names Blender's USD importer gives: each joint path's last element."""
+    return [str(path).rsplit("/", 1)[-1] for path in skeleton.GetJointsAttr().Get()]
+
+
+@pytest.mark.parametrize("which", ["metarig", "deform"])
+@pytest.mark.parametrize("kind, gait", [("horse", "trot"), ("wolf", "trot"), ("cat", "gallop")])
+def test_bvh_of_a_rigify_rig_holds_its_skeleton_and_blender_plays_it_planted(
+        rigs, tmp_path, cli_run, kind, gait, which):
+    """`--rig R.glb -o out.bvh`: the rig's joints by their names and rest offsets under
+    quadbake's root (BVH has one ROOT; a Rigify deform rig has a top joint per leg), each leg's
+    last bone ending at its contact; imported by Blender's BVH importer, every bone and every
+    contact stands at each frame where quadbake's forward kinematics puts it, within 1 mm, and
+    the contacts stay planted and above the ground at the frames (BVH holds no more)."""
+    source = rigs[kind, which]
+    out = tmp_path / f"{kind}_{which}_{gait}.bvh"
+    result = cli_run("--gait", gait, "--rig", source, "-o", out)
+    assert result.exit_code == 0, result.stderr
+    for line in result.stderr.splitlines():  # BVH's frames alone: its one warning, where due
+        assert "warning" not in line or "between its frames" in line, line
+    rig = api.load_skeleton(source)
+    bvh = read_bvh(out)
+    parent_of = {joint.name: bvh.joints[joint.parent].name if joint.parent >= 0 else None
+                 for joint in bvh.joints}
+    assert parent_of == {name: rig.joint_names[parent] if parent >= 0 else None
+                         for name, parent in zip(rig.joint_names, rig.parents)}
+    clip = on_frames(api.bake(gait, skeleton=rig).clip)
+    positions, rotations = forward_kinematics(rig.parents, clip.local_translations,
+                                              clip.local_rotations)
+    lasts = [leg.joints[-1] for leg in rig.legs]
+    ours = positions[:, lasts] + quat.rotate(rotations[:, lasts], rig.tips[lasts])  # contacts
+    frames = list(range(clip.frame_count))
+    seen = blender_import(out, clip.fps, [frame + 1 for frame in frames], turns=True)
+    assert sorted(seen["bones"]) == sorted(rig.joint_names)
+    heads = np.array([[seen["heads"][str(frame + 1)][name] for name in rig.joint_names]
+                      for frame in frames])
+    assert np.abs(heads - to_blender(positions)).max() < 1e-3
+    # A contact in Blender: its bone's head plus the contact's offset turned as the bone turned
+    # from its rest, where BVH's joint frames all lie along the world's axes.
+    theirs = np.array([[heads[frame, joint] + np.array(seen["turns"][str(frame + 1)][
+        rig.joint_names[joint]]) @ to_blender(rig.tips[joint]) for joint in lasts]
+        for frame in frames])
+    assert np.abs(theirs - to_blender(ours)).max() < 1e-3
+    assert_planted(theirs[..., 2], theirs[..., :2], 0.0)  # quadbake's ground: the lowest contact

@@ -1,11 +1,15 @@
 """Run by Blender's Python (the bpy wheel in .venv-blender): import one file with Blender's own
 importer and print, as JSON, what Blender built.
 
-    python blender_probe.py FILE FPS FRAMES_JSON
+    python blender_probe.py FILE FPS FRAMES_JSON [--meshes] [--turns]
 
 Prints {"armatures": [...], "bones": [...], "actions": [{"name", "frame_range"}],
-"heads": {frame: {bone: [x, y, z]}}} with bone heads in Blender's world space (Z up, metres)
-at each requested scene frame of the armature's active action.
+"heads": {frame: {bone: [x, y, z]}}, "tails": {frame: {bone: [x, y, z]}}} with bone heads and
+tails in Blender's world space (Z up, metres) at each requested scene frame of the armature's
+active action. With --meshes also "meshes": {object: {"uv_layers": [...], "base_colors":
+[[r, g, b, a] of each material's Principled BSDF]}} and "vertices": {frame: {object: [[x, y, z]
+of every vertex, deformed by its modifiers]}}. With --turns also "turns": {frame: {bone: 3 x 3
+rotation, world space, of the bone from its rest pose}}.
 """
 
 import json
@@ -14,6 +18,7 @@ import sys
 import bpy
 
 path, fps, frames = sys.argv[1], int(sys.argv[2]), json.loads(sys.argv[3])
+with_meshes, with_turns = "--meshes" in sys.argv[4:], "--turns" in sys.argv[4:]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 scene.render.fps, scene.render.fps_base = fps, 1.0
@@ -37,7 +42,19 @@ result = {
                       and armatures[0].animation_data.action else None),
     "scene_fps": scene.render.fps / scene.render.fps_base,
     "heads": {},
+    "tails": {},
 }
+meshes = [obj for obj in scene.objects if obj.type == "MESH"] if with_meshes else []
+if with_meshes:
+    def base_color(material):
+        shader = next((node for node in material.node_tree.nodes
+                       if node.type == "BSDF_PRINCIPLED"), None) if material.node_tree else None
+        return list(shader.inputs["Base Color"].default_value) if shader else None
+    result["meshes"] = {obj.name: {"uv_layers": [layer.name for layer in obj.data.uv_layers],
+                                   "base_colors": [base_color(material)
+                                                   for material in obj.data.materials]}
+                        for obj in meshes}
+    result["vertices"] = {}
 if armatures:
     armature = armatures[0]
     for frame in frames:
@@ -45,4 +62,22 @@ if armatures:
         scene.frame_set(whole, subframe=frame - whole)
         result["heads"][str(frame)] = {
             bone.name: list(armature.matrix_world @ bone.head) for bone in armature.pose.bones}
+        result["tails"][str(frame)] = {
+            bone.name: list(armature.matrix_world @ bone.tail) for bone in armature.pose.bones}
+        if with_turns:
+            world = armature.matrix_world
+            result.setdefault("turns", {})[str(frame)] = {
+                bone.name: [list(row) for row in (world @ bone.matrix
+                                                  @ bone.bone.matrix_local.inverted()
+                                                  @ world.inverted()).to_3x3()]
+                for bone in armature.pose.bones}
+        if with_meshes:
+            depsgraph = bpy.context.evaluated_depsgraph_get()
+            result["vertices"][str(frame)] = {}
+            for obj in meshes:
+                evaluated = obj.evaluated_get(depsgraph)
+                deformed = evaluated.to_mesh()
+                result["vertices"][str(frame)][obj.name] = [
+                    list(evaluated.matrix_world @ vertex.co) for vertex in deformed.vertices]
+                evaluated.to_mesh_clear()
 print("QUADBAKE_PROBE " + json.dumps(result))

@@ -1,9 +1,10 @@
 """Run by Blender's Python (.venv-blender): build one of Rigify's quadruped metarigs, give it a
-skinned mesh (a box along every deform bone, each vertex moved by its bone alone), export it to
-glb, generate the Rigify rig from it, bind the mesh to the rig's DEF- bones and export that rig
-too, deform bones only, as a game developer would hand either to quadbake.
+skinned mesh (a box along every deform bone, moved by its bone, the corners at its head a little
+by the bone above too; a UV map and one material of a plain colour), export it to glb, generate
+the Rigify rig from it, bind the mesh to the rig's DEF- bones and export that rig too, deform
+bones only, as a game developer would hand either to quadbake.
 
-    python rigify_rig.py KIND METARIG.glb DEFORM.glb      (KIND: horse, wolf, cat)
+    python rigify_rig.py KIND METARIG.glb DEFORM.glb   (KIND: horse, wolf, cat, basic_quadruped)
 """
 
 import sys
@@ -13,6 +14,8 @@ import addon_utils  # noqa: E402
 import bmesh  # noqa: E402
 from mathutils import Vector  # noqa: E402
 
+# The mesh's colour (linear RGBA), as Blender's glTF exporter writes it in baseColorFactor.
+COAT_RGBA = (0.42, 0.25, 0.12, 1.0)
 kind, metarig_path, deform_path = sys.argv[-3:]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 addon_utils.enable("rigify", default_set=True)
@@ -42,11 +45,29 @@ for bone in metarig.data.bones:
                  (1, 5, 7, 3)):
         built.faces.new([corners[i] for i in face])
     groups.append((bone.name, len(built.verts) - 8))
+# Each box face's corners at the corners of the unit square: a UV map a texture could use.
+uv_layer = built.loops.layers.uv.new("UVMap")
+for face in built.faces:
+    for loop, corner in zip(face.loops, ((0, 0), (1, 0), (1, 1), (0, 1))):
+        loop[uv_layer].uv = corner
 built.to_mesh(mesh)
 built.free()
+coat = bpy.data.materials.new("coat")
+coat.use_nodes = True
+shader = coat.node_tree.nodes["Principled BSDF"]
+shader.inputs["Base Color"].default_value = COAT_RGBA
+shader.inputs["Metallic"].default_value = 0.0
+shader.inputs["Roughness"].default_value = 0.8
+mesh.materials.append(coat)
 for name, first in groups:
     group = body.vertex_groups.new(name=name)
     group.add(list(range(first, first + 8)), 1.0, "REPLACE")
+# The four corners at each bone's head also follow the deform bone above it, a little (Blender
+# exports them weighted 0.8 / 0.2): two influences a vertex there, as a smooth skin has.
+for name, first in groups:
+    parent = metarig.data.bones[name].parent
+    if parent is not None and parent.use_deform:
+        body.vertex_groups[parent.name].add(list(range(first, first + 4)), 0.25, "ADD")
 modifier = body.modifiers.new("armature", "ARMATURE")
 modifier.object = metarig
 body.parent = metarig

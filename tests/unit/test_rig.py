@@ -19,7 +19,7 @@ from quadbake.rig.clip import on_frames
 from quadbake.rig.kinematics import forward_kinematics
 
 from conftest import horse, validate_gltf
-from readers import glb_json
+from readers import glb_json, gltf_skinned, placed, usd_joint_paths, usd_skinned_points
 
 TURN = quat.from_euler_xyz(np.radians([20.0, 35.0, -50.0]))  # each joint's own axes, turned
 
@@ -151,6 +151,48 @@ def test_a_strange_rig_gets_the_trot_its_mesh_and_skin_untouched(tmp_path, cli_r
             spread = np.ptp(hooves[start:stop, leg][:, [0, 2]], axis=0).max()
             assert spread < 1e-3, (case, leg, spread)
     assert hooves[..., 1].min() > -1e-3
+
+
+@pytest.mark.parametrize("case", ["centimetres", "facing_back", "moved"])
+def test_a_strange_rigs_usd_skins_its_mesh_as_its_gltf_does(tmp_path, cli_run, case):
+    """The rig's USD: its mesh, skinned by UsdSkel at every frame, stands where glTF's skinning
+    of the same bake (written back into the rig's glb) puts it, in quadbake's frame, within
+    0.1 mm: the bind pose read from its inverse bind matrices (here in centimetres, under a
+    turned or moved armature, every joint's axes turned) and its joints remapped; and every
+    joint stands as the plain horse's bake does, on the ground, facing +Z."""
+    scale = 0.01 if case == "centimetres" else 1.0
+    source = strange(tmp_path, case, scale=scale, facing_back=case == "facing_back",
+                     move=MOVE if case == "moved" else (0.0, 0.0, 0.0))
+    out, glb = tmp_path / f"{case}_trot.usda", tmp_path / f"{case}_trot.glb"
+    for path in (out, glb):
+        result = cli_run("--gait", "trot", "--rig", source, "-o", path)
+        assert result.exit_code == 0, result.stderr
+    rig = api.load_skeleton(source)
+    world, armature = gltf_skinned(source, glb, "trot", 30)
+    (skinned,) = usd_skinned_points(out).values()
+    assert skinned.shape == world.shape
+    assert np.abs(skinned - placed(world, armature, rig)).max() < 1e-4
+    names, positions = usd_joint_paths(out)
+    plain = api.bake("trot")
+    expected, _ = forward_kinematics(horse().parents, on_frames(plain.clip).local_translations,
+                                     on_frames(plain.clip).local_rotations)
+    order = [names.index(name) for name in horse().joint_names]
+    assert np.abs(positions[:, order] - expected).max() < 2e-4
+
+
+def test_a_rig_whose_mesh_usd_cannot_hold_is_one_line_and_no_file(tmp_path, cli_run):
+    source = strange(tmp_path, "lines")
+    document = gl.GLTF2().load(str(source))
+    document.meshes[0].primitives[0].mode = 1  # lines
+    document.save_binary(str(source))
+    out = tmp_path / "out.usdc"
+    result = cli_run("--gait", "trot", "--rig", source, "-o", out)
+    assert result.exit_code == 2
+    assert result.stderr.strip().splitlines() == [
+        f"quadbake: error: {source}: mesh 'horse_proxy' draws other primitives than triangles "
+        "(mode 1); expected triangles (mode 4)"]
+    assert not out.exists()
+    assert cli_run("--gait", "trot", "--rig", source, "-o", tmp_path / "out.bvh").exit_code == 0
 
 
 def test_a_rig_map_finds_the_contacts_on_the_mesh(tmp_path):
