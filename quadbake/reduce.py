@@ -51,7 +51,11 @@ def levers(rig: Rig) -> np.ndarray:
 def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
     """The clip with `kept` key frames per joint channel (the glTF writer writes only those, with
     the values the clip holds at them, fitted) and `metadata["key_reduction"]` saying what it
-    saved and the largest world error (m -> mm) measured by playing it back."""
+    saved and the largest world error (m -> mm) measured by playing it back. A user's rig
+    (read from a file: `rig_file`) holds its legs' contacts within the tolerance too: they lie
+    off its last joints (its tips), up to 11 cm below a Rigify horse's hoof joint."""
+    if getattr(rig, "rig_file", None) is not None and np.any(rig.tips):
+        return _holding_tips(clip, rig, tolerance)
     translations = np.array(clip.local_translations)
     rotations = np.array(clip.local_rotations)
     lever = np.maximum(levers(rig), 1e-3)  # (J,) m, never 0, so a tip's rotation still counts
@@ -71,6 +75,32 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
         "keys_after": int(kept_translations.sum() + kept_rotations.sum())}}
     return replace(clip, local_translations=frozen(translations),
                    local_rotations=frozen(rotations), kept=kept, metadata=metadata)
+
+
+def _holding_tips(clip: Clip, rig, tolerance: float) -> Clip:
+    """reduce_keys with each joint's tip (rig.tips (J, 3) m in its frame, where not zero) held
+    as a joint of its own: a leaf fixed in its joint's frame, so that the tip's distance counts
+    in its joint's lever and its position is measured and repaired like any joint's."""
+    tipped = np.flatnonzero(np.any(rig.tips != 0.0, axis=1))
+    count, frames = rig.joint_count, clip.key_count
+    held = Rig(rig.name, tuple(rig.joint_names) + tuple(f"{rig.joint_names[j]}:tip"
+                                                         for j in tipped),
+               np.concatenate([rig.parents, tipped]),
+               np.concatenate([rig.rest_translations, rig.tips[tipped]]),
+               np.concatenate([rig.rest_rotations, np.tile(quat.IDENTITY, (len(tipped), 1))]))
+    with_tips = replace(clip, local_translations=np.concatenate(
+        [clip.local_translations, np.broadcast_to(rig.tips[tipped], (frames, len(tipped), 3))],
+        axis=1), local_rotations=np.concatenate(
+        [clip.local_rotations, np.broadcast_to(quat.IDENTITY, (frames, len(tipped), 4))],
+        axis=1))
+    reduced = reduce_keys(with_tips, held, tolerance)
+    kept = reduced.kept[:count]
+    metadata = {**reduced.metadata, "key_reduction": {
+        **reduced.metadata["key_reduction"], "keys_before": 2 * count * frames,
+        "keys_after": int(sum(len(t) + len(r) for t, r in kept))}}
+    return replace(reduced, local_translations=frozen(reduced.local_translations[:, :count]),
+                   local_rotations=frozen(reduced.local_rotations[:, :count]), kept=kept,
+                   metadata=metadata)
 
 
 def _select(clip: Clip, lever: np.ndarray, share: float) -> tuple[np.ndarray, np.ndarray]:

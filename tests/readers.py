@@ -3,6 +3,7 @@ from the formats' own definitions, not from quadbake's writers."""
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -83,6 +84,43 @@ def gltf_joint_paths(path: Path, animation: int = 0) -> tuple[list[str], np.ndar
         globals_ = node_globals(document, locals_)
         out[frame] = [globals_[joint][:3, 3] for joint in skin.joints]
     return [document.nodes[j].name for j in skin.joints], out
+
+
+def _slerp(a, b, u):
+    """Independent of quadbake: spherical interpolation of unit quaternions (x, y, z, w)."""
+    dot = float(np.dot(a, b))
+    if dot < 0:
+        b, dot = -b, -dot
+    if dot > 0.9999995:
+        q = a + u * (b - a)
+        return q / np.linalg.norm(q)
+    theta = math.acos(dot)
+    return (math.sin((1 - u) * theta) * a + math.sin(u * theta) * b) / math.sin(theta)
+
+
+def played_from_file(path, times, animation: int = 0):
+    """Each channel of the file's animation (the first by default) sampled at `times` as a
+    LINEAR importer would: (F, J, 3) translations and (F, J, 4) rotations in skin joint order,
+    and how many keys its samplers hold."""
+    document, accessor = gltf_document(path)
+    skin = document.skins[0]
+    animation = document.animations[animation]
+    translations = np.zeros((len(times), len(skin.joints), 3))
+    rotations = np.zeros((len(times), len(skin.joints), 4))
+    for channel in animation.channels:
+        sampler = animation.samplers[channel.sampler]
+        key_times = accessor(sampler.input).astype(float)
+        keys = accessor(sampler.output).astype(float)
+        joint = skin.joints.index(channel.target.node)
+        for f, t in enumerate(times):
+            k = min(max(int(np.searchsorted(key_times, t, side="right")) - 1, 0),
+                    len(key_times) - 2)
+            u = min(max((t - key_times[k]) / (key_times[k + 1] - key_times[k]), 0.0), 1.0)
+            if channel.target.path == "translation":
+                translations[f, joint] = keys[k] + u * (keys[k + 1] - keys[k])
+            else:
+                rotations[f, joint] = _slerp(keys[k], keys[k + 1], u)
+    return translations, rotations, sum(len(accessor(s.input)) for s in animation.samplers)
 
 
 def gltf_skinned(source: Path, baked: Path, name: str, fps: int

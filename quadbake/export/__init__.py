@@ -94,10 +94,6 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
         raise QuadbakeError(f"{name} holds one clip per file; {len(clips)} clips need a file "
                             "each, or glTF", file=str(path))
     if getattr(skeleton, "rig_file", None) is not None:  # a user's rig
-        if any(clip.kept is not None for clip in clips):
-            raise QuadbakeError("a rig's file is written back with every key; --tolerance does "
-                                "not reduce them yet: expected no --tolerance with --rig",
-                                file=str(path))
         if name in ("glb", "gltf"):  # into the rig's own file
             from .gltf import write_onto
             write_onto(path, skeleton, clips, name)

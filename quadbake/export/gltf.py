@@ -376,19 +376,35 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
     back = quat.conjugate(user.turn)
     for clip in clips:
         t, r = clip.local_translations, quat.normalize(clip.local_rotations)
-        times = appended.add(clip.times.astype(np.float32), _FLOAT, bounds=True)
+        every = np.arange(clip.key_count)
+        kept = clip.kept or [(every, every)] * skeleton.joint_count
+        if clip.kept is not None:
+            # A joint hanging from quadbake's root takes the root's motion into its own keys:
+            # keyed where either is, with the values the two play there. (The root travels and
+            # does not turn, so the sums of the two piecewise-linear paths are exact.)
+            from ..reduce import played_back
+            t, r = played_back(clip)
+        time_accessors: dict[bytes, int] = {}
+
+        def times_of(frames: np.ndarray) -> int:
+            if frames.tobytes() not in time_accessors:
+                time_accessors[frames.tobytes()] = first_accessor + appended.add(
+                    clip.times[frames].astype(np.float32), _FLOAT, bounds=True)
+            return time_accessors[frames.tobytes()]
         samplers, channels = [], []
         for joint in range(1, skeleton.joint_count):
+            frames = kept[joint]
             if skeleton.parents[joint] == 0:  # hangs from quadbake's root: placed, then back
+                frames = tuple(np.union1d(own, root) for own, root in zip(frames, kept[0]))
                 position = t[:, 0] + quat.rotate(r[:, 0], t[:, joint])
                 translation = quat.rotate(back, position - user.shift) / user.scale
                 rotation = quat.multiply(back, quat.multiply(r[:, 0], r[:, joint]))
             else:
                 translation, rotation = t[:, joint] / user.scale, r[:, joint]
-            for target, values in (("translation", translation),
-                                   ("rotation", quat.normalize(rotation))):
-                samplers.append({"input": first_accessor + times,
-                                 "output": first_accessor + appended.add(values, _FLOAT),
+            for target, values, at in (("translation", translation, frames[0]),
+                                       ("rotation", quat.normalize(rotation), frames[1])):
+                samplers.append({"input": times_of(at),
+                                 "output": first_accessor + appended.add(values[at], _FLOAT),
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": user.nodes[joint], "path": target}})

@@ -23,7 +23,8 @@ from quadbake.rig.kinematics import forward_kinematics
 from quadbake.rig.skeleton import rest_model_transforms
 
 from conftest import TOOLS, validate_gltf
-from readers import glb_json, gltf_document, gltf_skinned, placed, read_bvh
+from readers import (glb_json, gltf_document, gltf_skinned, placed, played_from_file,
+                     read_bvh, trs_matrix)
 from test_blender import BLENDER_PYTHON, blender_import, to_blender
 
 # (Rigify metarig, a gait of its species): the horse's trot and gallop, the dog's trot and
@@ -292,3 +293,52 @@ def test_bvh_of_a_rigify_rig_holds_its_skeleton_and_blender_plays_it_planted(
         for frame in frames])
     assert np.abs(theirs - to_blender(ours)).max() < 1e-3
     assert_planted(theirs[..., 2], theirs[..., :2], 0.0)  # quadbake's ground: the lowest contact
+
+
+def test_tolerance_on_a_rigify_rig_holds_its_joints_and_contacts(rigs, tmp_path, cli_run):
+    """`--tolerance 1` on a rig: the file keeps a third of the keys or fewer, adds nothing to
+    what the validator says of the rig, and played back as a LINEAR importer plays it (slerp
+    for rotations) at every key of the full bake, every joint and every contact (11 cm below
+    the hoof joints of Rigify's horse) stands within 1 mm of where the full bake puts it."""
+    source = rigs["horse", "deform"]
+    full, reduced = tmp_path / "full.glb", tmp_path / "reduced.glb"
+    for path, extra in ((full, []), (reduced, ["--tolerance", "1"])):
+        result = cli_run("--gait", "trot", "--fps", "60", "--cycles", "2", "--rig", source,
+                         *extra, "-o", path)
+        assert result.exit_code == 0, result.stderr
+        assert "warning" not in result.stderr, result.stderr
+    before_report, after_report = validate_gltf(source, reduced)
+    assert after_report["errors"] == 0
+    assert set(after_report["messages"]) <= set(before_report["messages"]), after_report
+    document, accessor = gltf_document(full)
+    animation = next(number for number, a in enumerate(document.animations) if a.name == "trot")
+    times = accessor(document.animations[animation].samplers[0].input)
+    rig = api.load_skeleton(source)
+    skin = document.skins[0]
+    parent_of = {child: i for i, node in enumerate(document.nodes) for child in node.children or []}
+    slot_of = {node: slot for slot, node in enumerate(skin.joints)}
+    tips = np.zeros((len(skin.joints), 3))  # the contacts, in the file's units and frames
+    for leg in rig.legs:
+        last = leg.joints[-1]
+        tips[skin.joints.index(rig.rig_file.nodes[last])] = rig.tips[last] / rig.rig_file.scale
+
+    def played(path):
+        """Every joint's and contact's position (F, 2 S, 3) in the armature's frame."""
+        translations, rotations, keys = played_from_file(path, times, animation)
+        world = {}
+
+        def place(slot):
+            if slot not in world:
+                parent = slot_of.get(parent_of.get(skin.joints[slot]))
+                matrix = np.array([trs_matrix(t, r) for t, r in zip(translations[:, slot],
+                                                                   rotations[:, slot])])
+                world[slot] = matrix if parent is None else place(parent) @ matrix
+            return world[slot]
+        matrices = np.stack([place(slot) for slot in range(len(skin.joints))], axis=1)
+        ends = np.einsum("fjab,jb->fja", matrices, np.c_[tips, np.ones(len(tips))])[..., :3]
+        return np.concatenate([matrices[..., :3, 3], ends], axis=1), keys
+
+    (got, kept), (want, every) = played(reduced), played(full)
+    assert kept * 3 <= every
+    error = np.linalg.norm(got - want, axis=-1).max() * rig.rig_file.scale
+    assert error <= 1e-3 + 1e-5  # the bound, plus float32 storage

@@ -3,8 +3,6 @@ importer plays the file, the loop kept closed, levers, and fitted keys."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
@@ -12,43 +10,7 @@ from quadbake.rig import kinematics, quat
 from quadbake import reduce
 
 from conftest import baked, horse, validate_gltf
-from readers import gltf_document
-
-
-def _slerp(a, b, u):
-    """Independent of quadbake: spherical interpolation of unit quaternions (x, y, z, w)."""
-    dot = float(np.dot(a, b))
-    if dot < 0:
-        b, dot = -b, -dot
-    if dot > 0.9999995:
-        q = a + u * (b - a)
-        return q / np.linalg.norm(q)
-    theta = math.acos(dot)
-    return (math.sin((1 - u) * theta) * a + math.sin(u * theta) * b) / math.sin(theta)
-
-
-def played_from_file(path, times):
-    """Each channel of the file's first animation sampled at `times` as a LINEAR importer
-    would: (F, J, 3) translations and (F, J, 4) rotations in skin joint order."""
-    document, accessor = gltf_document(path)
-    skin = document.skins[0]
-    animation = document.animations[0]
-    translations = np.zeros((len(times), len(skin.joints), 3))
-    rotations = np.zeros((len(times), len(skin.joints), 4))
-    for channel in animation.channels:
-        sampler = animation.samplers[channel.sampler]
-        key_times = accessor(sampler.input).astype(float)
-        keys = accessor(sampler.output).astype(float)
-        joint = skin.joints.index(channel.target.node)
-        for f, t in enumerate(times):
-            k = min(max(int(np.searchsorted(key_times, t, side="right")) - 1, 0),
-                    len(key_times) - 2)
-            u = min(max((t - key_times[k]) / (key_times[k + 1] - key_times[k]), 0.0), 1.0)
-            if channel.target.path == "translation":
-                translations[f, joint] = keys[k] + u * (keys[k + 1] - keys[k])
-            else:
-                rotations[f, joint] = _slerp(keys[k], keys[k + 1], u)
-    return translations, rotations, sum(len(accessor(s.input)) for s in animation.samplers)
+from readers import gltf_document, played_from_file
 
 
 def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path, cli_run):
