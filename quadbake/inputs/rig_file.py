@@ -34,7 +34,9 @@ read into a format-free body (`body`, rig/body.py).
 
 from __future__ import annotations
 
+import functools
 import math
+import os
 import re
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -627,8 +629,25 @@ def load_any(name_or_path: str, rig_map: str | None = None) -> Skeleton:
     from .resources import check_name, find_skeleton, is_rig
     check_name(name_or_path, "skeleton")
     if is_rig(name_or_path):
-        return load(Path(name_or_path), None if rig_map is None else Path(rig_map))
+        return _load_once(name_or_path, rig_map, _stamp(name_or_path), _stamp(rig_map))
     if rig_map is not None:
         raise QuadbakeError("maps a rig's joints; expected --rig FILE.glb beside it",
                             argument="rig_map")
     return skeleton_file.load(find_skeleton(name_or_path))
+
+
+def _stamp(path: str | None) -> tuple[int, int] | None:
+    """A file's modification time (ns) and size: a rig rewritten is read again."""
+    try:
+        stat = os.stat(path) if path is not None else None
+    except OSError:
+        return None  # its load names the problem
+    return None if stat is None else (stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=8)
+def _load_once(path: str, rig_map: str | None, stamp, map_stamp) -> Retargeted:
+    """load, once a process for a rig file and map as they stand (`stamp`s): a batch's parent
+    asks for the rig's species, and each of its jobs for the rig. The rig is frozen (read-only
+    arrays), so every caller may share it; a failed load is not kept."""
+    return load(Path(path), None if rig_map is None else Path(rig_map))

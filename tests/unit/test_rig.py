@@ -294,3 +294,20 @@ def test_a_rig_map_without_a_rig_is_an_error_and_loop_names_keep_the_checks(tmp_
     assert [line.split(": ", 1)[1] for line in named] == \
         [line.split(": ", 1)[1] for line in plain]
     assert api.bake("stand").clip.metadata["footfalls"]["front_left"] == [[0.0, 4.0]]
+
+
+def test_a_batch_reads_its_rig_once_and_a_rewritten_rig_again(tmp_path, monkeypatch):
+    """The batch's parent asks for the rig's species and each job for the rig: one read (on
+    one process) serves them all, until the file changes."""
+    from quadbake.inputs import rig_file
+    source = strange(tmp_path, "plain")
+    reads = []
+    load = rig_file.load
+    monkeypatch.setattr(rig_file, "load", lambda *args: reads.append(args) or load(*args))
+    api.bake_batch(["walk", "trot", "gallop"], f"{tmp_path / 'out'}/", skeleton=source, jobs=1)
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        "gallop.glb", "trot.glb", "walk.glb"]
+    assert len(reads) == 1
+    strange(tmp_path, "plain", scale=0.01)  # the same file, rewritten
+    rig = api.load_skeleton(source)
+    assert len(reads) == 2 and rig.rig_file.scale == pytest.approx(0.01)
