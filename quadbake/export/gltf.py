@@ -30,6 +30,7 @@ from ..rig.legs import HOOF_JOINTS, PAW_JOINTS
 from ..rig.proxy import proxy_mesh
 from ..rig.skeleton import Rig, Skeleton, rest_model_transforms
 from ..version import __version__
+from .naming import unique
 
 _FLOAT, _UNSIGNED_BYTE, _UNSIGNED_SHORT, _UNSIGNED_INT = 5126, 5121, 5123, 5125
 _ARRAY_BUFFER, _ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -98,8 +99,8 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
     joints = skeleton.joint_count
     mesh_node, armature_node, first_joint = 0, 1, 2
     taken = set(skeleton.joint_names)
-    mesh_name = _unique(f"{skeleton.name}_proxy", taken)
-    armature_name = _unique(skeleton.name, taken)
+    mesh_name = unique(f"{skeleton.name}_proxy", taken)
+    armature_name = unique(skeleton.name, taken)
 
     nodes = [{"name": mesh_name, "mesh": 0, "skin": 0},
              {"name": armature_name, "children": [first_joint]}]
@@ -159,7 +160,7 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": first_joint + joint, "path": path}})
-        animations.append({"name": _unique(clip.name, names), "channels": channels,
+        animations.append({"name": unique(clip.name, names), "channels": channels,
                            "samplers": samplers, "extras": dict(clip.metadata)})
 
     document = {
@@ -204,16 +205,6 @@ def _write_document(path: Path, document: dict, parts: list[bytes], length: int,
             for part in parts:
                 out.write(part)
     write_atomically(path, write_glb)
-
-
-def _unique(name: str, taken: set[str]) -> str:
-    """name, or name_2, name_3 ... if taken; records the result as taken."""
-    candidate, number = name, 1
-    while candidate in taken:
-        number += 1
-        candidate = f"{name}_{number}"
-    taken.add(candidate)
-    return candidate
 
 
 def open_document(path: Path):
@@ -385,23 +376,39 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
     back = quat.conjugate(user.turn)
     for clip in clips:
         t, r = clip.local_translations, quat.normalize(clip.local_rotations)
-        times = appended.add(clip.times.astype(np.float32), _FLOAT, bounds=True)
+        every = np.arange(clip.key_count)
+        kept = clip.kept or [(every, every)] * skeleton.joint_count
+        if clip.kept is not None:
+            # A joint hanging from quadbake's root takes the root's motion into its own keys:
+            # keyed where either is, with the values the two play there. (The root travels and
+            # does not turn, so the sums of the two piecewise-linear paths are exact.)
+            from ..reduce import played_back
+            t, r = played_back(clip)
+        time_accessors: dict[bytes, int] = {}
+
+        def times_of(frames: np.ndarray) -> int:
+            if frames.tobytes() not in time_accessors:
+                time_accessors[frames.tobytes()] = first_accessor + appended.add(
+                    clip.times[frames].astype(np.float32), _FLOAT, bounds=True)
+            return time_accessors[frames.tobytes()]
         samplers, channels = [], []
         for joint in range(1, skeleton.joint_count):
+            frames = kept[joint]
             if skeleton.parents[joint] == 0:  # hangs from quadbake's root: placed, then back
+                frames = tuple(np.union1d(own, root) for own, root in zip(frames, kept[0]))
                 position = t[:, 0] + quat.rotate(r[:, 0], t[:, joint])
                 translation = quat.rotate(back, position - user.shift) / user.scale
                 rotation = quat.multiply(back, quat.multiply(r[:, 0], r[:, joint]))
             else:
                 translation, rotation = t[:, joint] / user.scale, r[:, joint]
-            for target, values in (("translation", translation),
-                                   ("rotation", quat.normalize(rotation))):
-                samplers.append({"input": first_accessor + times,
-                                 "output": first_accessor + appended.add(values, _FLOAT),
+            for target, values, at in (("translation", translation, frames[0]),
+                                       ("rotation", quat.normalize(rotation), frames[1])):
+                samplers.append({"input": times_of(at),
+                                 "output": first_accessor + appended.add(values[at], _FLOAT),
                                  "interpolation": "LINEAR"})
                 channels.append({"sampler": len(samplers) - 1,
                                  "target": {"node": user.nodes[joint], "path": target}})
-        animations.append({"name": _unique(clip.name, taken), "channels": channels,
+        animations.append({"name": unique(clip.name, taken), "channels": channels,
                            "samplers": samplers, "extras": dict(clip.metadata)})
     for view in appended.views:
         views.append(view)
