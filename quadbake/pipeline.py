@@ -19,7 +19,7 @@ import numpy as np
 from .errors import QuadbakeError
 from .model import layers, procedural
 from .model.spec import GaitSpec, Sequence
-from .model.timeline import Track, track_of
+from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
 from .rig.kinematics import forward_kinematics, solve_legs, wrap
@@ -102,7 +102,10 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
 
     if path is not None:
         curvature = procedural.body_curvature(values, trunk_length(skeleton))
-        body_yaw = _on_the_way(skeleton, values, curvature, slope, translations, rotations)
+        # On the spot the body has no speed to lean with (its speed is its hooves' round it).
+        leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
+        body_yaw = _on_the_way(skeleton, values, curvature, slope, leaning, translations,
+                               rotations)
 
     body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
                                          skeleton.layer_aliases)
@@ -123,7 +126,8 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         # or shoulder by as much as its hoof's heading differs from its girdle's.
         *_, hoof_yaw, toe_slope = path.at(toes[..., 2])
         *_, aimed_yaw, aimed_slope = path.at(aimed_toes[..., 2])
-        toes, aimed_toes = path.place(toes), path.place(aimed_toes)
+        rest_along = np.broadcast_to(rest_toes[:, 2] - rest_positions[0, 2], toes.shape[:2])
+        toes, aimed_toes = path.place(toes, rest_along), path.place(aimed_toes, rest_along)
         hoof_pitch, aimed_pitch = hoof_pitch - toe_slope, aimed_pitch - aimed_slope
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
@@ -141,9 +145,11 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
 
 
 def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.ndarray,
-                translations: np.ndarray, rotations: np.ndarray) -> np.ndarray:
-    """Bend the body along an arc of `curvature` (F,) 1/m through the root, lean it into the
-    turn and pitch its trunk with the ground's `slope` (F,) rad, in place on the pose's
+                leaning: np.ndarray, translations: np.ndarray,
+                rotations: np.ndarray) -> np.ndarray:
+    """Bend the body along an arc of `curvature` (F,) 1/m through the root, lean it `leaning`
+    (F,) rad into the turn and pitch its trunk with the ground's `slope` (F,) rad, in place on
+    the pose's
     local (F, J, 3) translations and (F, J, 4) rotations. Returns each joint's yaw (F, J) rad
     off the root's heading (0 off the body's midline): the body's heading at each girdle.
 
@@ -177,7 +183,6 @@ def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.nda
     # About +Z by minus the lean tips the body's top toward +X, its left. It leans about the
     # line of its outside hooves, which so keep their legs' length (about the middle, the
     # outside legs would have to grow by the track's half-width times the lean's sine).
-    leaning = procedural.turn_lean(values)
     lean = quat.about_z(-leaning)
     track_half_width = np.mean(np.abs(rest_positions[skeleton.hoof_joints, 0]))
     pivot = np.zeros_like(offset)
@@ -461,6 +466,8 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
         clip = to_rig(skeleton, played.clip, played.track.layer(played.clip.times))
         return replace(played, clip=clip, base=base, skeleton=skeleton, played=played)
     track, frames, frames_per_stride = sampling(gait, settings, skeleton.joint_count)
+    if stands_turning(track):
+        track = _on_the_spot(track, skeleton)
     problem = track.check_turns(hip_height(skeleton))
     if problem:
         raise QuadbakeError(problem, file=track.source, key="turn_deg_s")
@@ -472,6 +479,25 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
         base = _clip(track, skeleton, times, base_pose, settings, f"{track.name}_base")
     return BakeResult(clip, base, track, skeleton, frames_per_stride, result.unreached,
                       between_keys_m)
+
+
+def _on_the_spot(track: Track, skeleton: Skeleton) -> Track:
+    """A track that stands and turns, spun about its turn_pivot (between the hind hooves at 0,
+    the fore at 1): its hooves stepping round the pivot as far as its farthest hoof's rest
+    place is from it."""
+    spec = track.segments[0].spec
+    if any(max(every_value(leg.duty_factor)) >= 1.0 for segment in track.segments
+           for leg in segment.spec.legs):
+        raise QuadbakeError("turns on the spot, and a hoof never lifts (impact_duration a whole "
+                            "cycle); expected a gait that steps, as gaits/turn_on_haunches.yaml "
+                            "does", file=track.source, key="turn_deg_s")
+    rest_positions, _ = rest_model_transforms(skeleton)
+    toes = rest_positions[skeleton.hoof_joints][:, [0, 2]] - rest_positions[0, [0, 2]]
+    is_fore = np.array([leg.is_fore for leg in skeleton.legs])
+    hind, fore = toes[~is_fore].mean(axis=0), toes[is_fore].mean(axis=0)
+    pivot = hind + spec.turn_pivot * (fore - hind)
+    radius = float(np.max(np.linalg.norm(toes - pivot, axis=-1)))
+    return spun(track, (float(pivot[0]), float(pivot[1])), radius)
 
 
 def footfalls(track: Track, start: float, duration: float, looping: bool) -> dict:
@@ -510,8 +536,8 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
             translations[:, 0] = skeleton.rest_translations[0]
         if settings.root_motion == "pelvis":
             translations[:, skeleton.pelvis, 2] += travel
-    else:
-        travel = track.travel(times)  # along the way, on the ground
+    else:  # along the way, on the ground (none, for a turn on the spot)
+        travel = np.zeros(len(times)) if track.pivot else track.travel(times)
         if settings.root_motion != "travel":
             # The root's way, its translation and heading (its rest rotation is none), taken
             # off it: to nowhere, or onto the pelvis.
@@ -537,6 +563,8 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
         spec = track.segments[0].spec
         metadata.update(speed_m_s=spec.speed, stride_frequency_hz=spec.stride_frequency,
                         stride_length_m=spec.stride_length, strides=settings.cycles)
+        if track.pivot:  # its speed is its hooves' round the pivot: it stands
+            metadata.update(speed_m_s=0.0, stride_length_m=0.0)
         if track.path is not None:
             metadata.update(turn_deg_s=float(np.degrees(spec.turn)),
                             slope_deg=float(np.degrees(spec.slope)))
@@ -545,7 +573,8 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
         # clip's user drives the character with.
         at = np.arange(0.0, duration + 1e-9, 0.25)
         values = track.values(at)
-        metadata["speed_keys_s_m_s"] = [[float(t), float(v)] for t, v in zip(at, values.speed)]
+        metadata["speed_keys_s_m_s"] = [[float(t), 0.0 if track.pivot else float(v)]
+                                        for t, v in zip(at, values.speed)]
         if track.path is not None:
             metadata["turn_keys_s_deg_s"] = [[float(t), float(np.degrees(v))]
                                              for t, v in zip(at, values.turn)]

@@ -207,7 +207,8 @@ def write_plan(path: Path, clip: Clip, skeleton: Rig, every_s: float = 0.5) -> N
 STEERED = (("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
            ("trot_slope_down8", "trot", {"slope": -8.0}, 1, "side"),
            ("walk_turn_l30", "walk", {"turn": 30.0}, 3, "plan"),
-           ("trot_turn_r40", "trot", {"turn": -40.0}, 4, "plan"))
+           ("trot_turn_r40", "trot", {"turn": -40.0}, 4, "plan"),
+           ("turn_on_haunches", "turn_on_haunches", {}, 5, "plan"))
 
 
 def presets() -> list[str]:

@@ -144,9 +144,11 @@ def mover(clip: Clip, rig: Rig) -> int:
     return 0 if moves else body_joint(rig)
 
 
-def turned(positions: np.ndarray, rotations: np.ndarray, joint: int) -> float:
-    """How far (rad, left +) the joint's heading turns from the first frame to the last."""
-    return float(np.diff(heading(rotations[[0, -1], joint]))[0])
+def turned(rotations: np.ndarray, joint: int) -> float:
+    """How far (rad, left +) the joint's heading turns from the first frame to the last, frame
+    by frame (a turn past half a circle included)."""
+    headings = heading(rotations[:, joint])
+    return float(headings[-1] - headings[0])
 
 
 def ground_of(clip: Clip) -> Ground:
@@ -195,7 +197,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     world[..., 2] += slide * clip.times[:, None]
     loop_travel = root_travel + np.array([0.0, 0.0, slide * period])
     carrier = mover(clip, rig)
-    turn = turned(positions, rotations, carrier)
+    turn = turned(rotations, carrier)
 
     def next_loop(points: np.ndarray) -> np.ndarray:
         """Where the points of one loop are in the next: carried on by its travel, and turned
@@ -375,7 +377,7 @@ def turn(clip: Clip, rig: Rig, positions: np.ndarray, rotations: np.ndarray) -> 
     that fits its way best in plan (None where it turns less than a degree)."""
     carrier = mover(clip, rig)
     period = float(clip.times[-1] - clip.times[0])
-    angle = turned(positions, rotations, carrier)
+    angle = turned(rotations, carrier)
     radius = None
     if abs(angle) > np.radians(1.0):
         # The circle x^2 + z^2 = 2 a x + 2 b z + c nearest the way's points, least squares.
@@ -411,10 +413,18 @@ def loop_seam_error(clip: Clip, rig: Rig) -> float:
     (whichever of root and pelvis carries it)."""
     positions, rotations = forward_kinematics(rig.parents, clip.local_translations[[0, -1]],
                                               clip.local_rotations[[0, -1]])
-    # A turning clip loops in its way's own frame: its last pose turned back by the turn.
-    angle = turned(positions, rotations, mover(clip, rig))
+    # A turning clip loops in its way's own frame: its last pose turned back by the turn (its
+    # carrier's heading followed frame by frame, through its parents' rotations).
+    joint = mover(clip, rig)
+    chain = [joint]
+    while rig.parents[chain[-1]] >= 0:
+        chain.append(rig.parents[chain[-1]])
+    carried = clip.local_rotations[:, chain[-1]]
+    for below in reversed(chain[:-1]):
+        carried = quat.multiply(carried, clip.local_rotations[:, below])
+    angle = float(np.diff(heading(carried)[[0, -1]])[0])
     if angle:
-        carrier = positions[:, mover(clip, rig)]
+        carrier = positions[:, joint]
         positions[1] = quat.rotate(quat.about_y(np.array(-angle)), positions[1] - carrier[1]) \
             + carrier[1]
     moved = positions[1] - positions[0]

@@ -128,9 +128,13 @@ PARAMETERS = (
     # A horse turns on a 6 m circle at the walk (30 deg/s at 1.6 m/s) and a barrel racer's
     # horse on 5 m at 7-8 m/s, some 90 deg/s; 180 bounds what a sane blend space asks.
     Parameter("turn", "", "turn_deg_s", 0.0, "deg/s",
-              "turning rate, + to the left: the body follows an arc of radius speed / rate "
-              "(turning needs a speed: there is no turning on the spot yet)", -180.0, 180.0,
+              "turning rate, + to the left: the body follows an arc of radius speed / rate; "
+              "at speed 0, it turns on the spot about turn_pivot", -180.0, 180.0,
               conversion=DEGREES),
+    Parameter("turn_pivot", "", "turn_pivot", 0.0, "",
+              "where a turn on the spot (speed 0, a turn rate) turns about, along the line from "
+              "between the hind hooves (0: a turn on the haunches) to between the fore hooves "
+              "(1: on the forehand; 0.5 its middle)", 0.0, 1.0, animatable=False),
     Parameter("slope", "", "slope_deg", 0.0, "deg",
               "the ground's slope along the way the body goes, uphill +; speed_m_s is along "
               "the ground", -30.0, 30.0, conversion=DEGREES),

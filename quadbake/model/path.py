@@ -25,7 +25,13 @@ from ..rig.ground import LEVEL, Ground, along_way
 @dataclass(frozen=True)
 class Path:
     """travel (G,) m, never decreasing; at each: x, z (G,) the way's point in plan (m), height
-    (G,) m, heading (G,) rad (left of +Z), slope (G,) rad (uphill +), all over one grid."""
+    (G,) m, heading (G,) rad (left of +Z), slope (G,) rad (uphill +), all over one grid.
+
+    A turn on the spot is a Path with a `pivot`, (x, z) m in the body's frame from its root:
+    the body turns about that point of the ground, and its "travel" is that of its hooves'
+    rest places round it, at `radius` m (so its hooves step as a walk's do): at travel s the
+    body has turned heading(s), and a hoof planted at travel s stands where its rest place is
+    with the body turned so."""
 
     travel: np.ndarray
     x: np.ndarray
@@ -33,11 +39,17 @@ class Path:
     height: np.ndarray
     heading: np.ndarray
     slope: np.ndarray
+    pivot: np.ndarray | None = None
 
     def at(self, s: np.ndarray) -> tuple[np.ndarray, ...]:
         """(x, height, z, heading, slope) at travel `s` (any shape), each of s's shape; past
-        either end, straight on from it."""
+        either end, straight on from it (turning on, for a turn on the spot). x, z: the root's
+        place, for a turn on the spot."""
         s = np.asarray(s, dtype=float)
+        if self.pivot is not None:
+            heading = self._spun(s)
+            x, z = self._about_pivot(-self.pivot[0], -self.pivot[1], heading)
+            return x, np.zeros(s.shape), z, heading, np.zeros(s.shape)
         inside = np.clip(s, self.travel[0], self.travel[-1])
         beyond = s - inside
         heading = np.interp(inside, self.travel, self.heading)
@@ -51,14 +63,38 @@ class Path:
     def ground(self) -> Ground:
         """The ground the way goes over: level where it turns (the model turns only on the
         level), else its height along its heading."""
-        if np.any(self.heading != self.heading[0]):
+        if self.pivot is not None or np.any(self.heading != self.heading[0]):
             return LEVEL
         return along_way(float(self.heading[0]), self.x, self.z, self.height,
                          float(np.tan(self.slope[0])), float(np.tan(self.slope[-1])))
 
-    def place(self, points: np.ndarray) -> np.ndarray:
+    def _spun(self, s: np.ndarray) -> np.ndarray:
+        """A turn on the spot's heading (rad) at travel s, turning on at its ends' rates."""
+        inside = np.clip(s, self.travel[0], self.travel[-1])
+        rates = [(self.heading[1] - self.heading[0]) / max(self.travel[1] - self.travel[0],
+                                                           1e-12),
+                 (self.heading[-1] - self.heading[-2]) / max(self.travel[-1] - self.travel[-2],
+                                                             1e-12)]
+        return (np.interp(inside, self.travel, self.heading)
+                + np.minimum(s - self.travel[0], 0.0) * rates[0]
+                + np.maximum(s - self.travel[-1], 0.0) * rates[1])
+
+    def _about_pivot(self, x: np.ndarray, z: np.ndarray,
+                     heading: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Plan (x, z) of a body point `(x, z)` m from the pivot, the body turned `heading`."""
+        cos, sin = np.cos(heading), np.sin(heading)
+        return (self.pivot[0] + x * cos + z * sin, self.pivot[1] - x * sin + z * cos)
+
+    def place(self, points: np.ndarray, rest_along: np.ndarray | None = None) -> np.ndarray:
         """World positions (..., 3) of points (..., 3) given on the straight way: x the lateral
-        offset (left +), y the height above the ground, z the travel."""
+        offset (left +), y the height above the ground, z the travel. A turn on the spot places
+        each at its leg's rest place, `rest_along` (...) m ahead of the root, turned with the
+        body as it is when its travel is the point's less that."""
+        if self.pivot is not None:
+            heading = self._spun(points[..., 2] - rest_along)
+            x, z = self._about_pivot(points[..., 0] - self.pivot[0],
+                                     rest_along - self.pivot[1], heading)
+            return np.stack([x, points[..., 1], z], axis=-1)
         x, height, z, heading, _ = self.at(points[..., 2])
         lateral = points[..., 0]
         return np.stack([x + lateral * np.cos(heading), height + points[..., 1],
@@ -75,3 +111,11 @@ def integrate(times: np.ndarray, speed: np.ndarray, turn: np.ndarray, slope: np.
     return Path(travel=travel, x=integral(along * np.sin(heading)),
                 z=integral(along * np.cos(heading)), height=integral(speed * np.sin(slope)),
                 heading=heading, slope=slope)
+
+
+def spin(turn: np.ndarray, travel: np.ndarray, integral, pivot: np.ndarray) -> Path:
+    """The Path of a turn on the spot about `pivot` ((x, z) m from the root in the body's
+    frame) at `turn` (G,) rad/s, its travel (G,) m that of its hooves round the pivot."""
+    zeros = np.zeros(travel.shape)
+    return Path(travel=travel, x=zeros, z=zeros, height=zeros, heading=integral(turn),
+                slope=zeros, pivot=np.asarray(pivot, dtype=float))

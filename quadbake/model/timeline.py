@@ -17,7 +17,7 @@ import numpy as np
 
 from .parameters import (GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES,
                          SLOWEST_STRIDE_HZ)
-from .path import Path, integrate
+from .path import Path, integrate, spin
 from .spec import GaitSpec, Keys, LayerEntry, Sequence, numbers
 
 # A blend shorter than this (s) is a change at once (shorter ones would divide by next to
@@ -129,6 +129,9 @@ class Track:
     segments: tuple[Segment, ...]
     duration: float  # s
     user_layer: tuple[LayerEntry, ...]
+    # A turn on the spot (spinning): the pivot (x, z) m from the root in the body's frame; its
+    # segments' speeds are then their hooves' round it (spun).
+    pivot: tuple[float, float] | None = None
 
     @property
     def is_steady(self) -> bool:
@@ -195,7 +198,7 @@ class Track:
 
     @cached_property
     def _grid(self) -> dict:
-        slowest = min(min(_each(segment.spec.stride_frequency)) for segment in self.segments)
+        slowest = min(min(every_value(segment.spec.stride_frequency)) for segment in self.segments)
         pad = 2.0 / max(slowest, SLOWEST_STRIDE_HZ) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
         times = -pad + np.arange(count) / GRID_RATE
@@ -211,7 +214,9 @@ class Track:
                 "travel": integral(values.speed)}
         # The way the body goes, where it turns or climbs (None: straight on the level).
         grid["path"] = None
-        if np.any(values.turn != 0.0) or np.any(values.slope != 0.0):
+        if self.pivot is not None:
+            grid["path"] = spin(values.turn, grid["travel"], integral, np.array(self.pivot))
+        elif np.any(values.turn != 0.0) or np.any(values.slope != 0.0):
             grid["path"] = integrate(times, values.speed, values.turn, values.slope,
                                      grid["travel"], integral)
             grid["turning_still"] = times[(values.turn != 0.0) & (values.speed <= 0.0)]
@@ -245,9 +250,9 @@ class Track:
             # track's steady gaits takes it, half its stance's travel (m).
             reach = max(0.5 * speed * duty / stride
                         for segment in self.segments
-                        for speed in _each(segment.spec.speed)
-                        for duty in _each(segment.spec.legs[leg_index].duty_factor)
-                        for stride in _each(segment.spec.stride_frequency))
+                        for speed in every_value(segment.spec.speed)
+                        for duty in every_value(segment.spec.legs[leg_index].duty_factor)
+                        for stride in every_value(segment.spec.stride_frequency))
             steady = (1.0 - leg.duty_factor) / np.maximum(frequency, 1e-9)
             spots, lifted = planted_spots(landed, lifted, times, grid["travel"],
                                           values.speed, steady, reach)
@@ -269,7 +274,7 @@ class Track:
         fall with its footfalls. Over each gait's blend (at least one of its strides) the
         nearest whole-cycle shift that brings it back in step is eased in."""
         for segment in self.segments[1:]:
-            window = max(segment.blend, 1.0 / max(min(_each(segment.spec.stride_frequency)),
+            window = max(segment.blend, 1.0 / max(min(every_value(segment.spec.stride_frequency)),
                                                   SLOWEST_STRIDE_HZ))
             end = segment.start + window
             off = np.interp(end, times, count * strides - cycles)
@@ -300,17 +305,19 @@ class Track:
         return self._grid["path"]
 
     def check_turns(self, tightest_radius: float) -> str | None:
-        """What is wrong with the track's turns, or None: a turn at no speed (turning on the
-        spot is not modelled), or one tighter than `tightest_radius` m."""
-        if self.path is None:
+        """What is wrong with the track's turns, or None: a turn at no speed in a track that
+        moves elsewhere (turning on the spot is a clip of its own), a turn on a slope, or one
+        tighter than `tightest_radius` m."""
+        if self.path is None or self.pivot is not None:
             return None
         if np.any(self.path.heading != 0.0) and np.any(self.path.slope != 0.0):
             return ("turns on a slope; expected turns on the level or slopes on a straight way "
                     "(turning on a slope is not modelled yet)")
         still = self._grid["turning_still"]
         if len(still):
-            return (f"turns at {max(still[0], 0.0):.2f} s with no speed; expected a speed "
-                    "with every turn (turning on the spot is not modelled yet)")
+            return (f"turns at {max(still[0], 0.0):.2f} s with no speed, and moves elsewhere; "
+                    "expected a speed with every turn (a turn on the spot is a clip of its own, "
+                    "at speed 0 throughout)")
         radius, when = self._grid["tightest_turn"]
         if radius < tightest_radius:
             return (f"turns on a radius of {radius:.2f} m at {max(when, 0.0):.2f} s (speed / "
@@ -318,7 +325,28 @@ class Track:
         return None
 
 
-def _each(value) -> tuple:
+def spun(track: Track, pivot: tuple[float, float], radius: float) -> Track:
+    """A turn on the spot of a track that stands (speed 0) throughout: each segment's speed
+    set to its turn's, |rate| x `radius` m, so its hooves step round the pivot as a walk's step
+    on at that speed (Path.place puts them round it)."""
+    def moving(spec: GaitSpec) -> GaitSpec:
+        turn = spec.turn
+        speed = turn.map(lambda rate: abs(rate) * radius) if isinstance(turn, Keys) else \
+            abs(turn) * radius
+        return replace(spec, speed=speed)
+
+    return replace(track, segments=tuple(replace(segment, spec=moving(segment.spec))
+                                         for segment in track.segments), pivot=pivot)
+
+
+def stands_turning(track: Track) -> bool:
+    """Every part of the track stands (speed 0) and some part turns: a turn on the spot."""
+    specs = [segment.spec for segment in track.segments]
+    return all(max(every_value(spec.speed)) == 0.0 for spec in specs) and any(
+        any(value != 0.0 for value in every_value(spec.turn)) for spec in specs)
+
+
+def every_value(value) -> tuple:
     return value.values if isinstance(value, Keys) else (value,)
 
 

@@ -221,7 +221,7 @@ def test_the_turning_sequence_turns_left_through_ninety_degrees():
 
 
 @pytest.mark.parametrize("arguments, expected", [
-    (["--gait", "stand", "--turn", "10"], "with no speed"),
+    (["--gait", "stand", "--turn", "10"], "a hoof never lifts"),
     (["--gait", "walk", "--turn", "100"], "radius of 0.86 m"),
     (["--gait", "walk", "--turn", "20", "--slope", "5"], "turns on a slope"),
     (["--gait", "walk_trot_canter", "--turn", "10"], "is a sequence"),
@@ -236,3 +236,51 @@ def test_a_turn_or_slope_that_cannot_be_baked_is_one_clear_line(tmp_path, cli_ru
     assert done.exit_code == 2
     assert expected in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
     assert not out.exists()
+
+
+def hoof_headings(clip, rig) -> np.ndarray:
+    """(F, L) rad: each hoof's heading, the forward axis of its last joint in plan."""
+    _, rotations = metrics.joint_world_transforms(on_frames(clip), rig)
+    return metrics.heading(rotations[:, rig.hoof_joints])
+
+
+@pytest.mark.parametrize("pivot, rate", [(0.0, 35.0), (0.0, -35.0), (0.5, 35.0)])
+def test_a_turn_on_the_spot_steps_round_its_pivot(tmp_root, pivot, rate):
+    """Speed 0 and a turn rate: the horse turns at that rate about the point turn_pivot names
+    (0: between its hind hooves, a turn on the haunches), every hoof lifted and set down,
+    none sliding or twisting while planted; the file says it stands; it loops."""
+    spec = replace(quadbake.load_gait("turn_on_haunches"), turn_pivot=pivot)
+    result = quadbake.bake(spec, turn=rate, cycles=2)
+    rig, clip = result.skeleton, result.clip
+    report = result.report
+    assert report["turn"]["rate_deg_s"] == pytest.approx(rate, rel=0.03)
+    assert clip.metadata["speed_m_s"] == 0.0 and report["loop_seam_error_m"] < 1e-6
+    assert all(leg["unreached_ik_frames"] == 0 for leg in report["legs"].values())
+    runs, hooves = stances(clip, rig)
+    headings = hoof_headings(clip, rig)
+    for leg, leg_runs in enumerate(runs):
+        assert len(leg_runs) >= 2 and hooves[:, leg, 1].max() > 0.03, leg  # it steps
+        for first, last in leg_runs:
+            slip = np.linalg.norm(hooves[first:last + 1, leg] - hooves[first, leg], axis=-1)
+            assert slip.max() < 1e-3
+            assert np.ptp(headings[first:last + 1, leg]) < np.radians(0.5)  # no pivoting
+    # The hind hooves step about the pivot: on the haunches, within a hand's breadth of the
+    # place between them; about the middle, the hind and fore hooves circle it alike.
+    plan = hooves[..., [0, 2]]
+    hind_place = plan[0, 2:].mean(axis=0)
+    if pivot == 0.0:
+        assert np.linalg.norm(plan[:, 2:] - hind_place, axis=-1).max() < 0.35
+        assert np.linalg.norm(plan[:, :2] - hind_place, axis=-1).min() > 0.8
+    else:
+        middle = plan[0].mean(axis=0)
+        reach = np.linalg.norm(plan - middle, axis=-1)
+        assert reach[:, :2].mean() == pytest.approx(reach[:, 2:].mean(), rel=0.25)
+
+
+def test_a_planted_hoof_does_not_twist_on_an_arc_either(tmp_root):
+    _, rig, clip = written("trot", tmp_root, turn=-40.0)
+    runs, _ = stances(clip, rig)
+    headings = hoof_headings(clip, rig)
+    for leg, leg_runs in enumerate(runs):
+        for first, last in leg_runs:
+            assert np.ptp(headings[first:last + 1, leg]) < np.radians(0.5)
