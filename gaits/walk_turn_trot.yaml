@@ -1,6 +1,7 @@
-# A sequence with a turn: the horse walks on, turns left through 90 degrees (30 deg/s for 3 s,
-# on a 2.9 m radius at its 1.5 m/s), walks straight again and picks up a trot. Each part's
-# turn_deg_s (and slope_deg) sets that part's own; it changes over its blend as the rest does.
+# A sequence with a turn and a slope: the horse walks on, turns left through 90 degrees (30
+# deg/s for 3 s, on a 2.9 m radius at its 1.5 m/s), walks straight again and trots up a
+# 6 degree slope. Each part's turn_deg_s and slope_deg set that part's own; they change over
+# its blend as the rest does (the ground bending to the slope as the trot takes over).
 name: walk_turn_trot
 sequence:
   - gait: walk
@@ -15,3 +16,4 @@ sequence:
   - gait: trot
     seconds: 3
     blend: 1.0
+    slope_deg: 6

@@ -20,7 +20,7 @@ from ..rig import quat
 from ..rig.clip import Clip, on_frames
 from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
-from ..rig.ground import LEVEL, Ground, along_way
+from ..rig.ground import LEVEL, Ground, WindingGround, along_way, along_winding_way
 from ..rig.playback import hoof_strays
 from ..rig.skeleton import Rig, hip_height
 from . import kinematics
@@ -151,15 +151,23 @@ def turned(rotations: np.ndarray, joint: int) -> float:
     return float(headings[-1] - headings[0])
 
 
-def ground_of(clip: Clip) -> Ground:
-    """The ground under a clip, read from it: where its root goes up or down a straight way,
-    the root's own path (a root stays on the ground); where its root stays put, the plane
+def ground_of(clip: Clip) -> Ground | WindingGround:
+    """The ground under a clip, read from it: where its root goes up or down, the root's own
+    path (a root stays on the ground); where its root stays put, the plane
     through it of the slope its metadata states (an in-place clip on a slope); else level."""
     root = clip.local_translations[:, 0]
     if np.ptp(root[:, 1]) > 1e-9:
         headings = heading(clip.local_rotations[:, 0])
         if np.ptp(headings) < 1e-9:
             return along_way(float(headings[0]), root[:, 0], root[:, 2], root[:, 1])
+        if clip.metadata.get("looping"):
+            # A loop's way goes on as it went: the loop before and after, turned and carried
+            # by its turn and travel, so hooves past the clip's ends are over the way too.
+            turn = float(headings[-1] - headings[0])
+            before = quat.rotate(quat.about_y(np.array(-turn)), root[:-1] - root[-1]) + root[0]
+            after = quat.rotate(quat.about_y(np.array(turn)), root[1:] - root[0]) + root[-1]
+            root = np.concatenate([before, root, after])
+        return along_winding_way(root[:, 0], root[:, 2], root[:, 1])
     slope = np.radians(clip.metadata.get("slope_deg", 0.0))
     if slope and np.ptp(root, axis=0).max() < 1e-9:
         rise = float(np.tan(slope))
@@ -456,7 +464,8 @@ def between_keys(clip: Clip, rig: Rig) -> dict:
     return result
 
 
-def strays(clip: Clip, rig: Rig, ground: Ground | None = None) -> tuple[float, float]:
+def strays(clip: Clip, rig: Rig,
+           ground: Ground | WindingGround | None = None) -> tuple[float, float]:
     """The largest drift of a planted hoof and the deepest sink of any toe (m) as an engine
     plays `clip` between its keys, _CHUNK spans at a time (bounded working memory)."""
     drift, sink = (np.concatenate(parts) for parts in zip(*(

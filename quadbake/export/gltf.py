@@ -317,7 +317,8 @@ def read(path: Path, measured: bool = True) -> tuple[Rig, list[Clip]]:
                 rotations[:, joint] = quat.normalize(np.stack(
                     [np.interp(times, key_times, keys[:, axis]) for axis in range(4)], axis=-1))
         clips.append(Clip(name=animation.name or f"animation_{number}", fps=fps, times=times,
-                          local_translations=translations, local_rotations=rotations))
+                          local_translations=translations, local_rotations=rotations,
+                          metadata=dict(extras)))  # what quadbake wrote of it, if it did
     if not clips:
         raise QuadbakeError("has no animation to measure", file=str(path))
     return rig, clips

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..rig.ground import LEVEL, Ground, along_way
+from ..rig.ground import LEVEL, Ground, WindingGround, along_way, along_winding_way
 
 
 @dataclass(frozen=True)
@@ -60,11 +60,13 @@ class Path:
                 np.interp(inside, self.travel, self.z) + flat * np.cos(heading),
                 heading, slope)
 
-    def ground(self) -> Ground:
-        """The ground the way goes over: level where it turns (the model turns only on the
-        level), else its height along its heading."""
-        if self.pivot is not None or np.any(self.heading != self.heading[0]):
+    def ground(self) -> Ground | WindingGround:
+        """The ground the way goes over: its height along it (level round a turn on the
+        spot)."""
+        if self.pivot is not None:
             return LEVEL
+        if np.any(self.heading != self.heading[0]):  # turning on the level, climbing straight
+            return along_winding_way(self.x, self.z, self.height)
         return along_way(float(self.heading[0]), self.x, self.z, self.height,
                          float(np.tan(self.slope[0])), float(np.tan(self.slope[-1])))
 

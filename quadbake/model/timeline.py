@@ -216,6 +216,7 @@ class Track:
         grid["path"] = None
         if self.pivot is not None:
             grid["path"] = spin(values.turn, grid["travel"], integral, np.array(self.pivot))
+            grid["path"] = replace(grid["path"], slope=values.slope)
         elif np.any(values.turn != 0.0) or np.any(values.slope != 0.0):
             grid["path"] = integrate(times, values.speed, values.turn, values.slope,
                                      grid["travel"], integral)
@@ -306,13 +307,14 @@ class Track:
 
     def check_turns(self, tightest_radius: float) -> str | None:
         """What is wrong with the track's turns, or None: a turn at no speed in a track that
-        moves elsewhere (turning on the spot is a clip of its own), a turn on a slope, or one
-        tighter than `tightest_radius` m."""
-        if self.path is None or self.pivot is not None:
+        moves elsewhere (turning on the spot is a clip of its own), a turn on the spot on a
+        slope, or one tighter than `tightest_radius` m."""
+        if self.path is None:
             return None
-        if np.any(self.path.heading != 0.0) and np.any(self.path.slope != 0.0):
-            return ("turns on a slope; expected turns on the level or slopes on a straight way "
-                    "(turning on a slope is not modelled yet)")
+        if self.pivot is not None:
+            if np.any(self.path.slope != 0.0):
+                return "turns on the spot on a slope; expected level ground (not modelled yet)"
+            return None
         still = self._grid["turning_still"]
         if len(still):
             return (f"turns at {max(still[0], 0.0):.2f} s with no speed, and moves elsewhere; "

@@ -1,8 +1,10 @@
 """The ground a clip's hooves stand on: level (y = 0), or a profile along one heading.
 
-A clip that climbs or descends on a straight way has ground whose height changes along that way
-and not across it; contacts, sinking and hoof flight are read from heights above it. The model
-does not turn on a slope, so a turning way's ground is level.
+A clip that climbs or descends has ground whose height changes along its way and not across
+it; contacts, sinking and hoof flight are read from heights above it. On a straight way that is
+a profile along its heading (Ground); a way that turns as it goes (a spiral ramp, or turns and
+climbs in turn) is followed point by point (WindingGround): under a point, the ground is the
+way's at the way's nearest point.
 """
 
 from __future__ import annotations
@@ -63,3 +65,78 @@ def along_way(heading: float, x: np.ndarray, z: np.ndarray, height: np.ndarray,
     if not np.any(np.abs(height) > 1e-9) and not rise_before and not rise_after:
         return LEVEL
     return Ground(float(heading), distance, height, rise_before, rise_after)
+
+
+# Query points measured against a winding way's points at a time: bounds the working memory.
+_CHUNK = 2048
+
+
+@dataclass(frozen=True)
+class WindingGround:
+    """The ground under a way that turns and climbs: its height (n,) m at
+    its points in plan (n, 2) m (x, z), the way level across. A point's ground is the way's at
+    the way's nearest point in plan; past either end, the way goes on straight, rising
+    `rise_before` / `rise_after` m a plan metre."""
+
+    plan: np.ndarray
+    height: np.ndarray
+    rise_before: float = 0.0
+    rise_after: float = 0.0
+
+    is_level = False
+
+    def under(self, points: np.ndarray) -> np.ndarray:
+        query = points[..., [0, 2]].reshape(-1, 2)
+        result = np.empty(len(query))
+        starts, ends = self.plan[:-1], self.plan[1:]
+        spans = ends - starts
+        lengths = np.maximum(np.sum(spans * spans, axis=-1), 1e-18)
+        for first in range(0, len(query), _CHUNK):
+            part = query[first:first + _CHUNK]
+            # Each point onto each span of the way, then the nearest (chunked: (P, n) arrays).
+            along = np.sum((part[:, None] - starts) * spans, axis=-1) / lengths
+            inside = np.clip(along, 0.0, 1.0)
+            # The first span reaches back and the last on beyond the way's ends.
+            inside[:, 0] = np.minimum(along[:, 0], 1.0)
+            inside[:, -1] = np.maximum(along[:, -1], 0.0)
+            foot = starts + inside[..., None] * spans
+            nearest = np.argmin(np.sum((part[:, None] - foot) ** 2, axis=-1), axis=1)
+            share = inside[np.arange(len(part)), nearest]
+            low, high = self.height[nearest], self.height[nearest + 1]
+            length = np.sqrt(lengths[nearest])
+            height = low + np.clip(share, 0.0, 1.0) * (high - low)
+            height += np.minimum(share, 0.0) * length * self.rise_before
+            height += np.maximum(share - 1.0, 0.0) * length * self.rise_after
+            result[first:first + _CHUNK] = height
+        return result.reshape(points.shape[:-1])
+
+    def heights(self, points: np.ndarray) -> np.ndarray:
+        return points[..., 1] - self.under(points)
+
+
+# A winding way keeps a point every this (m), or few enough points that a chunk of queries
+# against all of them stays small (WAY_POINTS).
+SPACING = 0.05
+WAY_POINTS = 4000
+
+
+def along_winding_way(x: np.ndarray, z: np.ndarray, height: np.ndarray) -> WindingGround | Ground:
+    """The ground under a way through plan points x, z (n,) m at ground height (n,) m, in
+    order, kept every SPACING m or so (a point's nearest on the way is found among them);
+    level where the height never changes."""
+    if not np.any(np.abs(height) > 1e-9):
+        return LEVEL
+    plan = np.stack([x, z], axis=-1)
+    steps = np.linalg.norm(np.diff(plan, axis=0), axis=-1)
+    walked = np.concatenate([[0.0], np.cumsum(steps)])
+    spacing = max(SPACING, walked[-1] / WAY_POINTS)
+    keep = np.concatenate([[True], np.diff(np.floor(walked / spacing)) > 0])
+    keep[-1] = True
+    plan, height, walked = plan[keep], height[keep], walked[keep]
+    distinct = np.concatenate([[True], np.diff(walked) > 1e-9])
+    plan, height, walked = plan[distinct], height[distinct], walked[distinct]
+    if len(plan) < 2:
+        return LEVEL
+    return WindingGround(plan, height,
+                         float((height[1] - height[0]) / (walked[1] - walked[0])),
+                         float((height[-1] - height[-2]) / (walked[-1] - walked[-2])))

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quat
-from .ground import LEVEL, Ground
+from .ground import LEVEL, Ground, WindingGround
 
 # Where each span between keys is played to look for error: a span's error is near its middle
 # (a chord's), so these find its largest to within a few per cent.
@@ -40,7 +40,7 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
                 rotations: np.ndarray, spans: np.ndarray | None = None,
                 played_at: tuple[float, ...] = PLAYED_AT,
                 also_where_landing: tuple[float, ...] = (),
-                ground: Ground = LEVEL) -> tuple[np.ndarray, np.ndarray]:
+                ground: Ground | WindingGround = LEVEL) -> tuple[np.ndarray, np.ndarray]:
     """How far each hoof strays between keys: (S, L) drift and (S, L) sink, m, per span.
 
     translations (K, J, 3), rotations (K, J, 4): the keys of a clip, local; spans (S,): the

@@ -158,6 +158,26 @@ def test_on_a_slope_every_hoof_plants_on_the_ground_it_stands_on(tmp_root, gait,
     assert report["loop_seam_error_m"] < 1e-6
 
 
+@pytest.mark.parametrize("rate, slope", [(30.0, 8.0), (-40.0, -8.0)])
+def test_a_spiral_ramp_turns_and_climbs_with_every_hoof_on_it(tmp_root, rate, slope):
+    """Turning on a slope: the ground rises along the way and is level across it; each hoof
+    stands on it where it is planted (the clip's own reading of its ground from the root's
+    way), at the turn's rate, never below it, between keys too."""
+    _, rig, clip = written("walk", tmp_root, cycles=3, turn=rate, slope=slope)
+    report = metrics.measure(clip, rig)
+    assert report["turn"]["rate_deg_s"] == pytest.approx(rate, rel=0.03)
+    assert report["lowest_hoof_height_m"] > -1e-3 and report["max_stance_slip_m"] < 1e-3
+    root = on_frames(clip).local_translations[:, 0]
+    climbed = np.diff(root[[0, -1], 1])[0]
+    assert climbed == pytest.approx(report["speed_m_s"] * report["duration_s"]
+                                    * np.sin(np.radians(slope)), rel=0.02)
+    drift, sink = playback.hoof_strays(rig.parents, rig.hoof_joints, clip.local_translations,
+                                       clip.local_rotations,
+                                       played_at=tuple(np.linspace(0.05, 0.95, 19)),
+                                       ground=metrics.ground_of(clip))
+    assert drift.max() <= 1e-3 and sink.max() <= 1e-3
+
+
 def test_the_files_are_validator_clean(tmp_root):
     paths = [written("trot", tmp_root, turn=-40.0)[0], written("walk", tmp_root, slope=8.0)[0]]
     for found in validate_gltf(*paths):
@@ -213,17 +233,22 @@ def test_root_motion_modes_take_the_turn_off_the_root(mode):
         assert np.allclose(moving[:, 1:], carried[:, 1:], atol=1e-9)
 
 
-def test_the_turning_sequence_turns_left_through_ninety_degrees():
+def test_the_turning_sequence_turns_left_through_ninety_degrees_and_climbs():
     result = baked_spec("walk_turn_trot")
-    rotations = on_frames(result.clip).local_rotations[:, 0]
-    turned = np.degrees(np.diff(metrics.heading(rotations)[[0, -1]])[0])
-    assert turned == pytest.approx(90.0, abs=0.5)
+    clip = on_frames(result.clip)
+    headings = metrics.heading(clip.local_rotations[:, 0])
+    assert np.degrees(headings[-1] - headings[0]) == pytest.approx(90.0, abs=0.5)
+    root = clip.local_translations[:, 0]
+    assert np.abs(root[clip.times < 6.9, 1]).max() < 1e-9  # level until the trot's blend
+    assert root[-1, 1] > 0.5  # 2 s of trotting up 6 degrees after the blend: 3.25 m/s x sin 6
+    assert result.report["max_stance_slip_m"] < 1e-3
+    assert result.report["lowest_hoof_height_m"] > -1e-3
 
 
 @pytest.mark.parametrize("arguments, expected", [
     (["--gait", "stand", "--turn", "10"], "a hoof never lifts"),
     (["--gait", "walk", "--turn", "100"], "radius of 0.86 m"),
-    (["--gait", "walk", "--turn", "20", "--slope", "5"], "turns on a slope"),
+    (["--gait", "turn_on_haunches", "--slope", "5"], "on a slope"),
     (["--gait", "walk_trot_canter", "--turn", "10"], "is a sequence"),
     (["--gait", "walk", "--turn", "30,x"], "expected a number"),
     (["--gait", "walk", "--slope", "31"], "out of range"),
