@@ -1,5 +1,6 @@
 # quadbake: `make demo` bakes horse.glb, `make test` runs every test. Both set up what they need
-# from scratch: the project's virtual environment and the npm glTF-Validator.
+# from scratch: the project's virtual environment, the npm tools (glTF-Validator, three.js,
+# playwright-core), Blender's bpy and Debian's chromium for the viewer page's browser tests.
 
 PYTHON ?= python3.11
 VENV := .venv
@@ -11,15 +12,29 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test bench setup readme schemas figures clean
+.PHONY: demo test bench setup readme schemas figures viewer chromium clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
-test: $(BIN)/quadbake $(VALIDATOR) $(BPY)
+test: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
 	$(BIN)/python -m pytest
 
-setup: $(BIN)/quadbake $(VALIDATOR) $(BPY)
+setup: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
+
+# The viewer page's tests drive Debian's chromium headless (tests/tools/view_page.mjs, through
+# playwright-core, which downloads no browser of its own); installed where it is missing.
+chromium:
+	@command -v chromium >/dev/null || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && apt-get install -y -qq chromium; \
+	  else sudo apt-get update -qq && sudo apt-get install -y -qq chromium; fi; }
+
+# Regenerates the three.js the viewer page embeds (quadbake/viewer/three.min.js and its licence)
+# from the pinned npm packages of tests/tools: three's core, GLTFLoader and OrbitControls
+# (tests/tools/three_bundle.js), bundled by esbuild (a test checks the shipped files equal what
+# this makes).
+viewer: $(VALIDATOR)
+	node tests/tools/bundle_three.mjs quadbake/viewer
 
 # Measures start-up, stages, batches, long clips and file sizes (beside npm's gltfpack, which
 # the tools' npm install brings); writes BENCHMARKS.md and .json.
@@ -46,9 +61,11 @@ schemas: $(BIN)/quadbake
 	$(BIN)/quadbake --print-json-schema skeleton > quadbake/schemas/skeleton.schema.json
 
 # Draws the README's pictures: a side-view filmstrip of one stride of every steady moving preset
-# and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with '.[dev]').
-figures: $(BIN)/quadbake
+# and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with '.[dev]'), and
+# the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
+figures: $(BIN)/quadbake $(VALIDATOR) chromium
 	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
+	$(BIN)/python tests/tools/view_figures.py docs/img
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml

@@ -3,8 +3,9 @@
     import quadbake
     result = quadbake.bake("trot", skeleton="horse", fps=60, cycles=2)
     result.report            # what --report writes for the clip, measured on first read
-    result.save("trot.glb")  # any format, by suffix: glb, gltf, usda, usdc, usdz, bvh
+    result.save("trot.glb")  # any format, by suffix: glb, gltf, usda, usdc, usdz, bvh, html
     quadbake.measure("trot.glb")
+    quadbake.view("any.glb", "any.html")  # a viewer page for any glTF file
 
 Every problem with an argument or a file is a QuadbakeError naming the file, line and key, or
 the argument (`gait`, `fps`, ...). Units: metres, seconds; speeds in m/s.
@@ -113,6 +114,24 @@ def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
     (`<file>_<clip>.png` each) for footfall diagrams."""
     paths = [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
     return batch.measure_files([Path(path) for path in paths], plot)
+
+
+def view(gltf_file: str | os.PathLike, output: str | os.PathLike) -> Path:
+    """What `--view` writes: a self-contained viewer page (.html) playing every animation of
+    any glTF file (a .glb, or a .gltf with its buffers embedded), with the hoof prints and
+    footfall diagram where its joints carry quadbake's hoof or paw names and its animations
+    quadbake's `extras.footfalls`. Written to a temporary file and renamed. Returns the path."""
+    from .export import html
+    from .files import check_folder
+    source, path = Path(gltf_file), Path(output)
+    resources.check_name(os.fspath(gltf_file), "gltf_file")
+    resources.check_name(os.fspath(output), "output")
+    if path.suffix.lower() != ".html":
+        raise QuadbakeError("expected a .html file for the viewer page", file=str(path),
+                            argument="output")
+    check_folder(path)
+    html.write_view(source, path)
+    return path
 
 
 def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, output: str,

@@ -29,7 +29,7 @@ FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": 
          "root_motion": "--root-motion", "layers": "--layers", "tolerance_mm": "--tolerance",
          "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "report": "--report",
          "plot": "--plot", "measure": "--measure", "strict": "--strict",
-         "rig_map": "--rig-map"}
+         "rig_map": "--rig-map", "gltf_file": "--view"}
 
 EXAMPLES = """
 \b
@@ -42,6 +42,8 @@ Examples:
   quadbake --speed 3.5 -o horse.glb                      (the gait a horse uses at 3.5 m/s)
   quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
   quadbake --measure horse.glb                           (measure any glTF clip)
+  quadbake --gait trot -o trot.html                      (a viewer page: open it in a browser)
+  quadbake --view horse.glb -o horse.html                (a viewer page for any glTF file)
   quadbake --print-spec-reference > my_gait.yaml
   quadbake --print-json-schema > gait.schema.json        (editor completion and checking)
 """
@@ -124,7 +126,8 @@ def _say(line: str) -> None:
               help="Output file (its suffix picks the format) or folder (ends with '/'), "
                    "which gets <gait>.<format> for each gait and format.")
 @click.option("--format", "formats", metavar="LIST",
-              help=f"Format(s), comma-separated, overriding the suffix: {export.known()}.")
+              help=f"Format(s), comma-separated, overriding the suffix: {export.known()} "
+                   "(html: a viewer page).")
 @click.option("--fps", type=int, default=30, show_default=True,
               help=f"Keys per second ({FPS_RANGE[0]} to {FPS_RANGE[1]}).")
 @click.option("--cycles", type=int, default=1, show_default=True,
@@ -160,6 +163,10 @@ def _say(line: str) -> None:
               type=click.Path(dir_okay=False, path_type=Path),
               help="Measure the animations of an existing glTF file (quadbake's joint names) "
                    "and print the report (or write it to --report); --plot draws them.")
+@click.option("--view", "view_path", metavar="FILE.glb",
+              type=click.Path(dir_okay=False, path_type=Path),
+              help="Write a viewer page (-o FILE.html) playing every animation of any glTF "
+                   "file, offline in a browser.")
 @click.option("--print-spec-reference", is_flag=True,
               help="Print every gait spec key with its default, unit and meaning, and exit.")
 @click.option("--print-json-schema", "json_schema", type=click.Choice(["gait", "skeleton"]),
@@ -185,8 +192,8 @@ def _say(line: str) -> None:
 def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names,
          print_rig_map, output, formats, fps, cycles, root_motion,
          in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, report, plot_to,
-         measure_paths, print_spec_reference, json_schema, strict, quiet, list_presets,
-         preset_table_kind):
+         measure_paths, view_path, print_spec_reference, json_schema, strict, quiet,
+         list_presets, preset_table_kind):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
     mode = _mode(context)
     if in_place and context.get_parameter_source("root_motion") is not \
@@ -214,6 +221,12 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
             raise click.UsageError("--print-rig-map prints a rig's map; expected --rig FILE.glb")
         from .inputs import rig_file
         click.echo(rig_file.guessed_map(Path(rig_path)), nl=False)
+    elif mode == "view_path":
+        if output is None:
+            raise click.UsageError("--view writes a page; expected -o FILE.html")
+        written = api.view(view_path, output)
+        if not quiet:
+            _say(f"quadbake: wrote {written} (a viewer page of {view_path})")
     elif mode == "measure_paths":
         _check_report(report)
         _write_report(report, api.measure(measure_paths, plot=plot_to))
@@ -236,6 +249,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
 MODES = {
     "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table_kind": (),
     "measure_paths": ("report", "plot_to", "quiet"), "print_rig_map": ("rig_path",),
+    "view_path": ("output", "quiet"),
 }
 
 

@@ -167,7 +167,7 @@ class BakeResult:
              tolerance_mm: float | None = None, bvh_units: str = "m") -> Path:
         """Write the clip (and the base, as a second animation `<name>_base`, where there is
         one) to `path`, the format from its suffix unless named: glb, gltf, usda, usdc, usdz,
-        bvh. tolerance_mm (glTF only): keep only the keys linear interpolation needs to hold
+        bvh, html (a viewer page). tolerance_mm (glTF only): keep only the keys linear interpolation needs to hold
         every joint within that many millimetres. bvh_units: "m" or "cm". Written to a
         temporary file and renamed: a failure leaves no file. Returns the path."""
         from . import export

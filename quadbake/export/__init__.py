@@ -31,6 +31,8 @@ FORMATS = {
     "usdc": Format("quadbake.export.usd", False),
     "usdz": Format("quadbake.export.usd", False),
     "bvh": Format("quadbake.export.bvh", False),
+    # A viewer page: the glb, three.js and a player in one self-contained file.
+    "html": Format("quadbake.export.html", True),
 }
 
 
@@ -91,13 +93,17 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     format its suffix names."""
     name = format_name or format_of(path)
     if getattr(skeleton, "rig_file", None) is not None:  # a user's rig: into their file
-        if name not in ("glb", "gltf"):
+        if name not in ("glb", "gltf", "html"):
             raise QuadbakeError(f"a rig read from a glTF file is written back into glTF; {name} "
-                                "cannot hold its mesh yet: expected glb or gltf", file=str(path))
+                                "cannot hold its mesh yet: expected glb, gltf or html",
+                                file=str(path))
         if any(clip.kept is not None for clip in clips):
             raise QuadbakeError("a rig's file is written back with every key; --tolerance does "
                                 "not reduce them yet: expected no --tolerance with --rig",
                                 file=str(path))
+        if name == "html":  # the rig's file as glb, in a viewer page
+            import_writer(name).write_onto(path, skeleton, clips)
+            return
         from .gltf import write_onto
         write_onto(path, skeleton, clips, name)
         return

@@ -188,22 +188,33 @@ def _write_document(path: Path, document: dict, parts: list[bytes], length: int,
         text = json.dumps(document, indent=2, allow_nan=False) + "\n"
         write_atomically(path, lambda temporary: temporary.write_text(text, encoding="utf-8"))
         return
-    # GLB: header, then a JSON chunk padded with spaces and a BIN chunk padded with zeros, each
-    # 4-byte aligned; the buffer is written part by part, never joined.
+    # The buffer is written part by part, never joined.
+    head = _glb_head(document, length)
+
+    def write_glb(temporary: Path) -> None:
+        with open(temporary, "wb") as out:
+            out.write(head)
+            for part in parts:
+                out.write(part)
+    write_atomically(path, write_glb)
+
+
+def _glb_head(document: dict, length: int) -> bytes:
+    """A GLB's bytes before its buffer: the header, then a JSON chunk padded with spaces, then
+    the BIN chunk's header (its `length` bytes follow, zero-padded to 4), each 4-byte aligned."""
     document["buffers"][0].pop("uri", None)
     text = json.dumps(document, separators=(",", ":"), allow_nan=False).encode("utf-8")
     text += b" " * (-len(text) % 4)
     total = 12 + 8 + len(text) + 8 + length
+    return (struct.pack("<4sII", _GLB_MAGIC, _GLB_VERSION, total)
+            + struct.pack("<I4s", len(text), _JSON_CHUNK) + text
+            + struct.pack("<I4s", length, _BIN_CHUNK))
 
-    def write_glb(temporary: Path) -> None:
-        with open(temporary, "wb") as out:
-            out.write(struct.pack("<4sII", _GLB_MAGIC, _GLB_VERSION, total))
-            out.write(struct.pack("<I4s", len(text), _JSON_CHUNK))
-            out.write(text)
-            out.write(struct.pack("<I4s", length, _BIN_CHUNK))
-            for part in parts:
-                out.write(part)
-    write_atomically(path, write_glb)
+
+def glb_bytes(document: dict, parts: list[bytes], length: int) -> bytes:
+    """A document (JSON-ready) and its one buffer, given as parts, as the bytes of a .glb: what
+    write() would write (the viewer page embeds them)."""
+    return b"".join([_glb_head(document, length), *parts])
 
 
 def _unique(name: str, taken: set[str]) -> str:
@@ -361,6 +372,12 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
     everything it had, its JSON kept key for key and its buffer byte for byte, and one
     animation per clip keyed on its own joint nodes, in the file's units and frames (the clips'
     placement undone), appended."""
+    _write_document(path, *build_onto(skeleton, clips), format_name)
+
+
+def build_onto(skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
+    """write_onto's document (JSON-ready), its binary buffer as parts, and the buffer's
+    length."""
     user = skeleton.rig_file
     document = _raw_json(user.path)
     _, blob = open_document(user.path)
@@ -410,4 +427,4 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
         accessors.append(accessor)
     parts = [blob, b"\0" * (-len(blob) % 4), *appended.parts]
     document["buffers"][0]["byteLength"] = appended.length
-    _write_document(path, document, parts, appended.length, format_name)
+    return document, parts, appended.length

@@ -1,0 +1,142 @@
+"""Viewer page writer (.html): one self-contained HTML file that plays every clip of a glTF file
+in a browser, offline.
+
+The page holds the .glb the glTF writer makes (base64), three.js (quadbake/viewer/three.min.js:
+the core, GLTFLoader and OrbitControls, bundled from the pinned npm package by `make viewer`,
+its MIT licence in the page) and the viewer's script (quadbake/viewer/viewer.js); it fetches
+nothing. Besides the glTF, the page is told each leg's ground contact (a glTF node and an
+offset in its frame, for the hoof prints) and the node the camera follows; the footfalls are
+the animations' own `extras.footfalls`.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+from functools import cache
+from pathlib import Path
+
+from ..errors import QuadbakeError
+from ..files import write_atomically
+from ..rig.legs import HOOF_JOINTS, LEG_NAMES, PAW_JOINTS
+from ..version import __version__
+
+VIEWER = Path(__file__).resolve().parent.parent / "viewer"
+
+
+@cache
+def _parts() -> dict[str, str]:
+    three = (VIEWER / "three.min.js").read_text(encoding="utf-8")
+    return {"template": (VIEWER / "page.html").read_text(encoding="utf-8"),
+            "three": three, "licence": (VIEWER / "three.LICENSE").read_text(encoding="utf-8"),
+            "viewer": (VIEWER / "viewer.js").read_text(encoding="utf-8")}
+
+
+def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
+         follow: int | None) -> str:
+    """The page's text: `gltf` the bytes of a .glb (or of a .gltf whose buffers are data URIs);
+    contacts: per leg name, (glTF node index, [x, y, z] offset in its frame, file units);
+    follow: the glTF node index the camera follows, or None."""
+    parts = _parts()
+    data = {"title": title, "follow": follow,
+            "contacts": {leg: {"node": node, "offset": [float(v) for v in offset]}
+                         for leg, (node, offset) in contacts.items()}}
+    # In a <script> element only "</" could end it early: JSON may spell it "<\/".
+    page_json = json.dumps(data, sort_keys=True).replace("</", "<\\/")
+    for name in ("three", "viewer"):
+        if "</script" in parts[name].lower():
+            raise OSError(5, f"the viewer's {name} script holds '</script'")
+    revision = parts["three"].split('REVISION="', 1)[-1].split('"', 1)[0][:8] or "?"
+    fields = {"@GENERATOR@": f"quadbake {__version__}", "@TITLE@": _escape(title),
+              "@PAGE_JSON@": page_json, "@GLTF_BASE64@": base64.b64encode(gltf).decode("ascii"),
+              "@THREE_REVISION@": f"r{revision}", "@THREE_LICENSE@": _escape(parts["licence"]),
+              "@THREE@": parts["three"], "@VIEWER@": parts["viewer"]}
+    # Only the template's own fields are filled: no field's text is searched for another's.
+    return re.sub(r"@[A-Z0-9_]+@", lambda match: fields.get(match.group(0), match.group(0)),
+                  parts["template"])
+
+
+def _escape(text: str) -> str:
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace(
+        "--", "&#45;&#45;")
+
+
+def _write_page(path: Path, text: str) -> None:
+    write_atomically(path, lambda temporary: temporary.write_text(text, encoding="utf-8"))
+
+
+def write(path: Path, skeleton, clips, format_name: str = "html", options=None) -> None:
+    """A bake's page: the .glb of gltf.write, its contacts the skeleton's hoof or paw joints."""
+    from . import gltf
+    document, parts, length = gltf.build(skeleton, clips)
+    nodes = {node["name"]: index for index, node in enumerate(document["nodes"])}
+    joint = {name: nodes[name] for name in skeleton.joint_names}  # joint names are unique
+    contacts = {leg: (joint[skeleton.joint_names[hoof]], [0.0, 0.0, 0.0])
+                for leg, hoof in zip(LEG_NAMES, skeleton.hoof_joints)}
+    title = f"{', '.join(clip.name for clip in clips)} ({skeleton.name}), quadbake"
+    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
+                           joint[skeleton.joint_names[0]]))
+
+
+def write_onto(path: Path, skeleton, clips) -> None:
+    """A user's rig's page: the rig's file as gltf.write_onto writes it, its contacts where the
+    bake put them, the camera following its pelvis."""
+    import numpy as np
+
+    from . import gltf
+    from ..rig import quat
+    from ..rig.skeleton import rest_model_transforms
+    user = skeleton.rig_file
+    document, parts, length = gltf.build_onto(skeleton, clips)
+    # Each leg's contact is the canonical skeleton's hoof joint; in the rig's last joint's frame
+    # (quadbake's placed frame, m) and then in the file's units.
+    canonical = rest_model_transforms(skeleton.canonical)[0]
+    positions, rotations = rest_model_transforms(skeleton)
+    contacts = {}
+    for leg, canonical_leg in zip(skeleton.legs, skeleton.canonical.legs):
+        last = leg.joints[-1]
+        offset = quat.rotate(quat.conjugate(rotations[last]),
+                             canonical[canonical_leg.joint("hoof")] - positions[last])
+        contacts[leg.name] = (user.nodes[last], list(np.asarray(offset) / user.scale))
+    title = f"{', '.join(clip.name for clip in clips)} ({user.path.name}), quadbake"
+    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
+                           user.nodes[skeleton.pelvis]))
+
+
+def write_view(source: Path, path: Path) -> None:
+    """A page for any glTF file (`--view`): a .glb, or a .gltf whose buffers and images are
+    data URIs; contacts where its joints carry quadbake's hoof or paw names."""
+    from . import gltf
+    try:
+        data = source.read_bytes()
+    except FileNotFoundError:
+        raise QuadbakeError("no such file", file=str(source)) from None
+    except OSError as error:
+        raise QuadbakeError(f"cannot be read ({error.strerror})", file=str(source)) from None
+    if source.suffix.lower() not in (".glb", ".gltf"):
+        raise QuadbakeError("is not glTF; expected a .glb or .gltf file", file=str(source))
+    try:
+        document = gltf._raw_json(source)
+    except Exception:  # json, struct and decoding errors of a file that is not glTF
+        raise QuadbakeError("is not a readable glTF file; expected a .glb or .gltf",
+                            file=str(source)) from None
+    if not isinstance(document, dict) or not isinstance(document.get("asset"), dict):
+        raise QuadbakeError("is not a glTF file (no asset); expected a .glb or .gltf",
+                            file=str(source))
+    for kind in ("buffers", "images"):
+        for number, item in enumerate(document.get(kind) or []):
+            uri = item.get("uri") if isinstance(item, dict) else None
+            if isinstance(uri, str) and not uri.startswith("data:"):
+                raise QuadbakeError(f"{kind}[{number}] refers to the file {uri!r}, which a page "
+                                    "cannot hold; expected a .glb (or a .gltf with its buffers "
+                                    "and images embedded)", file=str(source))
+    nodes = [node.get("name") if isinstance(node, dict) else None
+             for node in document.get("nodes") or []]
+    names = HOOF_JOINTS if HOOF_JOINTS[0] in nodes else PAW_JOINTS
+    contacts = {leg: (nodes.index(name), [0.0, 0.0, 0.0])
+                for leg, name in zip(LEG_NAMES, names) if name in nodes}
+    skins = document.get("skins") or []
+    joints = skins[0].get("joints") or [] if skins and isinstance(skins[0], dict) else []
+    follow = nodes.index("root") if "root" in nodes else (joints[0] if joints else None)
+    _write_page(path, page(data, f"{source.name}, quadbake", contacts, follow))

@@ -1,0 +1,22 @@
+// Bundles the part of three.js the viewer page uses (three_bundle.js) with esbuild, both pinned
+// in package.json, and copies three's licence beside it:
+//
+//   node bundle_three.mjs FOLDER     -> FOLDER/three.min.js, FOLDER/three.LICENSE
+//
+// `make viewer` writes quadbake/viewer/ with it; a test writes a temporary folder and compares.
+// An IIFE setting the global QUADBAKE_THREE, not an ES module: a single HTML file cannot import
+// one script element's module from another, and a global needs no module loader.
+import { build } from "esbuild";
+import { copyFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const folder = process.argv[2];
+await build({
+  entryPoints: [join(here, "three_bundle.js")],
+  bundle: true, format: "iife", globalName: "QUADBAKE_THREE", minify: true,
+  legalComments: "none", target: "es2020", logLevel: "warning",
+  outfile: join(folder, "three.min.js"),
+});
+copyFileSync(join(here, "node_modules", "three", "LICENSE"), join(folder, "three.LICENSE"));

@@ -1,0 +1,82 @@
+// Opens a quadbake viewer page in headless chromium (Debian's, driven over the DevTools protocol
+// by playwright-core, which brings no browser of its own), does what the steps say and prints one
+// JSON line of what it saw.
+//
+//   node view_page.mjs PAGE.html OUT_FOLDER STEPS_JSON
+//
+// STEPS_JSON: {"width": px, "height": px, "shots": [{"name", "clip", "time", "body": bool}],
+//              "play_ms": ms (let the page play that long, screenshots before and after),
+//              "prints": clip index (the hoof prints the page laid for that clip)}
+// Each shot pauses the page on that clip and time and saves OUT_FOLDER/<name>.png; with
+// "body": false the file's meshes are hidden (the tests' measure of the body's share).
+// Prints {"console": [...], "page_errors": [...], "requests": [...], "ready", "error",
+//         "clips": [...], "options": [...] (the clip selector's), "played": {"before", "after"},
+//         "prints": [[leg, down_s, up_s, x, y, z], ...], "shots": {name: path}}.
+import { chromium } from "playwright-core";
+import { execFileSync } from "node:child_process";
+import { resolve } from "node:path";
+import { pathToFileURL } from "node:url";
+
+const [page_path, out, stepsText] = process.argv.slice(2);
+const steps = JSON.parse(stepsText || "{}");
+const executable = execFileSync("sh", ["-c", "command -v chromium"]).toString().trim();
+const browser = await chromium.launch({
+  executablePath: executable,
+  headless: true,
+  args: ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+         "--no-sandbox"],
+});
+const seen = { console: [], page_errors: [], requests: [], played: null, shots: {} };
+try {
+  const context = await browser.newContext({
+    viewport: { width: steps.width || 960, height: steps.height || 640 }, deviceScaleFactor: 1,
+  });
+  const page = await context.newPage();
+  page.on("console", (message) => seen.console.push(`${message.type()}: ${message.text()}`));
+  page.on("pageerror", (error) => seen.page_errors.push(String(error)));
+  page.on("request", (request) => {
+    if (!request.url().startsWith("file:") && !request.url().startsWith("data:")) {
+      seen.requests.push(request.url());
+    }
+  });
+  const url = pathToFileURL(resolve(page_path)).href;
+  await page.goto(url, { waitUntil: "load" });
+  await page.waitForFunction(() => window.quadbakeViewer &&
+    (window.quadbakeViewer.ready || window.quadbakeViewer.error), null, { timeout: 60000 });
+  const state = await page.evaluate(() => ({
+    ready: window.quadbakeViewer.ready, error: window.quadbakeViewer.error,
+    clips: window.quadbakeViewer.clips,
+    options: [...document.querySelectorAll("#clip option")].map((o) => o.textContent),
+  }));
+  Object.assign(seen, state);
+  if (state.ready && steps.play_ms) {
+    const before = await page.evaluate(() => window.quadbakeViewer.time);
+    await page.screenshot({ path: `${out}/played_before.png` });
+    await page.waitForTimeout(steps.play_ms);
+    const after = await page.evaluate(() => window.quadbakeViewer.time);
+    await page.screenshot({ path: `${out}/played_after.png` });
+    seen.played = { before, after };
+  }
+  if (state.ready && steps.prints !== undefined) {
+    seen.prints = await page.evaluate((clip) => {
+      window.quadbakeViewer.pause();
+      window.quadbakeViewer.select(clip);
+      return window.quadbakeViewer.prints;
+    }, steps.prints);
+  }
+  for (const shot of (state.ready ? steps.shots || [] : [])) {
+    await page.evaluate(({ clip, time, body }) => {
+      const viewer = window.quadbakeViewer;
+      viewer.pause();
+      if (viewer.clip !== clip) viewer.select(clip);
+      viewer.seek(time);
+      viewer.show({ body: body !== false });
+    }, shot);
+    const path = `${out}/${shot.name}.png`;
+    await page.screenshot({ path });
+    seen.shots[shot.name] = path;
+  }
+} finally {
+  await browser.close();
+}
+console.log(JSON.stringify(seen));
