@@ -10,6 +10,7 @@ import sys
 from functools import cache
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from click.testing import CliRunner
@@ -64,6 +65,24 @@ def baked_spec(gait: str, **settings) -> pipeline.BakeResult:
     skeleton it is made for."""
     return pipeline.bake(gait_file.load(resources.find_gait(str(gait))), skeleton_for(str(gait)),
                          Settings(**settings))
+
+
+def skinned_points(mesh, rig, local_translations, local_rotations):
+    """The proxy mesh's vertices (V, 3) posed by linear blend skinning, as every engine skins:
+    each vertex taken into each of its joints' rest frames, carried by that joint's posed
+    global transform and weighted; the pose (J, 3) and (J, 4) local, as a clip keys it."""
+    from quadbake.rig import kinematics, quat
+    rest_positions, rest_rotations = skeleton.rest_model_transforms(rig)
+    positions, rotations = kinematics.forward_kinematics(
+        rig.parents, local_translations[None], local_rotations[None])
+    posed = np.zeros_like(mesh.positions)
+    for slot in range(mesh.joints.shape[1]):
+        joint = mesh.joints[:, slot]
+        in_joint = quat.rotate(quat.conjugate(rest_rotations[joint]),
+                               mesh.positions - rest_positions[joint])
+        moved = positions[0, joint] + quat.rotate(rotations[0, joint], in_joint)
+        posed += mesh.weights[:, slot, None] * moved
+    return posed
 
 
 def validate_gltf(*paths: Path) -> list[dict]:

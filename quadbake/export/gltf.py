@@ -113,22 +113,23 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
         nodes.append(node)
 
     proxy = proxy_mesh(skeleton)
-    influences = np.zeros((len(proxy.joints), 4))
-    influences[:, 0] = proxy.joints
-    weights = np.zeros((len(proxy.joints), 4))
-    weights[:, 0] = 1.0
     index_type = _UNSIGNED_SHORT if len(proxy.positions) < 65536 else _UNSIGNED_INT
     attributes = {
         "POSITION": blob.add(proxy.positions, _FLOAT, _ARRAY_BUFFER, bounds=True),
         "NORMAL": blob.add(proxy.normals, _FLOAT, _ARRAY_BUFFER),
-        "JOINTS_0": blob.add(influences, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
+        "JOINTS_0": blob.add(proxy.joints, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
                              _ARRAY_BUFFER),
-        "WEIGHTS_0": blob.add(weights, _FLOAT, _ARRAY_BUFFER),
+        "WEIGHTS_0": blob.add(proxy.weights, _FLOAT, _ARRAY_BUFFER),
     }
     indices = blob.add(proxy.triangles.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER,
                        bounds=True)
     mesh = {"name": mesh_name,
-            "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}]}
+            "primitives": [{"attributes": attributes, "indices": indices, "mode": 4,
+                            "material": 0}]}
+    # A neutral matte grey-brown (glTF's default material is white metal, which renders black
+    # without an environment map).
+    material = {"name": mesh_name, "pbrMetallicRoughness": {
+        "baseColorFactor": [0.62, 0.56, 0.5, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.85}}
     # glTF matrices are column-major: the transpose of the row-major matrix, flattened.
     matrices = np.swapaxes(inverse_bind_matrices(skeleton), -1, -2).reshape(joints, 16)
     skin = {"name": armature_name, "joints": list(range(first_joint, first_joint + joints)),
@@ -166,7 +167,8 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
         "asset": {"version": "2.0", "generator": f"quadbake {__version__}"},
         "scene": 0,
         "scenes": [{"name": skeleton.name, "nodes": [mesh_node, armature_node]}],
-        "nodes": nodes, "meshes": [mesh], "skins": [skin], "animations": animations,
+        "nodes": nodes, "meshes": [mesh], "materials": [material], "skins": [skin],
+        "animations": animations,
         "accessors": blob.accessors, "bufferViews": blob.views,
         "buffers": [{"byteLength": blob.length}],
     }

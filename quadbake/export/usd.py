@@ -111,10 +111,12 @@ def build(skeleton: Skeleton, clip: Clip) -> Usd.Stage:
     mesh.CreateExtentAttr(Vt.Vec3fArray([Gf.Vec3f(*low), Gf.Vec3f(*high)]))
     mesh_binding = UsdSkel.BindingAPI.Apply(mesh.GetPrim())
     mesh_binding.CreateSkeletonRel().SetTargets([skel.GetPath()])
-    mesh_binding.CreateJointIndicesPrimvar(False, 1).Set(
-        Vt.IntArray.FromNumpy(proxy.joints.astype(np.int32)))
-    mesh_binding.CreateJointWeightsPrimvar(False, 1).Set(
-        Vt.FloatArray.FromNumpy(np.ones(len(proxy.joints), dtype=np.float32)))
+    # Up to four joints a vertex (elementSize 4), as the glTF's JOINTS_0 and WEIGHTS_0.
+    influences = proxy.joints.shape[1]
+    mesh_binding.CreateJointIndicesPrimvar(False, influences).Set(
+        Vt.IntArray.FromNumpy(proxy.joints.reshape(-1).astype(np.int32)))
+    mesh_binding.CreateJointWeightsPrimvar(False, influences).Set(
+        Vt.FloatArray.FromNumpy(proxy.weights.reshape(-1).astype(np.float32)))
     mesh_binding.CreateGeomBindTransformAttr(Gf.Matrix4d(1.0))
     return stage
 

@@ -1,7 +1,21 @@
-"""A proxy body for the skeleton: one box per bone, rigidly bound to its joint.
+"""A proxy body for the skeleton: a closed, smooth, skinned surface that reads as the animal.
 
 Importers build armatures and clips only from a skin that a mesh uses (Unreal, Blender, Godot), so
-every file ships this small mesh. Format-free: writers turn it into their own mesh types.
+every file ships this small mesh; the viewer page shows it. Format-free: writers turn it into
+their own mesh types.
+
+The body is a handful of tubes, each swept along one chain of the skeleton in its rest pose and
+closed by rounded caps: the trunk (pelvis to chest, hanging below the back line), the neck and
+head (to the muzzle), the tail, and each leg (girdle to hoof or paw, its sole flat on the ground
+at the contact). A tube's cross-sections are ellipses (one radius across the body, one in the
+sagittal plane), its centre line a smooth curve through stations placed along each bone; every
+vertex follows the bone it lies on, and across each joint it blends smoothly (smoothstep) into
+the next bone's, so the surface bends without gaps or creases. Tubes overlap where they meet (a
+leg's top inside the trunk, blended with it), so the whole is closed. Normals are the surface's
+own, shaded smooth.
+
+Sizes are set in the horse's metres (SHAPES) and scale to another skeleton by its size
+(skeleton.size: its hip height over the horse's); each bundled species has its own proportions.
 """
 
 from __future__ import annotations
@@ -13,64 +27,416 @@ import numpy as np
 from . import quat
 from .skeleton import Skeleton, rest_model_transforms, size as skeleton_size
 
-# Box thickness as a share of its bone's length, within these bounds (m); trunk, neck and head
-# joints are thicker so the proxy reads as a horse. The metres are a horse's: other skeletons
-# scale them by their size (skeleton.size).
-THICKNESS_SHARE = 0.3
-THINNEST, THICKEST = 0.03, 0.12
-TRUNK_THICKNESS, NECK_THICKNESS, HEAD_THICKNESS = 0.34, 0.18, 0.16
+INFLUENCES = 4  # joints per vertex at most (glTF's JOINTS_0 / WEIGHTS_0, UsdSkel elementSize)
 
-# The 6 faces of a unit box as corner indices (corner bit 0: along the bone, 1: side, 2: up),
-# wound counter-clockwise seen from outside.
-_FACES = np.array([[0, 4, 6, 2], [1, 3, 7, 5], [0, 1, 5, 4], [2, 6, 7, 3], [0, 2, 3, 1],
-                   [4, 5, 7, 6]])
+
+@dataclass(frozen=True)
+class Shape:
+    """One species' proportions, in the horse's metres (scaled by skeleton.size). Radii are
+    (across the body, in the sagittal plane); `drop` moves a tube's centre from its chain toward
+    the belly (trunk), throat (neck) or jaw (head), since the joints run along the top line.
+
+    trunk: (share of the way from pelvis to chest, drop, across, sagittal) at points along it;
+    rump, breast: how far (m) the trunk reaches behind the pelvis and before the chest;
+    neck: (share from the chest to the poll, drop, across, sagittal); head: at the poll, the
+    jowl (a third of the way to the muzzle) and the muzzle (drop, across, sagittal); tail:
+    radius at its root and tip; fore and hind: (across, fore-aft) at each joint of the chain's
+    roles (rig/legs.FORE_CHAIN, HIND_CHAIN), the last the hoof or paw; a fore and a hind
+    leg's tube starts `girdle` of the way down its first bone (its rounded top reaching over
+    the shoulder blade's top or the hip joint, not far above the back)."""
+
+    trunk: tuple[tuple[float, float, float, float], ...]
+    rump: float
+    breast: float
+    neck: tuple[tuple[float, float, float, float], ...]
+    head: tuple[tuple[float, float, float], ...]
+    tail: tuple[float, float]
+    fore: tuple[tuple[float, float], ...]
+    hind: tuple[tuple[float, float], ...]
+    girdle: tuple[float, float] = (0.1, 0.15)  # fore, hind
+
+
+HORSE = Shape(
+    # A barrel about 0.5 m wide and 0.65 m deep below a back at 1.45 m; the croup rounder.
+    trunk=((0.0, 0.2, 0.25, 0.26), (0.3, 0.26, 0.25, 0.31), (0.6, 0.28, 0.26, 0.33),
+           (1.0, 0.3, 0.22, 0.32)),
+    rump=0.12, breast=0.2,
+    # The neck is deep at its base (withers to breast) and thins to the throat.
+    neck=((0.0, 0.2, 0.14, 0.26), (0.5, 0.09, 0.1, 0.16), (1.0, 0.06, 0.085, 0.12)),
+    head=((0.06, 0.085, 0.11), (0.1, 0.1, 0.14), (0.02, 0.065, 0.075)),
+    tail=(0.055, 0.035),
+    # scapula, humerus (point of shoulder), radius (elbow), carpus, cannon, pastern, hoof
+    fore=((0.06, 0.12), (0.1, 0.14), (0.075, 0.1), (0.055, 0.06), (0.045, 0.05),
+          (0.05, 0.058), (0.062, 0.07)),
+    # femur (hip), tibia (stifle), hock, cannon, pastern, hoof
+    hind=((0.13, 0.2), (0.1, 0.15), (0.055, 0.075), (0.045, 0.055), (0.05, 0.058),
+          (0.062, 0.07)),
+)
+
+
+def _scaled(shape: Shape, *, body: float = 1.0, waist: float = 1.0, neck: float = 1.0,
+            head: float = 1.0, legs: float = 1.0, paws: float = 1.0, tail: float = 1.0) -> Shape:
+    """The horse's shape with a species' proportions: body (trunk radii and drop), waist (the
+    trunk's depth behind its middle: a tucked-up belly below 1), neck, head, legs, paws (the
+    last two joints of each leg), tail: factors on radii."""
+    trunk = tuple((share, drop * body * (waist if share < 0.5 else 1.0), across * body,
+                   deep * body * (waist if share < 0.5 else 1.0))
+                  for share, drop, across, deep in shape.trunk)
+    return Shape(
+        trunk=trunk, rump=shape.rump, breast=shape.breast,
+        neck=tuple((share, drop * neck, across * neck, deep * neck)
+                   for share, drop, across, deep in shape.neck),
+        head=tuple((drop * head, across * head, deep * head) for drop, across, deep in shape.head),
+        girdle=shape.girdle,
+        tail=(shape.tail[0] * tail, shape.tail[1] * tail),
+        fore=tuple((a * legs * (paws if i >= 5 else 1), b * legs * (paws if i >= 5 else 1))
+                   for i, (a, b) in enumerate(shape.fore)),
+        hind=tuple((a * legs * (paws if i >= 4 else 1), b * legs * (paws if i >= 4 else 1))
+                   for i, (a, b) in enumerate(shape.hind)))
+
+
+# Each species beside the horse (figures by eye from photographs, at the skeleton's own size):
+# the carnivores' legs, heads and paws are thicker for their height, their necks thinner; the
+# greyhound and cheetah tuck up behind a deep chest; the lion is heavy all over.
+SHAPES = {
+    "horse": HORSE,
+    "dog": _scaled(HORSE, body=1.05, waist=0.8, neck=1.0, head=1.6, legs=1.35, paws=1.1,
+                   tail=0.9),
+    "cat": _scaled(HORSE, body=1.0, waist=0.9, neck=1.0, head=1.7, legs=1.3, paws=1.1,
+                   tail=0.8),
+    "cheetah": _scaled(HORSE, body=0.9, waist=0.6, neck=0.85, head=1.5, legs=1.05, paws=1.0,
+                       tail=0.8),
+    "greyhound": _scaled(HORSE, body=0.9, waist=0.55, neck=0.8, head=1.3, legs=1.0,
+                         paws=1.0, tail=0.6),
+    "lion": _scaled(HORSE, body=1.15, waist=0.85, neck=1.3, head=1.6, legs=1.5, paws=1.2,
+                    tail=0.7),
+}
+
+# Vertices around each cross-section, by tube; the spacing of sections in a bend (m, horse).
+AROUND = {"trunk": 16, "neck": 12, "tail": 6, "leg": 10}
+CAP_RINGS = 2  # sections in each rounded end cap, before its pole
+BLEND = 0.3    # a bone is rigid in its middle; within this share of its ends it blends across
+BEND_REACH = 1.2  # ... and at least this many radii from the joint
+TURN_SPREAD = 2.5  # sections face the curve's direction averaged over this many radii
+BEND_RINGS = 1  # sections between the stations either side of a joint
+SOLE = 0.35     # where over its sole (toe 0, heel 1) a hoof's or paw's tube ends
 
 
 @dataclass(frozen=True)
 class ProxyMesh:
     """Triangles in the model-space rest pose.
 
-    positions (V, 3) m, normals (V, 3) unit, joints (V,) the one joint each vertex follows,
-    triangles (T, 3) vertex indices, counter-clockwise from outside.
+    positions (V, 3) m, normals (V, 3) unit, joints (V, 4) the joints each vertex follows,
+    weights (V, 4) their weights (summing to 1, the largest first; unused slots joint 0 and
+    weight 0), triangles (T, 3) vertex indices, counter-clockwise from outside.
     """
 
     positions: np.ndarray
     normals: np.ndarray
     joints: np.ndarray
+    weights: np.ndarray
     triangles: np.ndarray
 
 
+@dataclass
+class _Station:
+    """A point on a tube's centre line (m, model space), its joints' weights {joint: weight},
+    radii (across, sagittal) and drop (m toward the tube's underside)."""
+
+    at: np.ndarray
+    weights: dict
+    radii: tuple[float, float]
+    drop: float = 0.0
+
+
 def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
-    rest_positions, rest_rotations = rest_model_transforms(skeleton)
-    # One box per joint with a bone: the root is a ground marker, not a bone.
-    bones = quat.rotate(rest_rotations, skeleton.tips)
-    lengths = np.linalg.norm(bones, axis=-1)
-    joints = np.flatnonzero((np.arange(skeleton.joint_count) > 0) & (lengths > 1e-6))
-    starts, bones, lengths = rest_positions[joints], bones[joints], lengths[joints]
-    along = bones / lengths[:, None]
-    helper = np.where((np.abs(along[:, 1]) < 0.9)[:, None], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
-    side = np.cross(helper, along)
-    side /= np.linalg.norm(side, axis=-1, keepdims=True)
-    up = np.cross(along, side)
-    size = skeleton_size(skeleton)
-    thick = {skeleton.pelvis: TRUNK_THICKNESS * size, skeleton.head: HEAD_THICKNESS * size}
-    thick.update({joint: TRUNK_THICKNESS * size for joint in skeleton.spine})
-    thick.update({joint: NECK_THICKNESS * size for joint in skeleton.neck})
-    widths = np.array([thick.get(joint, np.clip(THICKNESS_SHARE * length, THINNEST * size,
-                                                THICKEST * size))
-                       for joint, length in zip(joints, lengths)])
-    # Corner c: bit 0 along the bone, bit 1 to the side, bit 2 up; (B, 8, 3).
-    bits = np.arange(8)
-    corners = (starts[:, None] + along[:, None] * (lengths[:, None] * (bits & 1))[..., None]
-               + side[:, None] * (widths[:, None] * ((bits >> 1 & 1) - 0.5))[..., None]
-               + up[:, None] * (widths[:, None] * ((bits >> 2 & 1) - 0.5))[..., None])
-    quads = corners[:, _FACES]  # (B, 6, 4, 3)
-    normals = np.cross(quads[:, :, 1] - quads[:, :, 0], quads[:, :, 2] - quads[:, :, 0])
-    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
-    count = len(joints) * 6
-    base = 4 * np.arange(count)[:, None]
-    triangles = np.concatenate([base + [0, 1, 2], base + [0, 2, 3]], axis=1).reshape(-1, 3)
-    return ProxyMesh(quads.reshape(-1, 3),
-                     np.repeat(normals.reshape(-1, 3), 4, axis=0),
-                     np.repeat(joints, 24),
+    positions, _ = rest_model_transforms(skeleton)
+    scale = skeleton_size(skeleton)
+    shape = SHAPES.get(skeleton.species, HORSE)
+    tubes = [("trunk", _trunk(skeleton, positions, shape, scale)),
+             ("neck", _neck_and_head(skeleton, positions, shape, scale))]
+    if skeleton.tail:
+        tubes.append(("tail", _tail(skeleton, positions, shape, scale)))
+    for leg in skeleton.legs:
+        tubes.append(("leg", _leg(skeleton, leg, positions, shape, scale)))
+    parts = [_sweep(stations, AROUND[kind], skeleton.joint_count, scale, ground)
+             for kind, (stations, ground) in tubes]
+    offsets = np.cumsum([0] + [len(part[0]) for part in parts])
+    points = np.concatenate([part[0] for part in parts])
+    dense = np.concatenate([part[1] for part in parts])
+    triangles = np.concatenate([part[2] + offset for part, offset in zip(parts, offsets)])
+    joints, weights = _strongest(dense)
+    return ProxyMesh(points, _vertex_normals(points, triangles), joints, weights,
                      triangles.astype(np.int64))
+
+
+def _along(first: _Station, second: _Station, share: float, weights: dict) -> _Station:
+    """A station `share` of the way from `first` to `second`, with `weights`."""
+    return _Station(first.at + share * (second.at - first.at), weights,
+                    tuple(a + share * (b - a) for a, b in zip(first.radii, second.radii)),
+                    first.drop + share * (second.drop - first.drop))
+
+
+def _bones(points: list[np.ndarray], joints: list[int], radii: list[tuple[float, float]],
+           drops: list[float], before: dict | None = None) -> list[_Station]:
+    """Stations along a chain: `points` (N + 1) the joints' positions and the chain's end,
+    `joints` (N) the joint whose bone runs from each point to the next, radii and drops at each
+    point. Each bone is rigid in its middle and blends into its neighbours across its ends; the
+    first point blends with `before` (the joint the chain hangs from) where given."""
+    at = [_Station(np.asarray(p, dtype=float), {}, r, d) for p, r, d in zip(points, radii, drops)]
+    stations = []
+    for bone, joint in enumerate(joints):
+        start, end = at[bone], at[bone + 1]
+        if bone == 0:
+            weights = {joint: 1.0} if before is None else _mix(before, {joint: 1.0}, 0.5)
+            stations.append(_along(start, end, 0.0, weights))
+        rigid = {joint: 1.0}
+        # A bend's curve must be wider than the tube is thick, or its inside folds: the blend
+        # reaches at least BEND_REACH times the radius from the joint (within the bone's half).
+        length = max(float(np.linalg.norm(end.at - start.at)), 1e-9)
+        near_start = min(0.45, max(BLEND, BEND_REACH * max(start.radii) / length))
+        near_end = min(0.45, max(BLEND, BEND_REACH * max(end.radii) / length))
+        stations.append(_along(start, end, near_start, rigid))
+        stations.append(_along(start, end, 1.0 - near_end, rigid))
+        following = {joints[bone + 1]: 1.0} if bone + 1 < len(joints) else rigid
+        stations.append(_along(start, end, 1.0, _mix(rigid, following, 0.5)))
+    return stations
+
+
+def _mix(first: dict, second: dict, share: float) -> dict:
+    """Weights `share` of the way from `first` to `second`."""
+    mixed = {joint: (1.0 - share) * weight for joint, weight in first.items()}
+    for joint, weight in second.items():
+        mixed[joint] = mixed.get(joint, 0.0) + share * weight
+    return mixed
+
+
+def _profile(table, share: float) -> tuple[float, ...]:
+    """A (share, values...) table's values at `share`, linearly between its rows."""
+    shares = [row[0] for row in table]
+    return tuple(float(np.interp(share, shares, [row[i] for row in table]))
+                 for i in range(1, len(table[0])))
+
+
+def _shares(points: list[np.ndarray]) -> list[float]:
+    """Each point's share of the way along a polyline."""
+    lengths = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    return list(lengths / max(lengths[-1], 1e-9))
+
+
+def _trunk(skeleton: Skeleton, positions, shape: Shape, scale: float):
+    joints = [skeleton.pelvis, *skeleton.spine]
+    forward = np.array([0.0, 0.0, 1.0])  # the model's forward (+Z)
+    chest = joints[-1]
+    front = _tip(skeleton, positions, chest)
+    points = [positions[skeleton.pelvis] - shape.rump * scale * forward,
+              *[positions[joint] for joint in joints], front + shape.breast * scale * forward]
+    shares = np.clip((np.array(_shares(points)) - _shares(points)[1])
+                     / (_shares(points)[-2] - _shares(points)[1]), 0.0, 1.0)
+    rows = [_profile(shape.trunk, share) for share in shares]
+    rows[0] = (rows[0][0], 0.8 * rows[0][1], 0.8 * rows[0][2])   # the rump rounds off
+    rows[-1] = (rows[-1][0] * 1.15, 0.7 * rows[-1][1], 0.65 * rows[-1][2])  # the breast, lower
+    # Bones: the rump and the pelvis's to spine_1 follow the pelvis; the breast the chest.
+    bones = [skeleton.pelvis, *joints]
+    return (_bones(points, bones, [(r[1] * scale, r[2] * scale) for r in rows],
+                   [r[0] * scale for r in rows]), None)
+
+
+def _tip(skeleton: Skeleton, positions, joint: int) -> np.ndarray:
+    """Where a joint's bone ends, model space (its tip, in its own frame at rest)."""
+    rotations = rest_model_transforms(skeleton)[1]
+    return positions[joint] + quat.rotate(rotations[joint], skeleton.tips[joint])
+
+
+def _neck_and_head(skeleton: Skeleton, positions, shape: Shape, scale: float):
+    chest = skeleton.spine[-1]
+    joints = [*skeleton.neck, skeleton.head]
+    points = [positions[chest], *[positions[j] for j in joints],
+              _tip(skeleton, positions, skeleton.head)]
+    shares = _shares(points[:-1])
+    rows = [_profile(shape.neck, share) for share in shares]
+    poll, jowl, muzzle = shape.head
+    rows[-1] = poll
+    rows.append(muzzle)
+    stations = _bones(points, [chest, *joints], [(r[1] * scale, r[2] * scale) for r in rows],
+                      [r[0] * scale for r in rows])
+    # The head's rigid middle starts at its jowl, its deepest, and tapers from there to the
+    # muzzle (stations: the poll, the jowl, the rigid middle's end, the muzzle).
+    jowl_at, middle, muzzle_at = stations[-3], stations[-2], stations[-1]
+    jowl_at.radii, jowl_at.drop = (jowl[1] * scale, jowl[2] * scale), jowl[0] * scale
+    share = (np.linalg.norm(middle.at - jowl_at.at)
+             / max(np.linalg.norm(muzzle_at.at - jowl_at.at), 1e-9))
+    middle.radii = tuple(a + share * (b - a) for a, b in zip(jowl_at.radii, muzzle_at.radii))
+    middle.drop = jowl_at.drop + share * (muzzle_at.drop - jowl_at.drop)
+    return stations, None
+
+
+def _tail(skeleton: Skeleton, positions, shape: Shape, scale: float):
+    joints = list(skeleton.tail)
+    points = [positions[skeleton.pelvis], *[positions[j] for j in joints],
+              _tip(skeleton, positions, joints[-1])]
+    shares = _shares(points[1:])
+    root, tip = shape.tail
+    radii = [(root * scale, root * scale)] + [
+        ((root + s * (tip - root)) * scale,) * 2 for s in shares]
+    return _bones(points, [skeleton.pelvis, *joints], radii, [0.0] * len(points)), None
+
+
+def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
+    """A leg from its girdle to its hoof or paw: the last joint's tube ends over its sole
+    (from the contact, its joint, to its tip), and is cut flat at the contact's height, so it
+    stands on the ground."""
+    joints = list(leg.joints)
+    radii = [(a * scale, b * scale) for a, b in (shape.fore if leg.is_fore else shape.hind)]
+    hoof = joints[-1]
+    # The tube's end over the sole, a third of the way from the toe (the joint) to the heel
+    # (its tip), low enough that its rounded end is cut flat on the ground.
+    sole = positions[hoof] + SOLE * (_tip(skeleton, positions, hoof) - positions[hoof])
+    sole = sole + np.array([0.0, 0.6 * radii[-1][1], 0.0])
+    girdle = shape.girdle[0 if leg.is_fore else 1]
+    top = positions[joints[0]] + girdle * (positions[joints[1]] - positions[joints[0]])
+    radii[0] = tuple(a + girdle * (b - a) for a, b in zip(radii[0], radii[1]))
+    points = [top, *[positions[j] for j in joints[1:-1]], sole]
+    parent = int(skeleton.parents[joints[0]])
+    stations = _bones(points, joints[:-1], radii, [0.0] * len(points),
+                      before={parent: 1.0} if parent > 0 else None)
+    stations[-1].weights = {hoof: 1.0}  # the hoof or paw follows its own joint
+    stations[-3].weights = {joints[-2]: 1.0}
+    stations[-2].weights = _mix({joints[-2]: 1.0}, {hoof: 1.0}, 0.5)
+    return stations, float(positions[hoof, 1])
+
+
+def _catmull_rom(points: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Centripetal Catmull-Rom through points (N, 3): `count` (N - 1,) samples per span, from
+    its start (the last point added at the end); returns samples (S, 3), the span of each (S,)
+    and its share of the span (S,)."""
+    padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
+    samples, spans, shares = [], [], []
+    for span in range(len(points) - 1):
+        p0, p1, p2, p3 = padded[span:span + 4]
+        t0 = 0.0
+        t1 = t0 + max(np.linalg.norm(p1 - p0), 1e-9) ** 0.5
+        t2 = t1 + max(np.linalg.norm(p2 - p1), 1e-9) ** 0.5
+        t3 = t2 + max(np.linalg.norm(p3 - p2), 1e-9) ** 0.5
+        u = np.arange(count[span]) / count[span]
+        t = (t1 + u * (t2 - t1))[:, None]
+        a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
+        a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2
+        a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3
+        b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2
+        b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3
+        samples.append((t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2)
+        spans.append(np.full(count[span], span))
+        shares.append(u)
+    samples.append(points[-1:])
+    spans.append([len(points) - 2])
+    shares.append([1.0])
+    return np.concatenate(samples), np.concatenate(spans), np.concatenate(shares)
+
+
+def _sweep(stations: list[_Station], around: int, joint_count: int, scale: float,
+           ground: float | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A closed tube through the stations: positions (V, 3), weights (V, J) dense, triangles
+    (T, 3). Sections in a bend (between a joint's stations) are more, in a rigid middle none."""
+    centres = np.array([s.at for s in stations])
+    # Stations closer than this (the same point twice: a chain of a zero-length bone) merge.
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(centres, axis=0), axis=1) > 1e-6])
+    stations = [s for s, k in zip(stations, keep) if k]
+    centres = centres[keep]
+    rigid = [len(a.weights) == 1 and a.weights == b.weights
+             for a, b in zip(stations, stations[1:])]
+    count = np.array([1 if flat else BEND_RINGS + 1 for flat in rigid])
+    line, span, share = _catmull_rom(centres, count)
+    smooth = share * share * (3.0 - 2.0 * share)  # smoothstep: weights level at both ends
+    dense_at = np.zeros((len(stations), joint_count))
+    for number, station in enumerate(stations):
+        for joint, weight in station.weights.items():
+            dense_at[number, joint] += weight
+    following = np.minimum(span + 1, len(stations) - 1)
+    weights = dense_at[span] + smooth[:, None] * (dense_at[following] - dense_at[span])
+    radii = np.array([s.radii for s in stations])
+    drops = np.array([s.drop for s in stations])
+    section = radii[span] + share[:, None] * (radii[following] - radii[span])
+    drop = drops[span] + share * (drops[following] - drops[span])
+    # The centre line drops toward the tube's underside (the frames' "up" of the chain's own
+    # line), then the sections are set square to the dropped line.
+    line = line - drop[:, None] * _frames(line, section)[2]
+    tangent, across, up = _frames(line, section)
+    # Rounded ends: sections shrinking as a quarter ellipse, then a pole, at each end.
+    rings_at, rings_radii, rings_weights, frames = [], [], [], []
+    for end, sign in ((0, -1.0), (len(line) - 1, 1.0)):
+        reach = float(np.mean(section[end]))
+        angles = np.arange(1, CAP_RINGS + 1) / (CAP_RINGS + 1) * (np.pi / 2)
+        order = angles[::-1] if sign < 0 else angles
+        for angle in order:
+            rings_at.append((end, line[end] + sign * np.sin(angle) * reach * tangent[end],
+                             np.cos(angle) * section[end]))
+    start_caps = [ring for ring in rings_at if ring[0] == 0]
+    end_caps = [ring for ring in rings_at if ring[0] != 0]
+    centres_all = np.concatenate([[r[1] for r in start_caps], line, [r[1] for r in end_caps]])
+    radii_all = np.concatenate([[r[2] for r in start_caps], section, [r[2] for r in end_caps]])
+    source = np.concatenate([[0] * len(start_caps), np.arange(len(line)),
+                             [len(line) - 1] * len(end_caps)])
+    theta = 2.0 * np.pi * np.arange(around) / around
+    ring_points = (centres_all[:, None]
+                   + across[source][:, None] * (radii_all[:, :1, None] * np.cos(theta)[:, None])
+                   + up[source][:, None] * (radii_all[:, 1:, None] * np.sin(theta)[:, None]))
+    rings = len(centres_all)
+    poles = np.array([line[0] - np.mean(section[0]) * tangent[0],
+                      line[-1] + np.mean(section[-1]) * tangent[-1]])
+    points = np.concatenate([ring_points.reshape(-1, 3), poles])
+    if ground is not None:  # a sole: flat on the ground where the tube would pass below it
+        points[:, 1] = np.maximum(points[:, 1], ground)
+    vertex_weights = np.concatenate([np.repeat(weights[source], around, axis=0),
+                                     weights[[0, -1]]])
+    index = np.arange(rings * around).reshape(rings, around)
+    a, b = index[:-1], index[1:]
+    a_next, b_next = np.roll(a, -1, axis=1), np.roll(b, -1, axis=1)
+    sides = np.concatenate([np.stack([a, a_next, b], -1).reshape(-1, 3),
+                            np.stack([a_next, b_next, b], -1).reshape(-1, 3)])
+    start_pole, end_pole = rings * around, rings * around + 1
+    first, last = index[0], index[-1]
+    caps = np.concatenate([
+        np.stack([np.full(around, start_pole), np.roll(first, -1), first], -1),
+        np.stack([last, np.roll(last, -1), np.full(around, end_pole)], -1)])
+    return points, vertex_weights, np.concatenate([sides, caps])
+
+
+def _frames(line: np.ndarray, section: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Each section's (tangent, across, up) (S, 3) unit, right-handed (across x up = tangent):
+    across is the model's +X (the body's width) made square to the tangent, so sections run
+    counter-clockwise seen from ahead.
+
+    Sections turn gradually through a bend, not where the curve turns most: each faces the
+    curve's direction averaged over TURN_SPREAD times its own radius each way (Gaussian in arc
+    length), so that on the inside of a bend no section reaches past the next one (a fold)."""
+    tangent = np.gradient(line, axis=0)
+    tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(line, axis=0), axis=1))])
+    width = TURN_SPREAD * section.max(axis=1)[:, None]
+    tangent = np.exp(-0.5 * ((arc[:, None] - arc[None, :]) / width) ** 2) @ tangent
+    tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+    across = np.array([1.0, 0.0, 0.0]) - tangent[:, :1] * tangent
+    across /= np.linalg.norm(across, axis=1, keepdims=True)
+    return tangent, across, np.cross(tangent, across)
+
+
+def _strongest(dense: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each vertex's INFLUENCES largest weights (V, 4) and their joints (V, 4), renormalised;
+    unused slots joint 0 and weight 0. Ties go to the lower joint, so the order is fixed."""
+    order = np.argsort(-dense, axis=1, kind="stable")[:, :INFLUENCES]
+    weights = np.take_along_axis(dense, order, axis=1)
+    weights = np.where(weights > 1e-6, weights, 0.0)
+    weights /= weights.sum(axis=1, keepdims=True)
+    joints = np.where(weights > 0.0, order, 0)
+    return joints.astype(np.int64), weights
+
+
+def _vertex_normals(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Smooth normals: each vertex's faces' normals, weighted by their areas."""
+    corners = points[triangles]
+    faces = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    normals = np.zeros_like(points)
+    for corner in range(3):
+        np.add.at(normals, triangles[:, corner], faces)
+    return normals / np.linalg.norm(normals, axis=1, keepdims=True)

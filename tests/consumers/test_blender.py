@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from quadbake import export
-from quadbake.rig import kinematics
+from quadbake.rig import kinematics, proxy
 from quadbake.rig.clip import on_frames
 
-from conftest import ROOT, TOOLS, baked, horse, skeleton_for
+from conftest import ROOT, TOOLS, baked, horse, skeleton_for, skinned_points
 
 BLENDER_PYTHON = ROOT / ".venv-blender" / "bin" / "python"
 
@@ -58,6 +58,24 @@ def test_blender_builds_the_armature_and_action_and_poses_match(tmp_path, suffix
         for joint, name in enumerate(horse().joint_names):
             error = np.linalg.norm(np.array(heads[name]) - to_blender(expected[key, joint]))
             assert error < 1e-3, (suffix, key, name, error)
+
+    if suffix == "bvh":  # motion only: no mesh
+        return
+    # The smooth proxy, as Blender builds it: one closed mesh, smooth-shaded, a vertex group
+    # per bone it moves, up to four on a vertex, deformed by the armature where linear blend
+    # skinning of quadbake's pose puts each vertex.
+    mesh = proxy.proxy_mesh(horse())
+    (body,) = [item for item in seen["meshes"] if item["armature"]]  # (and the bone shapes)
+    assert body["vertices"] == len(mesh.positions)
+    assert body["smooth"] and body["closed"]
+    assert set(body["groups"]) >= {horse().joint_names[j] for j in np.unique(mesh.joints)
+                                   if j > 0}
+    assert 2 <= body["most_groups"] <= 4
+    for key in keys:
+        posed = np.array(body["posed"][str(first_frame + key)])
+        expected_points = to_blender(skinned_points(mesh, horse(), frames.local_translations[key],
+                                                    frames.local_rotations[key]))
+        assert np.abs(posed - expected_points).max() < 1e-3, (suffix, key)
 
 
 

@@ -12,7 +12,7 @@ from quadbake import export
 from quadbake.rig import kinematics
 from quadbake.rig.clip import on_frames
 
-from conftest import PRESETS, SPECIES_STEADY, baked, horse, skeleton_for
+from conftest import PRESETS, SPECIES_STEADY, baked, horse, skeleton_for, skinned_points
 from readers import usd_joint_paths
 
 
@@ -67,7 +67,9 @@ def test_stage_metadata_and_skeleton_binding(usd_files, name):
     cache.Populate(UsdSkel.Root(root), Usd.PrimDefaultPredicate)
     (binding,) = cache.ComputeSkelBindings(UsdSkel.Root(root), Usd.PrimDefaultPredicate)
     (skinning,) = binding.GetSkinningTargets()
-    assert skinning.HasBlendShapes() is False and skinning.GetNumInfluencesPerComponent() == 1
+    # The smooth proxy: up to four joints a vertex, as the glTF's.
+    assert skinning.HasBlendShapes() is False and skinning.GetNumInfluencesPerComponent() == 4
+    assert not skinning.IsRigidlyDeformed()
 
 
 @pytest.mark.parametrize("suffix", ["usda", "usdc", "usdz"])
@@ -86,3 +88,25 @@ def test_usdskel_gives_back_the_clips_joints(usd_files, suffix):
     frames = on_frames(clip)
     local = np.array(query.ComputeJointLocalTransforms(7))
     assert np.allclose(local[:, 3, :3], frames.local_translations[7], atol=1e-6)
+
+
+def test_usdskel_skins_the_proxy_as_quadbake_poses_it(usd_files):
+    """OpenUSD's own skinning of the Proxy mesh (its four influences a vertex) at a frame puts
+    every vertex where linear blend skinning of quadbake's pose does, within 0.1 mm."""
+    from quadbake.rig import proxy
+    clip = on_frames(baked("gallop").clip)
+    stage = Usd.Stage.Open(str(usd_files[("gallop", "usdc")]))
+    root = UsdSkel.Root(stage.GetDefaultPrim())
+    cache = UsdSkel.Cache()
+    cache.Populate(root, Usd.PrimDefaultPredicate)
+    (binding,) = cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate)
+    (skinning,) = binding.GetSkinningTargets()
+    query = cache.GetSkelQuery(binding.GetSkeleton())
+    mesh = proxy.proxy_mesh(horse())
+    for frame in (3, 9):
+        points = UsdGeom.Mesh(skinning.GetPrim()).GetPointsAttr().Get(frame)
+        assert skinning.ComputeSkinnedPoints(query.ComputeSkinningTransforms(frame), points,
+                                             frame)
+        expected = skinned_points(mesh, horse(), clip.local_translations[frame],
+                                  clip.local_rotations[frame])
+        assert np.abs(np.array(points) - expected).max() < 1e-4

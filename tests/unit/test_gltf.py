@@ -50,12 +50,21 @@ def test_document_follows_the_import_rules(tmp_path, name):
         assert np.allclose(ibm @ globals_[joint], np.eye(4), atol=1e-6)
         assert list(ibm[3]) == [0, 0, 0, 1]
 
-    # Skin weights: one rigid influence per vertex, weights summing to 1.
+    # Skin weights: up to four influences a vertex, weights summing to 1, the largest first;
+    # unused slots joint 0 with weight 0; no joint twice in a vertex; the root moves nothing.
     primitive = document.meshes[0].primitives[0]
     weights = accessor(primitive.attributes.WEIGHTS_0)
     influences = accessor(primitive.attributes.JOINTS_0)
-    assert np.allclose(weights.sum(axis=1), 1.0)
-    assert np.all(influences[:, 1:] == 0) and np.all(weights[:, 1:] == 0)
+    assert weights.shape[1] == influences.shape[1] == 4
+    assert np.allclose(weights.sum(axis=1), 1.0, atol=1e-6) and np.all(weights >= 0)
+    assert np.all(np.diff(weights, axis=1) <= 0)
+    assert np.all(influences[weights == 0] == 0) and np.all(influences[weights > 0] > 0)
+    used = np.where(weights > 0, influences, -np.arange(4))  # distinct stand-ins for unused
+    assert all(len(set(row)) == 4 for row in used)
+    assert (weights > 0).sum(axis=1).max() >= 2  # smooth across joints, not rigid
+    # A neutral material on the proxy (not glTF's default white metal).
+    material = document.materials[primitive.material]
+    assert material.pbrMetallicRoughness.metallicFactor == 0
 
     # One named animation keying every joint's translation and rotation, LINEAR, on one
     # time accessor whose bounds are the float32 times themselves.

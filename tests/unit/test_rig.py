@@ -155,8 +155,9 @@ def test_a_strange_rig_gets_the_trot_its_mesh_and_skin_untouched(tmp_path, cli_r
 
 def test_a_rig_map_finds_the_contacts_on_the_mesh(tmp_path):
     """contact: mesh puts each leg's contact at the front of the lowest skinned vertices of its
-    last bone: the toe of the proxy hoof's sole, 2 cm under the hoof joint (half the box's
-    thickness); the joint then rides that far above the ground in stance."""
+    last bone: the proxy hoof's sole lies flat on the ground and ends at the toe, the hoof
+    joint, so the contact is the toe: standing flat, the joint is on the ground, and breaking
+    over about it, it stays there (a contact found at the heel would swing it below)."""
     source = strange(tmp_path, "renamed", rename=True)
     rig = api.load_skeleton(source, rig_map(tmp_path))
     result = api.bake("trot", skeleton=rig, fps=30)
@@ -165,11 +166,9 @@ def test_a_rig_map_finds_the_contacts_on_the_mesh(tmp_path):
     positions, _ = forward_kinematics(rig.parents, result.clip.local_translations,
                                       result.clip.local_rotations)
     height = positions[:, hoof, 1]
-    flat = np.abs(height - 0.0195) < 5e-4  # standing flat on the sole
+    flat = np.abs(height) < 1e-3  # standing flat on the sole
     assert flat.sum() > 5
-    # Breaking over (25 degrees at most) about the toe, the joint above it swings forward and
-    # down, no lower than that arc takes it.
-    assert 0.0195 * np.cos(np.radians(25.0)) - 5e-4 < height.min() < 0.0195
+    assert height.min() > -1e-3
 
 
 def test_a_rig_that_cannot_be_mapped_says_which_part_is_missing(tmp_path, cli_run):
