@@ -43,7 +43,7 @@ Examples:
   quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
   quadbake --measure horse.glb                           (measure any glTF clip)
   quadbake --gait trot -o trot.html                      (a viewer page: open it in a browser)
-  quadbake --view horse.glb -o horse.html                (a viewer page for any glTF file)
+  quadbake --view horse.glb -o horse_view.html           (a viewer page for any glTF file)
   quadbake --print-spec-reference > my_gait.yaml
   quadbake --print-json-schema > gait.schema.json        (editor completion and checking)
 """

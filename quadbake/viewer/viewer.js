@@ -171,7 +171,7 @@
     const centre = box.getCenter(new T.Vector3());
     const extent = box.getSize(new T.Vector3());
     const reach = Math.max(extent.x, extent.y, extent.z);
-    const distance = 0.8 * reach / Math.tan((camera.fov * Math.PI) / 360);
+    const distance = 0.68 * reach / Math.tan((camera.fov * Math.PI) / 360);
     camera.position.set(centre.x - 0.85 * distance, centre.y + 0.22 * distance,
                         centre.z + 0.45 * distance);
     camera.near = distance / 100;
