@@ -34,12 +34,13 @@ def _parts() -> dict[str, str]:
 
 
 def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
-         follow: int | None) -> str:
+         follow: list[int]) -> str:
     """The page's text: `gltf` the bytes of a .glb (or of a .gltf whose buffers are data URIs);
     contacts: per leg name, (glTF node index, [x, y, z] offset in its frame, file units);
-    follow: the glTF node index the camera follows, or None."""
+    follow: the glTF node indices the camera may follow, by preference (each clip follows the
+    first that travels in it)."""
     parts = _parts()
-    data = {"title": title, "follow": follow,
+    data = {"title": title, "follow": list(follow),
             "contacts": {leg: {"node": node, "offset": [float(v) for v in offset]}
                          for leg, (node, offset) in contacts.items()}}
     # In a <script> element only "</" could end it early: JSON may spell it "<\/".
@@ -67,7 +68,8 @@ def _write_page(path: Path, text: str) -> None:
 
 
 def write(path: Path, skeleton, clips, format_name: str = "html", options=None) -> None:
-    """A bake's page: the .glb of gltf.write, its contacts the skeleton's hoof or paw joints."""
+    """A bake's page: the .glb of gltf.write, its contacts the skeleton's hoof or paw joints,
+    the camera following its root (or its pelvis, where that carries the travel)."""
     from . import gltf
     document, parts, length = gltf.build(skeleton, clips)
     nodes = {node["name"]: index for index, node in enumerate(document["nodes"])}
@@ -75,8 +77,9 @@ def write(path: Path, skeleton, clips, format_name: str = "html", options=None) 
     contacts = {leg: (joint[skeleton.joint_names[hoof]], [0.0, 0.0, 0.0])
                 for leg, hoof in zip(LEG_NAMES, skeleton.hoof_joints)}
     title = f"{', '.join(clip.name for clip in clips)} ({skeleton.name}), quadbake"
-    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
-                           joint[skeleton.joint_names[0]]))
+    # The root carries the travel; with --root-motion pelvis, the pelvis does.
+    follow = [joint[skeleton.joint_names[0]], joint[skeleton.joint_names[skeleton.pelvis]]]
+    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts, follow))
 
 
 def write_onto(path: Path, skeleton, clips) -> None:
@@ -101,7 +104,7 @@ def write_onto(path: Path, skeleton, clips) -> None:
         contacts[leg.name] = (user.nodes[last], list(np.asarray(offset) / user.scale))
     title = f"{', '.join(clip.name for clip in clips)} ({user.path.name}), quadbake"
     _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
-                           user.nodes[skeleton.pelvis]))
+                           [user.nodes[skeleton.pelvis]]))
 
 
 def write_view(source: Path, path: Path) -> None:
@@ -137,6 +140,7 @@ def write_view(source: Path, path: Path) -> None:
     contacts = {leg: (nodes.index(name), [0.0, 0.0, 0.0])
                 for leg, name in zip(LEG_NAMES, names) if name in nodes}
     skins = document.get("skins") or []
-    joints = skins[0].get("joints") or [] if skins and isinstance(skins[0], dict) else []
-    follow = nodes.index("root") if "root" in nodes else (joints[0] if joints else None)
+    joints = (skins[0].get("joints") or []) if skins and isinstance(skins[0], dict) else []
+    # quadbake's root and pelvis where it has them, else the skin's first joint.
+    follow = [nodes.index(name) for name in ("root", "pelvis") if name in nodes] or joints[:1]
     _write_page(path, page(data, f"{source.name}, quadbake", contacts, follow))

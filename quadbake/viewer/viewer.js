@@ -4,7 +4,9 @@
 // The page's JSON (quadbake/export/html.py) says what the file alone does not:
 //   contacts: {leg: {node: glTF node index, offset: [x, y, z] in that node's frame, file units}}
 //             the ground contact of each leg (hoof or paw), for the hoof prints;
-//   follow:   the glTF node index the camera follows (the skeleton's root), or null;
+//   follow:   glTF node indices the camera may follow, in order of preference (the skeleton's
+//             root, then its pelvis): each clip follows the first that travels in it (the
+//             pelvis carries the motion of `--root-motion pelvis`);
 //   title:    the page's heading.
 // Footfalls come from each animation's extras.footfalls: {leg: [[down_s, up_s], ...]}, times
 // from the clip's start; a stance across a looping clip's seam lifts off before it lands.
@@ -57,7 +59,7 @@
   new ResizeObserver(resize).observe(view);
   resize();
 
-  let gltf = null, mixer = null, action = null, contacts = [], follow = null;
+  let gltf = null, mixer = null, action = null, contacts = [], follow = null, followable = [];
   let body = [];                 // the file's meshes, to hide for the tests' measure
   let ground = 0, size = 1;      // ground height and the body's height (file units)
   let decor = new T.Group();     // the current clip's grid, ground and hoof prints
@@ -100,13 +102,14 @@
     return power * (share < 1.5 ? 1 : share < 3.5 ? 2 : 5);
   }
 
-  // The grid, the ground and the hoof prints of clip `index`, measured by playing it.
+  // The grid, the ground and the hoof prints of clip `index`, measured by playing it (null: a
+  // file without animations, its ground under its lowest point).
   function buildDecor(index) {
     scene.remove(decor);
     decor = new T.Group();
     prints = [];
-    const clip = gltf.animations[index];
-    const footfalls = footfallsOf(clip);
+    const clip = index === null ? { duration: 0 } : gltf.animations[index];
+    const footfalls = index === null ? {} : footfallsOf(clip);
     const spots = [];
     for (const [leg, , colour] of LEGS) {
       const contact = contacts.find((c) => c.leg === leg);
@@ -121,10 +124,13 @@
     // The ground: where planted contacts stand (quadbake's at 0); else the body's lowest point.
     pose(0);
     ground = spots.length ? Math.min(...spots.map((s) => s.at.y)) : boundsNow().min.y;
-    const start = followPoint(), ends = [start.clone()];
     api.duration = clip.duration;
-    pose(clip.duration);
-    ends.push(followPoint());
+    // Follow the first node that travels in this clip (more than a hundredth of the body's
+    // height), else the first; `ends`: where it starts and ends.
+    const at = (node, time) => { pose(time); return node.getWorldPosition(new T.Vector3()); };
+    follow = followable.find((node) => at(node, 0).distanceTo(at(node, clip.duration))
+                                       > 0.01 * size) || followable[0] || null;
+    const ends = [0, clip.duration].map((time) => { pose(time); return followPoint(); });
     const travel = ends[0].distanceTo(ends[1]);
     const step = niceStep(size / 2);
     const extent = Math.ceil((travel + 6 * size) / step) * step;
@@ -300,6 +306,8 @@
 
   Object.assign(api, {
     select, seek,
+    camera: () => camera.position.toArray(),
+    following: () => (follow ? follow.name : null),
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     // What is drawn: the body (the file's meshes) and the grid, ground and prints.
@@ -321,13 +329,17 @@
     return Promise.all([
       Promise.all(Object.entries(nodes).map(([leg, c]) => gltf.parser.getDependency(
         "node", c.node).then((node) => ({ leg, node, offset: new T.Vector3(...c.offset) })))),
-      page.follow === null || page.follow === undefined ? null
-        : gltf.parser.getDependency("node", page.follow),
+      Promise.all((page.follow || []).map((index) => gltf.parser.getDependency("node", index))),
     ]).then(([found, followed]) => {
       contacts = found;
-      follow = followed;
-      if (!gltf.animations.length) {
-        fail("this file has no animation to play");
+      followable = followed;
+      if (!gltf.animations.length) {  // a model alone: shown still, said so
+        message.textContent = "This file has no animation to play.";
+        size = Math.max(1e-6, boundsNow().getSize(new T.Vector3()).y);
+        buildDecor(null);
+        frame();
+        renderer.render(scene, camera);
+        api.ready = true;
         return;
       }
       gltf.animations.forEach((clip, index) => {

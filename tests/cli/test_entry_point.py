@@ -54,7 +54,7 @@ def test_two_bakes_are_byte_identical(tmp_path, suffix):
 
 def test_an_installed_wheel_finds_its_presets_and_skeletons_by_name(tmp_path):
     """Built and installed apart from the checkout, `--gait amble` and the dog's
-    `--skeleton dog --gait trot` still resolve."""
+    `--skeleton dog --gait trot` still resolve, and a viewer page finds its three.js."""
     wheels = tmp_path / "wheels"
     # With the dev extras' hatchling: no build environment to make (2 s) on every run.
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
@@ -68,13 +68,16 @@ def test_an_installed_wheel_finds_its_presets_and_skeletons_by_name(tmp_path):
     code = ("import quadbake, sys; from quadbake import cli; "
             "print(quadbake.__file__, file=sys.stderr); cli.main()")
     for asked, output in ((["--gait", "amble", "--skeleton", "horse"], "horse.glb"),
-                          (["--gait", "trot", "--skeleton", "dog"], "dog.glb")):
+                          (["--gait", "trot", "--skeleton", "dog"], "dog.glb"),
+                          (["--gait", "trot"], "trot.html")):  # the viewer's files ship too
         done = subprocess.run([sys.executable, "-c", code, *asked, "-o", output],
                               capture_output=True, text=True, cwd=tmp_path, env=environment,
                               timeout=120)
         assert done.returncode == 0, done.stderr
         assert done.stderr.splitlines()[0].startswith(str(site))
         assert (tmp_path / output).is_file()
+    page = (tmp_path / "trot.html").read_text(encoding="utf-8")
+    assert "QUADBAKE_THREE" in page and "quadbakeViewer" in page and "MIT License" in page
 
 
 def _threads_after(code: str, blas_threads: str | None) -> int:

@@ -157,3 +157,75 @@ def test_the_page_fits_a_small_window(tmp_path, width, height):
     seen = open_page(page, tmp_path, width=width, height=height,
                      shots=[{"name": "small", "clip": 0, "time": 0.2}])
     assert pixels(seen["shots"]["small"]).shape[:2] == (height, width)
+
+
+@pytest.mark.parametrize("root_motion, followed", [("travel", "root"), ("pelvis", "pelvis"),
+                                                    ("in_place", "root")])
+def test_the_controls_pause_pick_a_clip_scrub_and_follow(tmp_path, root_motion, followed):
+    """The page's own controls, clicked and dragged: Pause stops the clock, the selector picks
+    the clip, the scrubber seeks, Follow carries the camera with whatever travels (the root,
+    or the pelvis under --root-motion pelvis) and, unticked, leaves it where it is."""
+    clips = [baked("walk", root_motion=root_motion).clip,
+             baked("trot", root_motion=root_motion).clip]
+    page = tmp_path / "horse.html"
+    export.write(page, horse(), clips)
+    ui = open_page(page, tmp_path, ui=True)["ui"]
+    first, second = ui["paused"]
+    assert first["button"] == "Play" and first["time"] == second["time"]
+    trot = clips[1]
+    duration = float(trot.times[-1] - trot.times[0])
+    assert ui["selected"]["clip"] == 1 and ui["selected"]["duration"] == pytest.approx(duration)
+    assert ui["selected"]["following"] == followed
+    assert ui["early"]["time"] == pytest.approx(0.1 * duration, abs=1e-3)
+    assert ui["late"]["time"] == pytest.approx(0.9 * duration, abs=1e-3)
+    # Followed, the camera moved forward (+Z) as far as the followed joint did.
+    joint = horse().index(followed)
+    played = playback.sample(trot.times, trot.local_translations, trot.local_rotations,
+                             np.array([ui["early"]["time"], ui["late"]["time"]]))
+    positions, _ = kinematics.forward_kinematics(horse().parents, *played)
+    travel = positions[1, joint] - positions[0, joint]
+    moved = np.array(ui["late"]["camera"]) - np.array(ui["early"]["camera"])
+    assert np.abs(moved[[0, 2]] - travel[[0, 2]]).max() < 1e-3 and moved[1] == 0
+    if root_motion != "in_place":
+        assert travel[2] > 1.0
+    assert ui["unfollowed"]["camera"] == ui["late"]["camera"]
+    assert ui["playing"]["button"] == "Pause"
+    assert ui["playing"]["time"] != ui["unfollowed"]["time"]
+
+
+LEG_ROWS = {"hind_left": (0xd0, 0x80, 0x3a), "front_left": (0xe0, 0xc0, 0x50),
+            "front_right": (0x58, 0xb8, 0xd8), "hind_right": (0x6a, 0x78, 0xe0)}
+TRACK = (0x3a, 0x41, 0x4b)
+
+
+def test_the_footfall_diagram_draws_each_legs_stances(tmp_path):
+    """Under the view, a bar per leg (left hind, left fore, right fore, right hind, each in its
+    prints' colour) filled while the hoof is down: read off the screenshot at the middle of every
+    stance and every swing of the gallop (its layout: 96 px high at the page's foot, bars from
+    x = 40 to 12 px from the right over the clip's length, rows 18 px from 6 px down)."""
+    clip = baked("gallop").clip
+    duration = float(clip.times[-1] - clip.times[0])
+    page = tmp_path / "gallop.html"
+    export.write(page, horse(), [clip])
+    seen = open_page(page, tmp_path, shots=[{"name": "diagram", "clip": 0, "time": 0.0}])
+    picture = np.round(pixels(seen["shots"]["diagram"]) * 255).astype(int)
+    height, width = picture.shape[:2]
+    for row, (leg, colour) in enumerate(LEG_ROWS.items()):
+        y = height - 96 + 6 + 18 * row + 9
+        for down, up in clip.metadata["footfalls"][leg]:
+            stance = (up - down) % duration
+            for time, expected in (((down + stance / 2) % duration, colour),
+                                   ((up + (duration - stance) / 2) % duration, TRACK)):
+                x = int(round(40 + (width - 52) * time / duration))
+                assert np.abs(picture[y, x] - expected).max() <= 3, (leg, time, picture[y, x])
+
+
+def test_view_shows_a_model_with_no_animation_still(tmp_path):
+    """A file with a mesh and no animation: no clip to offer, the model framed, no error."""
+    source = tmp_path / "horse.glb"
+    export.write(source, horse(), [])  # the proxy and its skin alone
+    page = api.view(source, tmp_path / "horse.html")
+    seen = open_page(page, tmp_path, shots=[{"name": "still", "clip": None},
+                                            {"name": "empty", "clip": None, "body": False}])
+    assert seen["clips"] == seen["options"] == []
+    assert sensible(body_share(seen, "still", "empty")), body_share(seen, "still", "empty")

@@ -6,12 +6,15 @@
 //
 // STEPS_JSON: {"width": px, "height": px, "shots": [{"name", "clip", "time", "body": bool}],
 //              "play_ms": ms (let the page play that long, screenshots before and after),
-//              "prints": clip index (the hoof prints the page laid for that clip)}
-// Each shot pauses the page on that clip and time and saves OUT_FOLDER/<name>.png; with
+//              "prints": clip index (the hoof prints the page laid for that clip),
+//              "ui": true (work the controls: pause, pick the last clip, scrub, unfollow)}
+// Each shot pauses the page on that clip (null: none, for a file without animations) and time
+// and saves OUT_FOLDER/<name>.png; with
 // "body": false the file's meshes are hidden (the tests' measure of the body's share).
 // Prints {"console": [...], "page_errors": [...], "requests": [...], "ready", "error",
 //         "clips": [...], "options": [...] (the clip selector's), "played": {"before", "after"},
-//         "prints": [[leg, down_s, up_s, x, y, z], ...], "shots": {name: path}}.
+//         "prints": [[leg, down_s, up_s, x, y, z], ...], "shots": {name: path},
+//         "ui": {step: {time, clip, duration, camera, following, button}}}.
 import { chromium } from "playwright-core";
 import { execFileSync } from "node:child_process";
 import { resolve } from "node:path";
@@ -64,12 +67,47 @@ try {
       return window.quadbakeViewer.prints;
     }, steps.prints);
   }
+  if (state.ready && steps.ui) {
+    // The controls as a user works them: the button pauses (the clock stops), the selector
+    // picks the last clip, the scrubber seeks, and Follow moves the camera with the animal.
+    const viewer = () => page.evaluate(() => ({
+      time: window.quadbakeViewer.time, clip: window.quadbakeViewer.clip,
+      duration: window.quadbakeViewer.duration, camera: window.quadbakeViewer.camera(),
+      following: window.quadbakeViewer.following(),
+      button: document.querySelector("#play").textContent,
+    }));
+    const scrub = (value) => page.$eval("#scrub", (element, to) => {
+      element.value = String(to);
+      element.dispatchEvent(new Event("input"));
+    }, value);
+    const ui = {};
+    await page.click("#play");
+    ui.paused = [await viewer()];
+    await page.waitForTimeout(300);
+    ui.paused.push(await viewer());
+    const last = state.clips.length - 1;
+    await page.selectOption("#clip", String(last));
+    ui.selected = await viewer();
+    await scrub(0.1 * ui.selected.duration);
+    ui.early = await viewer();
+    await scrub(0.9 * ui.selected.duration);
+    ui.late = await viewer();
+    await page.click("#follow");  // off
+    await scrub(0.1 * ui.selected.duration);
+    ui.unfollowed = await viewer();
+    await page.click("#play");
+    await page.waitForTimeout(300);
+    ui.playing = await viewer();
+    seen.ui = ui;
+  }
   for (const shot of (state.ready ? steps.shots || [] : [])) {
     await page.evaluate(({ clip, time, body }) => {
       const viewer = window.quadbakeViewer;
-      viewer.pause();
-      if (viewer.clip !== clip) viewer.select(clip);
-      viewer.seek(time);
+      if (clip !== null) {  // null: a file without animations, as it stands
+        viewer.pause();
+        if (viewer.clip !== clip) viewer.select(clip);
+        viewer.seek(time);
+      }
       viewer.show({ body: body !== false });
     }, shot);
     const path = `${out}/${shot.name}.png`;

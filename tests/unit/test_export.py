@@ -9,7 +9,7 @@ import sys
 import pytest
 
 
-FORMATS = ("glb", "gltf", "usda", "usdc", "usdz", "bvh")
+FORMATS = ("glb", "gltf", "usda", "usdc", "usdz", "bvh", "html")
 
 
 @pytest.mark.parametrize("suffix", FORMATS)
@@ -23,7 +23,8 @@ def test_two_bakes_give_byte_identical_files(tmp_path, cli_run, suffix):
     assert contents[0] == contents[1]
 
 
-@pytest.mark.parametrize("suffix, wants_pxr", [("glb", False), ("bvh", False), ("usdc", True)])
+@pytest.mark.parametrize("suffix, wants_pxr", [("glb", False), ("bvh", False), ("html", False),
+                                             ("usdc", True)])
 def test_only_usd_bakes_import_usd_core(tmp_path, suffix, wants_pxr):
     code = ("import sys\nfrom quadbake import cli\ntry:\n"
             f"    cli.main(['--gait', 'walk', '-o', {str(tmp_path / ('x.' + suffix))!r}])\n"

@@ -40,7 +40,7 @@ def test_the_page_holds_the_glb_the_gltf_writer_writes_and_the_hooves(tmp_path):
     assert {leg: names[item["node"]] for leg, item in data["contacts"].items()} == {
         "front_left": "front_hoof_l", "front_right": "front_hoof_r",
         "hind_left": "hind_hoof_l", "hind_right": "hind_hoof_r"}
-    assert names[data["follow"]] == "root"
+    assert [names[node] for node in data["follow"]] == ["root", "pelvis"]
 
 
 def test_the_page_is_self_contained_and_carries_threes_licence(tmp_path):
@@ -90,7 +90,7 @@ def test_a_rigs_page_points_at_its_own_hoof_nodes(tmp_path):
     assert names[data["contacts"]["hind_right"]["node"]] == "hind_hoof_r"
     for item in data["contacts"].values():  # quadbake's hooves are their own contacts
         assert max(map(abs, item["offset"])) < 1e-6
-    assert names[data["follow"]] == "pelvis"
+    assert [names[node] for node in data["follow"]] == ["pelvis"]
 
 
 def test_view_writes_a_page_for_an_embedded_gltf(tmp_path, cli_run):
