@@ -48,10 +48,11 @@ def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
     for name in ("three", "viewer"):
         if "</script" in parts[name].lower():
             raise OSError(5, f"the viewer's {name} script holds '</script'")
-    revision = parts["three"].split('REVISION="', 1)[-1].split('"', 1)[0][:8] or "?"
+    # The bundle's first line: "// three 0.187.0: ..." (tests/tools/bundle_three.mjs).
+    version = parts["three"].split("\n", 1)[0].split(" ")[2].rstrip(":")
     fields = {"@GENERATOR@": f"quadbake {__version__}", "@TITLE@": _escape(title),
               "@PAGE_JSON@": page_json, "@GLTF_BASE64@": base64.b64encode(gltf).decode("ascii"),
-              "@THREE_REVISION@": f"r{revision}", "@THREE_LICENSE@": _escape(parts["licence"]),
+              "@THREE_VERSION@": version, "@THREE_LICENSE@": _escape(parts["licence"]),
               "@THREE@": parts["three"], "@VIEWER@": parts["viewer"]}
     # Only the template's own fields are filled: no field's text is searched for another's.
     return re.sub(r"@[A-Z0-9_]+@", lambda match: fields.get(match.group(0), match.group(0)),

@@ -7,13 +7,16 @@
 // An IIFE setting the global QUADBAKE_THREE, not an ES module: a single HTML file cannot import
 // one script element's module from another, and a global needs no module loader.
 import { build } from "esbuild";
-import { copyFileSync } from "node:fs";
+import { copyFileSync, readFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const folder = process.argv[2];
+const three = JSON.parse(readFileSync(join(here, "node_modules", "three", "package.json")));
 await build({
+  // The first line names what it is: the viewer page reads the version from it.
+  banner: { js: `// three ${three.version}: core, GLTFLoader, OrbitControls. MIT licence: three.LICENSE` },
   entryPoints: [join(here, "three_bundle.js")],
   bundle: true, format: "iife", globalName: "QUADBAKE_THREE", minify: true,
   legalComments: "none", target: "es2020", logLevel: "warning",
