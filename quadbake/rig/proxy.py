@@ -159,7 +159,7 @@ def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
         tubes.append(("tail", _tail(skeleton, positions, shape, scale)))
     for leg in skeleton.legs:
         tubes.append(("leg", _leg(skeleton, leg, positions, shape, scale)))
-    parts = [_sweep(stations, AROUND[kind], skeleton.joint_count, scale, ground)
+    parts = [_sweep(stations, AROUND[kind], skeleton.joint_count, ground)
              for kind, (stations, ground) in tubes]
     offsets = np.cumsum([0] + [len(part[0]) for part in parts])
     points = np.concatenate([part[0] for part in parts])
@@ -231,8 +231,8 @@ def _trunk(skeleton: Skeleton, positions, shape: Shape, scale: float):
     front = _tip(skeleton, positions, chest)
     points = [positions[skeleton.pelvis] - shape.rump * scale * forward,
               *[positions[joint] for joint in joints], front + shape.breast * scale * forward]
-    shares = np.clip((np.array(_shares(points)) - _shares(points)[1])
-                     / (_shares(points)[-2] - _shares(points)[1]), 0.0, 1.0)
+    along = np.array(_shares(points))  # the profile's shares run from the pelvis to the chest
+    shares = np.clip((along - along[1]) / (along[-2] - along[1]), 0.0, 1.0)
     rows = [_profile(shape.trunk, share) for share in shares]
     rows[0] = (rows[0][0], 0.8 * rows[0][1], 0.8 * rows[0][2])   # the rump rounds off
     rows[-1] = (rows[-1][0] * 1.15, 0.7 * rows[-1][1], 0.65 * rows[-1][2])  # the breast, lower
@@ -334,7 +334,7 @@ def _catmull_rom(points: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray
     return np.concatenate(samples), np.concatenate(spans), np.concatenate(shares)
 
 
-def _sweep(stations: list[_Station], around: int, joint_count: int, scale: float,
+def _sweep(stations: list[_Station], around: int, joint_count: int,
            ground: float | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A closed tube through the stations: positions (V, 3), weights (V, J) dense, triangles
     (T, 3). Sections in a bend (between a joint's stations) are more, in a rigid middle none."""
@@ -362,21 +362,18 @@ def _sweep(stations: list[_Station], around: int, joint_count: int, scale: float
     # line), then the sections are set square to the dropped line.
     line = line - drop[:, None] * _frames(line, section)[2]
     tangent, across, up = _frames(line, section)
-    # Rounded ends: sections shrinking as a quarter ellipse, then a pole, at each end.
-    rings_at, rings_radii, rings_weights, frames = [], [], [], []
-    for end, sign in ((0, -1.0), (len(line) - 1, 1.0)):
+    # Rounded ends: sections shrinking as a quarter ellipse toward a pole at each end, reaching
+    # out along the tangent as far as the end's mean radius.
+    angles = np.arange(1, CAP_RINGS + 1) / (CAP_RINGS + 1) * (np.pi / 2)
+    caps = []
+    for end, sign, order in ((0, -1.0, angles[::-1]), (len(line) - 1, 1.0, angles)):
         reach = float(np.mean(section[end]))
-        angles = np.arange(1, CAP_RINGS + 1) / (CAP_RINGS + 1) * (np.pi / 2)
-        order = angles[::-1] if sign < 0 else angles
-        for angle in order:
-            rings_at.append((end, line[end] + sign * np.sin(angle) * reach * tangent[end],
-                             np.cos(angle) * section[end]))
-    start_caps = [ring for ring in rings_at if ring[0] == 0]
-    end_caps = [ring for ring in rings_at if ring[0] != 0]
-    centres_all = np.concatenate([[r[1] for r in start_caps], line, [r[1] for r in end_caps]])
-    radii_all = np.concatenate([[r[2] for r in start_caps], section, [r[2] for r in end_caps]])
-    source = np.concatenate([[0] * len(start_caps), np.arange(len(line)),
-                             [len(line) - 1] * len(end_caps)])
+        caps.append((line[end] + sign * reach * np.sin(order)[:, None] * tangent[end],
+                     np.cos(order)[:, None] * section[end], np.full(CAP_RINGS, end)))
+    (start_at, start_radii, start_source), (end_at, end_radii, end_source) = caps
+    centres_all = np.concatenate([start_at, line, end_at])
+    radii_all = np.concatenate([start_radii, section, end_radii])
+    source = np.concatenate([start_source, np.arange(len(line)), end_source])
     theta = 2.0 * np.pi * np.arange(around) / around
     ring_points = (centres_all[:, None]
                    + across[source][:, None] * (radii_all[:, :1, None] * np.cos(theta)[:, None])
