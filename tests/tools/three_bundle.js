@@ -3,10 +3,9 @@
 // an IIFE) into quadbake/viewer/three.min.js; a test checks the shipped bundle equals what this
 // file and the pinned npm packages give.
 export {
-  AnimationMixer, Box3, CanvasTexture, CircleGeometry, Clock, Color, DirectionalLight,
-  GridHelper, Group, HemisphereLight, LoopRepeat, Mesh, MeshBasicMaterial,
-  MeshStandardMaterial, PerspectiveCamera, PlaneGeometry, REVISION, SRGBColorSpace, Scene,
-  Vector3, WebGLRenderer,
+  AnimationMixer, Box3, CircleGeometry, Color, DirectionalLight, GridHelper, Group,
+  HemisphereLight, LoopRepeat, Mesh, MeshBasicMaterial, MeshStandardMaterial,
+  PerspectiveCamera, PlaneGeometry, Scene, Vector3, WebGLRenderer,
 } from "three";
 export { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 export { OrbitControls } from "three/addons/controls/OrbitControls.js";
