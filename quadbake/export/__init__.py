@@ -31,6 +31,8 @@ FORMATS = {
     "usdc": Format("quadbake.export.usd", False),
     "usdz": Format("quadbake.export.usd", False),
     "bvh": Format("quadbake.export.bvh", False),
+    # A viewer page: the glb, three.js and a player in one self-contained file.
+    "html": Format("quadbake.export.html", True),
 }
 
 
@@ -97,6 +99,9 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
         if name in ("glb", "gltf"):  # into the rig's own file
             from .gltf import write_onto
             write_onto(path, skeleton, clips, name)
+            return
+        if name == "html":  # the rig's own file, as glb, in a viewer page
+            import_writer(name).write_onto(path, skeleton, clips)
             return
         if name in ("usda", "usdc", "usdz"):  # with the rig's own meshes, read from its file
             body = skeleton.rig_file.body(skeleton)

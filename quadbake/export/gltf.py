@@ -114,22 +114,23 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
         nodes.append(node)
 
     proxy = proxy_mesh(skeleton)
-    influences = np.zeros((len(proxy.joints), 4))
-    influences[:, 0] = proxy.joints
-    weights = np.zeros((len(proxy.joints), 4))
-    weights[:, 0] = 1.0
     index_type = _UNSIGNED_SHORT if len(proxy.positions) < 65536 else _UNSIGNED_INT
     attributes = {
         "POSITION": blob.add(proxy.positions, _FLOAT, _ARRAY_BUFFER, bounds=True),
         "NORMAL": blob.add(proxy.normals, _FLOAT, _ARRAY_BUFFER),
-        "JOINTS_0": blob.add(influences, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
+        "JOINTS_0": blob.add(proxy.joints, _UNSIGNED_BYTE if joints < 256 else _UNSIGNED_SHORT,
                              _ARRAY_BUFFER),
-        "WEIGHTS_0": blob.add(weights, _FLOAT, _ARRAY_BUFFER),
+        "WEIGHTS_0": blob.add(proxy.weights, _FLOAT, _ARRAY_BUFFER),
     }
     indices = blob.add(proxy.triangles.reshape(-1), index_type, _ELEMENT_ARRAY_BUFFER,
                        bounds=True)
     mesh = {"name": mesh_name,
-            "primitives": [{"attributes": attributes, "indices": indices, "mode": 4}]}
+            "primitives": [{"attributes": attributes, "indices": indices, "mode": 4,
+                            "material": 0}]}
+    # A neutral matte grey-brown (glTF's default material is white metal, which renders black
+    # without an environment map).
+    material = {"name": mesh_name, "pbrMetallicRoughness": {
+        "baseColorFactor": [0.62, 0.56, 0.5, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.85}}
     # glTF matrices are column-major: the transpose of the row-major matrix, flattened.
     matrices = np.swapaxes(inverse_bind_matrices(skeleton), -1, -2).reshape(joints, 16)
     skin = {"name": armature_name, "joints": list(range(first_joint, first_joint + joints)),
@@ -167,7 +168,8 @@ def build(skeleton: Skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int
         "asset": {"version": "2.0", "generator": f"quadbake {__version__}"},
         "scene": 0,
         "scenes": [{"name": skeleton.name, "nodes": [mesh_node, armature_node]}],
-        "nodes": nodes, "meshes": [mesh], "skins": [skin], "animations": animations,
+        "nodes": nodes, "meshes": [mesh], "materials": [material], "skins": [skin],
+        "animations": animations,
         "accessors": blob.accessors, "bufferViews": blob.views,
         "buffers": [{"byteLength": blob.length}],
     }
@@ -189,22 +191,33 @@ def _write_document(path: Path, document: dict, parts: list[bytes], length: int,
         text = json.dumps(document, indent=2, allow_nan=False) + "\n"
         write_atomically(path, lambda temporary: temporary.write_text(text, encoding="utf-8"))
         return
-    # GLB: header, then a JSON chunk padded with spaces and a BIN chunk padded with zeros, each
-    # 4-byte aligned; the buffer is written part by part, never joined.
+    # The buffer is written part by part, never joined.
+    head = _glb_head(document, length)
+
+    def write_glb(temporary: Path) -> None:
+        with open(temporary, "wb") as out:
+            out.write(head)
+            for part in parts:
+                out.write(part)
+    write_atomically(path, write_glb)
+
+
+def _glb_head(document: dict, length: int) -> bytes:
+    """A GLB's bytes before its buffer: the header, then a JSON chunk padded with spaces, then
+    the BIN chunk's header (its `length` bytes follow, zero-padded to 4), each 4-byte aligned."""
     document["buffers"][0].pop("uri", None)
     text = json.dumps(document, separators=(",", ":"), allow_nan=False).encode("utf-8")
     text += b" " * (-len(text) % 4)
     total = 12 + 8 + len(text) + 8 + length
+    return (struct.pack("<4sII", _GLB_MAGIC, _GLB_VERSION, total)
+            + struct.pack("<I4s", len(text), _JSON_CHUNK) + text
+            + struct.pack("<I4s", length, _BIN_CHUNK))
 
-    def write_glb(temporary: Path) -> None:
-        with open(temporary, "wb") as out:
-            out.write(struct.pack("<4sII", _GLB_MAGIC, _GLB_VERSION, total))
-            out.write(struct.pack("<I4s", len(text), _JSON_CHUNK))
-            out.write(text)
-            out.write(struct.pack("<I4s", length, _BIN_CHUNK))
-            for part in parts:
-                out.write(part)
-    write_atomically(path, write_glb)
+
+def glb_bytes(document: dict, parts: list[bytes], length: int) -> bytes:
+    """A document (JSON-ready) and its one buffer, given as parts, as the bytes of a .glb: what
+    write() would write (the viewer page embeds them)."""
+    return b"".join([_glb_head(document, length), *parts])
 
 
 def open_document(path: Path):
@@ -353,6 +366,12 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
     everything it had, its JSON kept key for key and its buffer byte for byte, and one
     animation per clip keyed on its own joint nodes, in the file's units and frames (the clips'
     placement undone), appended."""
+    _write_document(path, *build_onto(skeleton, clips), format_name)
+
+
+def build_onto(skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
+    """write_onto's document (JSON-ready), its binary buffer as parts, and the buffer's
+    length."""
     user = skeleton.rig_file
     document = _raw_json(user.path)
     _, blob = open_document(user.path)
@@ -418,4 +437,4 @@ def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb"
         accessors.append(accessor)
     parts = [blob, b"\0" * (-len(blob) % 4), *appended.parts]
     document["buffers"][0]["byteLength"] = appended.length
-    _write_document(path, document, parts, appended.length, format_name)
+    return document, parts, appended.length

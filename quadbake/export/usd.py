@@ -115,10 +115,9 @@ def build(skeleton: Skeleton, clip: Clip, body: Body | None = None) -> Usd.Stage
     skel_binding.CreateAnimationSourceRel().SetTargets([animation.GetPath()])
 
     if body is None:
-        proxy = proxy_mesh(skeleton)
-        count = len(proxy.joints)
+        proxy = proxy_mesh(skeleton)  # up to four joints a vertex, as glTF's JOINTS_0
         _mesh(stage, root_path.AppendChild("Proxy"), skel, proxy.positions, proxy.normals,
-              proxy.triangles, proxy.joints[:, None], np.ones((count, 1)))
+              proxy.triangles, proxy.joints, proxy.weights)
         return stage
     folder = root_path.AppendChild("Materials")
     if body.materials:

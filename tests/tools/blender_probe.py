@@ -9,7 +9,11 @@ tails in Blender's world space (Z up, metres) at each requested scene frame of t
 active action. With --meshes also "meshes": {object: {"uv_layers": [...], "base_colors":
 [[r, g, b, a] of each material's Principled BSDF]}} and "vertices": {frame: {object: [[x, y, z]
 of every vertex, deformed by its modifiers]}}. With --turns also "turns": {frame: {bone: 3 x 3
-rotation, world space, of the bone from its rest pose}}.
+rotation, world space, of the bone from its rest pose}}. Always "shapes": [...] too: for each
+mesh its vertex count, vertex groups, the most groups on one vertex, whether every face is
+shaded smooth, whether its edges all join two faces (closed), whether an armature deforms it,
+and its vertices as the armature deforms them at each frame ("posed": {frame: [[x, y, z], ...]},
+world space).
 """
 
 import json
@@ -80,4 +84,28 @@ if armatures:
                 result["vertices"][str(frame)][obj.name] = [
                     list(evaluated.matrix_world @ vertex.co) for vertex in deformed.vertices]
                 evaluated.to_mesh_clear()
+result["shapes"] = []
+for obj in (obj for obj in scene.objects if obj.type == "MESH"):
+    mesh = obj.data
+    edges = {}
+    for polygon in mesh.polygons:
+        for key in polygon.edge_keys:
+            edges[key] = edges.get(key, 0) + 1
+    seen = {"name": obj.name, "vertices": len(mesh.vertices),
+            "groups": sorted(group.name for group in obj.vertex_groups),
+            "most_groups": max((len([g for g in v.groups if g.weight > 0])
+                                for v in mesh.vertices), default=0),
+            "smooth": all(polygon.use_smooth for polygon in mesh.polygons),
+            "closed": all(count == 2 for count in edges.values()),
+            "armature": any(m.type == "ARMATURE" and m.object is not None
+                            for m in obj.modifiers),
+            "posed": {}}
+    for frame in frames:
+        whole = int(frame // 1)
+        scene.frame_set(whole, subframe=frame - whole)
+        evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+        data = evaluated.to_mesh()
+        seen["posed"][str(frame)] = [list(evaluated.matrix_world @ v.co) for v in data.vertices]
+        evaluated.to_mesh_clear()
+    result["shapes"].append(seen)
 print("QUADBAKE_PROBE " + json.dumps(result))
