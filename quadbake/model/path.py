@@ -10,7 +10,8 @@ leg's strides come out shorter than an outside leg's by the arc's geometry (its 
 1 - lateral / radius).
 
 Travel is measured along the ground: on a slope of angle a, a metre of travel rises sin(a) and
-goes cos(a) over the ground's plan. Beyond the track's ends the way goes on straight.
+goes cos(a) over the ground's plan. Beyond the track's ends the way goes on straight. A turn on
+the spot turns the body about a pivot instead (Path.pivot), its hooves stepping round it.
 """
 
 from __future__ import annotations
@@ -28,10 +29,10 @@ class Path:
     (G,) m, heading (G,) rad (left of +Z), slope (G,) rad (uphill +), all over one grid.
 
     A turn on the spot is a Path with a `pivot`, (x, z) m in the body's frame from its root:
-    the body turns about that point of the ground, and its "travel" is that of its hooves'
-    rest places round it, at `radius` m (so its hooves step as a walk's do): at travel s the
-    body has turned heading(s), and a hoof planted at travel s stands where its rest place is
-    with the body turned so."""
+    the body turns about that point of the ground, and its "travel" is that of its farthest
+    hoof's rest place round it (so its hooves step as a walk's do; timeline.spun): at travel s
+    the body has turned heading(s), and a hoof planted at travel s stands where its rest place
+    is with the body turned so."""
 
     travel: np.ndarray
     x: np.ndarray
@@ -65,7 +66,7 @@ class Path:
         spot)."""
         if self.pivot is not None:
             return LEVEL
-        if np.any(self.heading != self.heading[0]):  # turning on the level, climbing straight
+        if np.any(self.heading != self.heading[0]):  # a winding way: followed point by point
             return along_winding_way(self.x, self.z, self.height)
         return along_way(float(self.heading[0]), self.x, self.z, self.height,
                          float(np.tan(self.slope[0])), float(np.tan(self.slope[-1])))

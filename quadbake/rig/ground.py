@@ -10,6 +10,7 @@ way's at the way's nearest point.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -67,16 +68,23 @@ def along_way(heading: float, x: np.ndarray, z: np.ndarray, height: np.ndarray,
     return Ground(float(heading), distance, height, rise_before, rise_after)
 
 
-# Query points measured against a winding way's points at a time: bounds the working memory.
-_CHUNK = 2048
+# A winding way's points are kept about this far apart (m).
+SPACING = 0.025
+# Its spans are found near a point through cells of this side (m): a point's nearest span is
+# looked for in its own cell and the eight round it, so anything within a cell of the way (a
+# hoof is within half a metre of it) finds its own; a point farther off is measured against
+# every span.
+CELL = 1.5
+BEYOND_ENDS = 3.0  # m
+HEIGHT_WEIGHT = 0.3
 
 
 @dataclass(frozen=True)
 class WindingGround:
-    """The ground under a way that turns and climbs: its height (n,) m at
-    its points in plan (n, 2) m (x, z), the way level across. A point's ground is the way's at
-    the way's nearest point in plan; past either end, the way goes on straight, rising
-    `rise_before` / `rise_after` m a plan metre."""
+    """The ground under a way that turns and climbs: its height (n,) m at its points in plan
+    (n, 2) m (x, z), the way level across. A point's ground is the way's at the way's nearest
+    point in plan; past either end, the way goes on straight, rising `rise_before` /
+    `rise_after` m a plan metre."""
 
     plan: np.ndarray
     height: np.ndarray
@@ -85,39 +93,69 @@ class WindingGround:
 
     is_level = False
 
+    @cached_property
+    def _cells(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each span's cell key, sorted, and the spans in that order."""
+        keys = _cell_keys(self.plan[:-1])
+        order = np.argsort(keys, kind="stable")
+        return keys[order], order
+
     def under(self, points: np.ndarray) -> np.ndarray:
-        query = points[..., [0, 2]].reshape(-1, 2)
+        query = points.reshape(-1, 3)
         result = np.empty(len(query))
-        starts, ends = self.plan[:-1], self.plan[1:]
-        spans = ends - starts
-        lengths = np.maximum(np.sum(spans * spans, axis=-1), 1e-18)
-        for first in range(0, len(query), _CHUNK):
-            part = query[first:first + _CHUNK]
-            # Each point onto each span of the way, then the nearest (chunked: (P, n) arrays).
-            along = np.sum((part[:, None] - starts) * spans, axis=-1) / lengths
-            inside = np.clip(along, 0.0, 1.0)
-            # The first span reaches back and the last on beyond the way's ends.
-            inside[:, 0] = np.minimum(along[:, 0], 1.0)
-            inside[:, -1] = np.maximum(along[:, -1], 0.0)
-            foot = starts + inside[..., None] * spans
-            nearest = np.argmin(np.sum((part[:, None] - foot) ** 2, axis=-1), axis=1)
-            share = inside[np.arange(len(part)), nearest]
-            low, high = self.height[nearest], self.height[nearest + 1]
-            length = np.sqrt(lengths[nearest])
-            height = low + np.clip(share, 0.0, 1.0) * (high - low)
-            height += np.minimum(share, 0.0) * length * self.rise_before
-            height += np.maximum(share - 1.0, 0.0) * length * self.rise_after
-            result[first:first + _CHUNK] = height
+        keys, order = self._cells
+        cells, which = np.unique(_cell_keys(query[:, [0, 2]]), return_inverse=True)
+        for index, cell in enumerate(cells):
+            asked = np.flatnonzero(which == index)
+            near = [order[np.searchsorted(keys, cell + step, "left"):
+                          np.searchsorted(keys, cell + step, "right")] for step in _AROUND]
+            spans = np.concatenate(near)
+            if not len(spans):
+                spans = np.arange(len(self.plan) - 1)
+            result[asked] = self._over(query[asked], np.sort(spans))
         return result.reshape(points.shape[:-1])
+
+    def _over(self, query: np.ndarray, spans: np.ndarray) -> np.ndarray:
+        """The way's height (P,) under points (P, 3), on its nearest of `spans` (S,): nearest
+        in plan and, a little, in height, so that where a way winds over itself (a spiral
+        ramp's laps) each point finds the lap it is on."""
+        last = len(self.plan) - 2
+        starts, ends = self.plan[spans], self.plan[spans + 1]
+        steps = ends - starts
+        lengths = np.maximum(np.sum(steps * steps, axis=-1), 1e-18)
+        plan = query[:, None, [0, 2]]
+        along = np.sum((plan - starts) * steps, axis=-1) / lengths
+        # The first span reaches back and the last on beyond the way's ends (as far as
+        # BEYOND_ENDS m: a straight line drawn on from a winding way's end would pass other
+        # parts of it).
+        reach = BEYOND_ENDS / np.sqrt(lengths)
+        inside = np.clip(along, np.where(spans == 0, -reach, 0.0),
+                         np.where(spans == last, 1.0 + reach, 1.0))
+        low, high = self.height[spans], self.height[spans + 1]
+        length = np.sqrt(lengths)
+        height = (low + np.clip(inside, 0.0, 1.0) * (high - low)
+                  + np.minimum(inside, 0.0) * length * self.rise_before
+                  + np.maximum(inside - 1.0, 0.0) * length * self.rise_after)
+        foot = starts + inside[..., None] * steps
+        # Height counts HEIGHT_WEIGHT as much as plan: enough to tell laps metres apart, too
+        # little to pull a swinging hoof's ground far along the way toward its own height
+        # (0.3 m up a 8 degree way: half a millimetre).
+        apart = np.sum((plan - foot) ** 2, axis=-1) + (
+            HEIGHT_WEIGHT * (query[:, 1:2] - height)) ** 2
+        return height[np.arange(len(query)), np.argmin(apart, axis=1)]
 
     def heights(self, points: np.ndarray) -> np.ndarray:
         return points[..., 1] - self.under(points)
 
 
-# A winding way keeps a point every this (m), or few enough points that a chunk of queries
-# against all of them stays small (WAY_POINTS).
-SPACING = 0.05
-WAY_POINTS = 4000
+# Cell keys: x and z cells in one integer (cells to a million either way).
+_ROW = 2 ** 21
+_AROUND = [dx * _ROW + dz for dx in (-1, 0, 1) for dz in (-1, 0, 1)]
+
+
+def _cell_keys(plan: np.ndarray) -> np.ndarray:
+    cells = np.floor(plan / CELL).astype(np.int64) + _ROW // 2
+    return cells[..., 0] * _ROW + cells[..., 1]
 
 
 def along_winding_way(x: np.ndarray, z: np.ndarray, height: np.ndarray) -> WindingGround | Ground:
@@ -129,8 +167,7 @@ def along_winding_way(x: np.ndarray, z: np.ndarray, height: np.ndarray) -> Windi
     plan = np.stack([x, z], axis=-1)
     steps = np.linalg.norm(np.diff(plan, axis=0), axis=-1)
     walked = np.concatenate([[0.0], np.cumsum(steps)])
-    spacing = max(SPACING, walked[-1] / WAY_POINTS)
-    keep = np.concatenate([[True], np.diff(np.floor(walked / spacing)) > 0])
+    keep = np.concatenate([[True], np.diff(np.floor(walked / SPACING)) > 0])
     keep[-1] = True
     plan, height, walked = plan[keep], height[keep], walked[keep]
     distinct = np.concatenate([[True], np.diff(walked) > 1e-9])
