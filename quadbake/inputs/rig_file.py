@@ -213,38 +213,7 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         skeleton = retargeted(rig, contacts, in_plane=False)
     except Unfit as unfit:
         raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
-    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift),
-                   stance_drop=stance_drop(skeleton.canonical))
-
-
-def _straightness(canonical: Skeleton) -> list[tuple[bool, float, float]]:
-    """Per leg: fore or hind, its rest reach from the humerus or femur to its contact, and the
-    length of its segments (m)."""
-    positions = canonical.rest_model[0]
-    legs = []
-    for leg in canonical.legs:
-        chain = leg.joints[1:] if leg.is_fore else leg.joints
-        length = sum(float(np.linalg.norm(positions[b] - positions[a]))
-                     for a, b in zip(chain[:-1], chain[1:]))
-        legs.append((leg.is_fore, float(np.linalg.norm(positions[chain[-1]]
-                                                        - positions[chain[0]])), length))
-    return legs
-
-
-def stance_drop(canonical: Skeleton) -> float:
-    """How far (m) to carry a rig's trunk below its rest height so that no leg stands
-    straighter (its reach over its segments' length) than the bundled skeleton of its species
-    (the horse's where it has none) stands its own: a rig standing straighter (Rigify's horse,
-    0.95 against 0.91 fore and 0.85 hind) has no reach left for a stance's ends."""
-    from . import skeleton_file
-    from .resources import find_skeleton, names, skeletons_folder
-    model = canonical.species if canonical.species in names(skeletons_folder()) else "horse"
-    bundled = skeleton_file.load(find_skeleton(model))
-    straightest = {fore: max(reach / length for is_fore, reach, length
-                             in _straightness(getattr(bundled, "canonical", None) or bundled)
-                             if is_fore == fore) for fore in (True, False)}
-    return max([0.0] + [reach - straightest[fore] * length
-                        for fore, reach, length in _straightness(canonical)])
+    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift))
 
 
 def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None = None,

@@ -17,6 +17,7 @@ from ..errors import QuadbakeError
 from ..rig import quat
 from ..rig.clip import frozen
 from ..rig.legs import FORE_CHAIN, HIND_CHAIN, LEG_NAMES
+from ..rig.reach import stance_reach
 from ..rig.retarget import Unfit, check_leg, retargeted
 from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
 from .yaml_reader import REQUIRED, Field, Located, Reader, read_yaml
@@ -222,8 +223,9 @@ def _tagged_leg(reader: Reader, node: Located, key: str, roles: tuple[str, ...],
 def fit(gait, rig: Skeleton):
     """The gait (a GaitSpec or Sequence) carried to `rig`'s size from the size of the skeleton
     each of its specs names (model/speed.to_size): a walk set for the bundled horse walks a pony
-    by its own hip height. A spec baked on the skeleton it names is left as it is. A user's rig
-    whose legs stand straighter than the model's is carried lower (its stance_drop)."""
+    by its own hip height. A spec baked on the skeleton it names is left as it is. On a user's
+    rig (a glTF file), each spec's trunk is then carried as much lower as its stances need for
+    the rig's legs to reach their ends (rig/reach.py)."""
     from ..model import speed
     from ..rig.skeleton import hip_height
     from .resources import find_skeleton
@@ -236,4 +238,7 @@ def fit(gait, rig: Skeleton):
         if named not in hips:
             hips[named] = hip_height(load(Path(named)))
         return hip_height(rig) / hips[named]
-    return speed.lowered(speed.to_size(gait, ratio_of), getattr(rig, "stance_drop", 0.0))
+    carried = speed.to_size(gait, ratio_of)
+    if getattr(rig, "rig_file", None) is None:
+        return carried
+    return speed.within_reach(carried, stance_reach(rig.canonical))

@@ -202,13 +202,27 @@ def to_size(gait, ratio_of):
     return one(gait)
 
 
-def lowered(gait, drop: float):
-    """The gait (a GaitSpec or Sequence) with its trunk carried `drop` m lower."""
-    from .spec import GaitSpec, Keys, Sequence
-    if drop <= 0.0:
-        return gait
+def within_reach(gait, reach):
+    """The gait (a GaitSpec or Sequence) with each spec's trunk carried as much lower as its
+    stances need for every leg to reach their ends (rig/reach.drop): reach (L, 3) from
+    rig/reach.stance_reach. An animated value is taken at its most demanding key: the highest
+    trunk, the fastest speed and longest duty factor, the fewest strides a second."""
+    import numpy as np
+
+    from ..rig import reach as reaching
+    from .spec import Keys, Sequence
+
+    def most(value, pick=max) -> float:
+        return pick(value.values) if isinstance(value, Keys) else value
 
     def one(spec: GaitSpec) -> GaitSpec:
+        # Half a stance, m: how far ahead of (and behind) its rest place a hoof is planted.
+        half = np.array([most(spec.speed) * most(leg.duty_factor)
+                         / max(most(spec.stride_frequency, min), 1e-9) / 2.0
+                         for leg in spec.legs])
+        drop = reaching.drop(reach, most(spec.trunk_height), half)
+        if drop <= 0.0:
+            return spec
         height = spec.trunk_height
         return replace(spec, trunk_height=height.map(lambda value: value - drop)
                        if isinstance(height, Keys) else height - drop)

@@ -47,9 +47,6 @@ class Retargeted(Skeleton):
     # A user's rig read from a glTF file (inputs/rig_file.UserRig): its clips are written back
     # into that file (export/gltf.write_onto), not into a file of their own.
     rig_file: object | None = None
-    # How far (m) its trunk is carried below its rest height, where its legs stand straighter
-    # than the model's (inputs/rig_file.stance_drop).
-    stance_drop: float = 0.0
 
 
 class Unfit(ValueError):

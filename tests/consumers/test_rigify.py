@@ -27,17 +27,20 @@ from readers import (glb_json, gltf_document, gltf_skinned, placed, played_from_
                      read_bvh, trs_matrix)
 from test_blender import BLENDER_PYTHON, blender_import, to_blender
 
-# (Rigify metarig, a gait of its species): the horse's trot and gallop, the dog's trot and
-# gallop on the wolf, the cat's gallop on the cat.
-CASES = [("horse", "trot"), ("horse", "gallop"), ("wolf", "trot"), ("wolf", "gallop"),
-         ("cat", "gallop")]
+# (Rigify metarig, a gait of its species): the horse's walk, trot and gallop; the dog's on the
+# wolf and on the basic quadruped (its bones named as the wolf's, its fore digits longer); the
+# cat's on the cat. Every one of them reaches each stance's ends (no warning).
+CASES = [(kind, gait) for kind in ("horse", "wolf", "cat", "basic_quadruped")
+         for gait in ("walk", "trot", "gallop")]
+# The species whose presets each Rigify metarig takes.
+SPECIES = {"horse": "horse", "wolf": "dog", "cat": "cat", "basic_quadruped": "dog"}
 
 
 @pytest.fixture(scope="module")
 def rigs(tmp_path_factory):
     folder = tmp_path_factory.mktemp("rigify")
     made = {}
-    for kind in ("horse", "wolf", "cat"):
+    for kind in SPECIES:
         paths = folder / f"{kind}_metarig.glb", folder / f"{kind}_deform.glb"
         assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
         done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "rigify_rig.py"), kind,
@@ -123,7 +126,7 @@ def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_pa
     old = gl.GLTF2().load(str(source)).binary_blob()
     assert gl.GLTF2().load(str(out)).binary_blob()[:len(old)] == old
     (report,) = json.loads((tmp_path / "report.json").read_text())["clips"]
-    species = {"horse": "horse", "wolf": "dog", "cat": "cat"}[kind]
+    species = SPECIES[kind]
     preset = api.load_gait(gait, species)
     expected_order = api.bake(preset, skeleton=species).report["footfall_order"]
     assert report["footfall_order"] == expected_order
@@ -134,15 +137,16 @@ def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_pa
     assert report["lateral_phase"] == pytest.approx(own["lateral_phase"], abs=0.03)
     assert report["froude"] == pytest.approx(own["froude"], rel=0.05)  # strides to its size
     rig = api.load_skeleton(source)
-    # Each leg's last bone stays on the end of the bone above it, within 2 mm: a leg that
+    # Each leg's last bone stays on the end of the bone above it, within 2.5 mm: a leg that
     # splays out of its sagittal plane (the wolf's fore legs, by 1.6 cm) is solved in it, its
-    # joints' sideways offsets carried on the turning canonical joints (1.1 mm at most).
+    # joints' sideways offsets carried on the turning canonical joints (2.1 mm at most, in the
+    # wolf's walk, its trunk 9.7 cm lower than the dog's walk carried to its size).
     file_rig, clips = gltf.read(out, measured=False)
     clip = next(clip for clip in clips if clip.name == gait)
     for leg in rig.legs:
         joint = file_rig.index(rig.joint_names[leg.joints[-1]])
         drift = np.abs(clip.local_translations[:, joint] - file_rig.rest_translations[joint])
-        assert drift.max() * rig.rig_file.scale < 2e-3, (rig.joint_names[leg.joints[-1]],
+        assert drift.max() * rig.rig_file.scale < 2.5e-3, (rig.joint_names[leg.joints[-1]],
                                                           drift.max())
     points, rest = contacts_in_world(out, rig, gait)
     assert_planted(points[..., 1], points[..., [0, 2]], rest[:, 1].min())

@@ -8,12 +8,15 @@ bones point along +Y)."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pygltflib as gl
 import pytest
 
 from quadbake import api, export
 from quadbake.export import gltf
+from quadbake.inputs.skeleton_file import fit
 from quadbake.rig import quat
 from quadbake.rig.clip import on_frames
 from quadbake.rig.kinematics import forward_kinematics
@@ -105,6 +108,15 @@ def world_joints(path, name: str = "trot"):
             rig.joint_names)
 
 
+def lowered_as_rig(source, map_path=None):
+    """The plain horse's trot, its trunk as low as baking it on the rig `source` carries it:
+    the bake the rig's joints must follow."""
+    preset = api.load_gait("trot")
+    drop = preset.trunk_height - fit(preset, api.load_skeleton(source, map_path)).trunk_height
+    assert drop >= 0.0
+    return api.bake(replace(preset, trunk_height=preset.trunk_height - drop))
+
+
 MOVE = (1.0, 0.5, 2.0)  # an armature standing off the origin, its ground at y 0.5
 
 
@@ -130,9 +142,10 @@ def test_a_strange_rig_gets_the_trot_its_mesh_and_skin_untouched(tmp_path, cli_r
     old = gl.GLTF2().load(str(source)).binary_blob()
     # Its mesh's and skin's bytes as they were.
     assert gl.GLTF2().load(str(out)).binary_blob()[:len(old)] == old
-    # The joints move as the plain bake's, turned and placed as the rig stands.
+    # The joints move as the plain bake's, turned and placed as the rig stands (its trunk as
+    # low as the rig carries it: a user's rig reaches its stances by rig/reach.py's rule).
     positions, names = world_joints(out)
-    plain = api.bake("trot")
+    plain = lowered_as_rig(source, rig_map(tmp_path, contact="[0, 0, 0]") if rename else None)
     expected, _ = forward_kinematics(horse().parents, on_frames(plain.clip).local_translations,
                                      on_frames(plain.clip).local_rotations)
     if case == "facing_back":
@@ -173,7 +186,7 @@ def test_a_strange_rigs_usd_skins_its_mesh_as_its_gltf_does(tmp_path, cli_run, c
     assert skinned.shape == world.shape
     assert np.abs(skinned - placed(world, armature, rig)).max() < 1e-4
     names, positions = usd_joint_paths(out)
-    plain = api.bake("trot")
+    plain = lowered_as_rig(source)
     expected, _ = forward_kinematics(horse().parents, on_frames(plain.clip).local_translations,
                                      on_frames(plain.clip).local_rotations)
     order = [names.index(name) for name in horse().joint_names]
