@@ -116,9 +116,12 @@ def integrate(times: np.ndarray, speed: np.ndarray, turn: np.ndarray, slope: np.
                 heading=heading, slope=slope)
 
 
-def spin(turn: np.ndarray, travel: np.ndarray, integral, pivot: np.ndarray) -> Path:
+def spin(turn: np.ndarray, slope: np.ndarray, travel: np.ndarray, integral,
+         pivot: np.ndarray) -> Path:
     """The Path of a turn on the spot about `pivot` ((x, z) m from the root in the body's
-    frame) at `turn` (G,) rad/s, its travel (G,) m that of its hooves round the pivot."""
+    frame) at `turn` (G,) rad/s, its travel (G,) m that of its hooves round the pivot. `slope`
+    (G,) rad is kept only so that a turn on the spot on a slope can be refused
+    (Track.check_turns): the model turns on the spot on the level."""
     zeros = np.zeros(travel.shape)
     return Path(travel=travel, x=zeros, z=zeros, height=zeros, heading=integral(turn),
-                slope=zeros, pivot=np.asarray(pivot, dtype=float))
+                slope=slope, pivot=np.asarray(pivot, dtype=float))

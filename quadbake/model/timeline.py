@@ -215,8 +215,8 @@ class Track:
         # The way the body goes, where it turns or climbs (None: straight on the level).
         grid["path"] = None
         if self.pivot is not None:
-            grid["path"] = spin(values.turn, grid["travel"], integral, np.array(self.pivot))
-            grid["path"] = replace(grid["path"], slope=values.slope)
+            grid["path"] = spin(values.turn, values.slope, grid["travel"], integral,
+                                np.array(self.pivot))
         elif np.any(values.turn != 0.0) or np.any(values.slope != 0.0):
             grid["path"] = integrate(times, values.speed, values.turn, values.slope,
                                      grid["travel"], integral)
