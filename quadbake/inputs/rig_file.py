@@ -25,7 +25,8 @@ of 5 to 7 joints (no carpal block at 6; at 5 the last joint is the digits' or pa
 contact below it), hind legs of 4 to 6.
 
 The rig is placed in quadbake's frame: metres (the scale of the nodes above its joints), +Y up,
-facing +Z (turned about Y from where its head points), the ground at its lowest contact,
+facing +Z (turned about Y from where its head points), the ground at its lowest contact
+(the others keep their heights above it, and reach down to it in stance),
 a root joint of its own at the origin carrying the travel; its legs are solved in their sagittal
 planes. Its clips are carried back through the same placement onto its own nodes
 (export/gltf.write_onto); USD and BVH take them in quadbake's frame, USD with the rig's meshes
@@ -165,8 +166,8 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
     contacts_placed = np.array([_contact_point(
         leg, contact, placed, placed_rotations, document, blob, skin, joints, path,
         accessor_values, scale) for leg in legs])
-    # The ground at the lowest contact: the others are set down onto it (their soles may then
-    # stand above it by the rig's unevenness, never below).
+    # The ground at the lowest contact: the others keep their heights above it (Rigify's hind
+    # soles stand 3 mm above the fore ones at rest), and the legs reach down to it in stance.
     ground = float(contacts_placed[:, 1].min())
     hips = float(np.mean([placed[leg.joints[0], 1] for leg in legs if not leg.is_fore])) - ground
     if np.abs(contacts_placed[:, 1] - ground).max() > UNEVEN_SHARE * hips:
@@ -178,7 +179,6 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
     origin = np.array([placed[pelvis, 0], ground, 0.0])
     placed = placed - origin
     contacts_placed = contacts_placed - origin
-    contacts_placed[:, 1] = 0.0  # each contact set on the ground, straight below or above
     shift = -origin  # the armature's own translation stays on its node in the file
 
     # The placed rig: a root of its own at the origin, the rig's joints below it.
@@ -210,7 +210,7 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         neck=tuple(index[name] + 1 for name in parts["neck"]), head=head + 1,
         tail=tuple(index[name] + 1 for name in parts.get("tail") or ()), legs=tuple(shifted))
     try:
-        skeleton = retargeted(rig, contacts, in_plane=False)
+        skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1])
     except Unfit as unfit:
         raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
     return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift))

@@ -36,8 +36,10 @@ HIND_SHARE = 0.97  # of the hind leg's chain, femur to fetlock
 
 def stance_reach(skeleton: Skeleton) -> np.ndarray:
     """(L, 3) m per leg of a canonical skeleton (legs exactly their roles, no rest rotations):
-    its root's height over its fetlock at rest, how far the fetlock stands ahead of the root
-    (negative behind), and its comfortable reach (the share of its longest)."""
+    its root's height over its fetlock in stance (at rest, and as much again as its contact
+    stands above the ground at rest: a rig's higher soles, 3 mm on Rigify's hind legs, are set
+    down on it), how far the fetlock stands ahead of the root (negative behind), and its
+    comfortable reach (the share of its longest)."""
     positions, _ = rest_model_transforms(skeleton)
     rows = []
     for leg in skeleton.legs:
@@ -54,7 +56,8 @@ def stance_reach(skeleton: Skeleton) -> np.ndarray:
             share = FORE_SHARE
         else:
             root, longest, share = first, length, HIND_SHARE
-        rows.append((positions[root, 1] - positions[fetlock, 1],
+        sole = positions[leg.joint("hoof"), 1]  # the contact's height above the ground
+        rows.append((positions[root, 1] - positions[fetlock, 1] + sole,
                      positions[fetlock, 2] - positions[root, 2], share * longest))
     return np.array(rows, dtype=float)
 

@@ -57,14 +57,18 @@ class Unfit(ValueError):
         self.message, self.key = message, key
 
 
-def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True) -> Retargeted:
+def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
+               heights: np.ndarray | None = None) -> Retargeted:
     """The canonical skeleton of a template `rig` (its legs' roles tagged, possibly with one
     joint for two roles where a carpal or tarsal block is missing), with contacts (L, 3) m: each
     leg's ground contact in its last joint's frame. Raises Unfit where the rest pose cannot be
     driven (a contact off the ground; where `in_plane`, a leg out of its sagittal plane).
     Without `in_plane` (a user's rig, whose legs may splay by centimetres), the canonical leg is
     flattened into the sagittal plane of its IK root, and the rig's leg joints keep their own
-    rest offsets, carried on the canonical joints' frames."""
+    rest offsets, carried on the canonical joints' frames. heights (L,) m, for a rig whose soles
+    do not all stand level at rest: each contact's height above the ground (the lowest at 0),
+    where its canonical contact stands (the model plants it on the ground in stance, so the
+    leg reaches down by that much); None: every contact on the ground."""
     positions, rotations = rest_model_transforms(rig)
     names, parents, offsets = ["root"], [-1], [positions[0] - positions[0]]
     own = np.full(rig.joint_count, -1)
@@ -96,7 +100,8 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True) -> Re
         previous = add(f"tail_{index + 1}", previous, positions[joint], joint)
         tail.append(previous)
     legs = []
-    for leg, contact in zip(rig.legs, contacts):
+    grounds = np.zeros(len(rig.legs)) if heights is None else np.asarray(heights, float)
+    for leg, contact, ground in zip(rig.legs, contacts, grounds):
         roles = FORE_CHAIN if leg.is_fore else HIND_CHAIN
         side = "l" if leg.name.endswith("left") else "r"
         prefix = "front" if leg.is_fore else "hind"
@@ -110,13 +115,13 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True) -> Re
                 point = positions[joint].copy()
             if not in_plane and position > (1 if leg.is_fore else 0):
                 point[0] = plane
-                if role == "hoof":  # set on the ground: a file's float32 leaves it off by 1e-7
-                    point[1] = 0.0
+            if role == "hoof" and heights is not None:  # a file's float32 leaves it off by 1e-7
+                point[1] = ground
             previous = add(f"{prefix}_{role}_{side}", previous, point,
                            None if role == "hoof" or not in_plane else joint)
             chain.append(previous)
         legs.append(LegChain(leg.name, leg.is_fore, tuple(chain)))
-        check_leg(np.array(at)[list(chain)], leg, rig.joint_names, contact)
+        check_leg(np.array(at)[list(chain)], leg, rig.joint_names, contact, ground)
 
     rotation_from = np.zeros(rig.joint_count, dtype=np.int64)
     position_from = np.zeros(rig.joint_count, dtype=np.int64)
@@ -163,14 +168,18 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True) -> Re
 
 
 def check_leg(points: np.ndarray, leg: LegChain, names: tuple[str, ...],
-              contact: np.ndarray) -> None:
+              contact: np.ndarray, height: float = 0.0) -> None:
     """Raises Unfit unless a leg can be driven from its rest pose: points (roles, 3), its
     canonical joints in model space, the last its ground contact (`contact` m in its last
-    joint's frame), on the ground, and every joint below the IK root in the root's plane."""
-    if abs(points[-1, 1]) > 1e-9:
+    joint's frame), at `height` m (on the ground, but for a user's rig whose soles do not all
+    stand level: its loader bounds how far above), and every joint below the IK root in the
+    root's plane."""
+    if abs(points[-1, 1] - height) > 1e-9:
+        expected = ("0 (on the ground)" if height == 0.0
+                    else f"{height:.6g} m (its sole's height above the lowest contact)")
         raise Unfit(f"the ground contact of {names[leg.joint('hoof')]!r} (offset "
                     f"{list(map(float, contact))} m) is at height {points[-1, 1]:.6g} m at rest; "
-                    "expected 0 (on the ground)", f"legs.{leg.name}")
+                    f"expected {expected}", f"legs.{leg.name}")
     root = 1 if leg.is_fore else 0
     off = np.abs(points[root + 1:, 0] - points[root, 0])
     if (off > IN_PLANE_M).any():

@@ -52,14 +52,16 @@ def rigs(tmp_path_factory):
 
 def contacts_in_world(path, rig, name: str):
     """Each leg's contact (F, L, 3) m in the world as a viewer plays the file's animation
-    `name`: its last joint's world transform (the armature's included) applied to the contact's
-    offset in that joint's frame, as the rig map found it; and at rest (L, 3)."""
+    `name`, and at rest (L, 3): where the README says it is, the front (within 2 mm, along the
+    way the rig faces, pelvis to head) of the lowest (within 2 mm) of the mesh's vertices its
+    last bone moves (weighted 0.5 or more), found in the file at rest and carried by that
+    joint's world transform (the armature's included), read from the file alone."""
     file_rig, clips = gltf.read(path, measured=False)
     clip = on_frames(next(clip for clip in clips if clip.name == name))
-    document = gl.GLTF2().load(str(path))
+    document, accessor = gltf_document(path)
     parent_of = {child: i for i, node in enumerate(document.nodes) for child in node.children or []}
-    skin_joints = document.skins[0].joints
-    top = next(parent_of[j] for j in skin_joints if parent_of.get(j) not in skin_joints)
+    skin = document.skins[0]
+    top = next(parent_of[j] for j in skin.joints if parent_of.get(j) not in skin.joints)
     scale, turn, move = 1.0, quat.IDENTITY, np.zeros(3)
     while top is not None:
         node = document.nodes[top]
@@ -73,31 +75,46 @@ def contacts_in_world(path, rig, name: str):
         file_rig.parents, np.concatenate([clip.local_translations,
                                           file_rig.rest_translations[None]]),
         np.concatenate([clip.local_rotations, file_rig.rest_rotations[None]]))
-    canonical = rig.canonical
-    canonical_rest, _ = rest_model_transforms(canonical)
-    rig_rest, rig_rotations = rest_model_transforms(rig)
+
+    def in_world(points):
+        return scale * quat.rotate(turn, points) + move
+
+    def joint(number: int) -> int:
+        return file_rig.index(rig.joint_names[number])
+    rest = in_world(positions[-1])
+    facing = (rest[joint(rig.head)] - rest[joint(rig.pelvis)])[[0, 2]]
+    facing /= np.linalg.norm(facing)
+    # The mesh's vertices stand in its bind space, which skinning takes into each joint's frame
+    # by that joint's inverse bind matrix; Blender binds at the rest pose, so that space is the
+    # world at rest.
+    (primitive,) = document.meshes[0].primitives
+    vertices = accessor(primitive.attributes.POSITION).astype(float)
+    slots = accessor(primitive.attributes.JOINTS_0).astype(int)
+    weights = accessor(primitive.attributes.WEIGHTS_0).astype(float)
+    inverse_binds = np.swapaxes(accessor(skin.inverseBindMatrices).reshape(-1, 4, 4), 1, 2)
+    names = [document.nodes[node].name for node in skin.joints]
     points = []
-    for leg, canonical_leg in zip(rig.legs, canonical.legs):
-        last = leg.joints[-1]
-        offset = quat.rotate(quat.conjugate(rig_rotations[last]),
-                             canonical_rest[canonical_leg.joint("hoof")] - rig_rest[last])
-        joint = file_rig.index(rig.joint_names[last])
-        local = positions[:, joint] + quat.rotate(rotations[:, joint],
-                                                  offset / rig.rig_file.scale)
-        points.append(scale * quat.rotate(turn, local) + move)
+    for leg in rig.legs:
+        slot = names.index(rig.joint_names[leg.joints[-1]])
+        moved = vertices[np.where(slots == slot, weights, 0.0).sum(axis=1) >= 0.5]
+        low = moved[moved[:, 1] <= moved[:, 1].min() + 0.002]
+        ahead = low[:, [0, 2]] @ facing
+        sole = low[ahead >= ahead.max() - 0.002].mean(axis=0)
+        offset = (inverse_binds[slot] @ np.append(sole, 1.0))[:3]  # in the joint's frame
+        last = joint(leg.joints[-1])
+        points.append(in_world(positions[:, last] + quat.rotate(rotations[:, last], offset)))
     points = np.stack(points, axis=1)
     return points[:-1], points[-1]
 
 
 def assert_planted(heights: np.ndarray, across: np.ndarray, ground: float) -> None:
     """Contacts at heights (F, L) m, moving across the ground (F, L, 2), never below the ground
-    by over 1 mm, and planted: in each run of frames a contact stays within 1 mm of the ground,
-    it moves less than 1 mm across it. A rig's soles that stand higher at rest than its lowest
-    (by 1.6-3 mm on Rigify's rigs) stand so in stance too, above that band; at least a pair of
-    legs is down."""
+    by over 1 mm, and planted: every leg touches down on it (within 1 mm), the soles that stand
+    higher at rest than the lowest (by 1.6-3 mm on Rigify's rigs) too, and in each run of frames
+    a contact stays within 1 mm of the ground, it moves less than 1 mm across it."""
     assert heights.min() > ground - 1e-3
     down = heights < ground + 1e-3
-    assert down.any(axis=0).sum() >= 2
+    assert down.any(axis=0).all(), heights.min(axis=0) - ground
     for leg in range(heights.shape[1]):
         edges = np.flatnonzero(np.diff(np.concatenate([[0], down[:, leg], [0]]).astype(int)))
         for start, stop in zip(edges[::2], edges[1::2]):
