@@ -25,10 +25,16 @@ CYCLE_FIELD = Field("cycle", "number", 1.0, "",
                     "the unit of every phase and duration: 1 = stride fractions, 8 = the "
                     "paper's eighths, 100 = percent", 0.0, 1000.0, low_open=True,
                     animatable=False)
+# Dynamic similarity (model/speed.to_size): a gait set for one size walks another at the same
+# Froude number, its lengths times the ratio of hip heights, speeds times its square root.
+SCALE_TO_SIZE = Field("scale_to_size", "boolean", True, "",
+                      "carry the gait to the size of the skeleton or rig baked on (stride length "
+                      "with its hip height, stride frequency with the square root); false keeps "
+                      "every length, speed and frequency as written", animatable=False)
 # The file: name and cycle, the top-level parameters, a section of parameters each, and a
 # mapping of the leg parameters for each leg.
 SCHEMA = Section("", "", (
-    NAME, SKELETON, CYCLE_FIELD, *in_section(""),
+    NAME, SKELETON, CYCLE_FIELD, SCALE_TO_SIZE, *in_section(""),
     *(Section(name, meaning, in_section(name)) for name, meaning in SECTIONS.items()
       if name not in ("", "legs")),
     Section("legs", SECTIONS["legs"],
@@ -139,7 +145,8 @@ def _load_gait(path: Path, root: Located) -> GaitSpec:
                           entries["speed_m_s"], "speed_m_s")
     return GaitSpec(name=values["name"] or path.stem, source=str(path), **numbers,
                     legs=tuple(legs), user_layer=_load_layer(reader, entries.get("user_layer")),
-                    skeleton=_skeleton(reader, path, entries.get("skeleton")))
+                    skeleton=_skeleton(reader, path, entries.get("skeleton")),
+                    scale_to_size=values["scale_to_size"])
 
 
 def _skeleton(reader: Reader, path: Path, node: Located | None) -> str:

@@ -34,6 +34,8 @@ def _scalar(field: Field) -> dict[str, Any]:
         schema: dict[str, Any] = {"type": "string", "minLength": 1}
         if field.choices:
             schema = {"enum": list(field.choices)}
+    elif field.kind == "boolean":
+        schema = {"type": "boolean"}
     else:
         number: dict[str, Any] = {"type": "number" if field.kind == "vector3" else field.kind}
         if field.low is not None:

@@ -139,7 +139,7 @@ class Field:
     """One scalar key: its type, default (REQUIRED, or None for optional), unit, range, meaning."""
 
     key: str
-    kind: str  # "number", "integer", "string", "vector3"
+    kind: str  # "number", "integer", "string", "vector3", "boolean"
     default: Any
     unit: str
     meaning: str
@@ -216,6 +216,11 @@ class Reader:
             if field.choices and value not in field.choices:
                 raise self.fail(f"{value!r} is not a {field.key}; expected "
                                 f"{' or '.join(field.choices)}", node, path)
+            return value
+        if field.kind == "boolean":  # YAML's true or false, never a number or "yes" as text
+            if not isinstance(value, bool):
+                raise self.fail(f"{describe(value)} is not true or false; expected "
+                                f"{expectation(field)}", node, path)
             return value
         if isinstance(value, dict) and field.kind in ("number", "integer"):
             if field.kind == "number" and field.animatable:
@@ -304,7 +309,7 @@ def expectation(field: Field) -> str:
 
 def article(kind: str) -> str:
     return {"number": "a number", "integer": "a whole number", "string": "a name",
-            "vector3": "a list of 3 numbers"}[kind]
+            "vector3": "a list of 3 numbers", "boolean": "true or false"}[kind]
 
 
 def describe(value: Any) -> str:
@@ -340,6 +345,8 @@ def reference(section: Section, indent: int = 0) -> list[str]:
 def _yaml_value(value: Any) -> str:
     if value is None:
         return "(optional)"
+    if isinstance(value, bool):
+        return "true" if value else "false"
     if isinstance(value, tuple):
         return "[" + ", ".join(f"{item:g}" for item in value) + "]"
     if isinstance(value, float):

@@ -77,14 +77,17 @@ GaitSpec = make_dataclass(
     [("name", str), ("source", str)] + [(name, Number) for name in GAIT_ATTRIBUTES]
     + [("legs", "tuple[LegTiming, ...]"),  # in LEG_NAMES order
        ("user_layer", "tuple[LayerEntry, ...]", field(default=())),
-       ("skeleton", "str | None", field(default=None))],
+       ("skeleton", "str | None", field(default=None)),
+       ("scale_to_size", bool, field(default=True))],
     frozen=True,
     namespace={"__doc__": _doc("A validated gait in code units: m, s, rad; phases and durations "
                                "in stride fractions. Any number may be Keys (animated over the "
                                "clip's seconds) instead of a constant. name: the clip's; source: "
                                "the file it came from; legs: LegTiming in LEG_NAMES order; "
                                "user_layer: the animator's layer; skeleton: the template "
-                               "file the spec names (None: the horse's).", GAIT_ATTRIBUTES),
+                               "file the spec names (None: the horse's); scale_to_size: "
+                               "carried to the size of the skeleton baked on by dynamic "
+                               "similarity (False: its values as written).", GAIT_ATTRIBUTES),
                "__module__": __name__,
                "stride_length": property(_stride_length), "is_steady": property(_is_steady)})
 

@@ -173,7 +173,8 @@ def to_size(gait, ratio_of):
     times its ratio, speeds times its square root, stride frequencies and turning rates divided
     by it; phases,
     durations and angles as they are. ratio_of(spec): the hip height baked on over the one the
-    spec is set for (1 leaves a spec as it is)."""
+    spec is set for (1 leaves a spec as it is). A spec that pins its values (scale_to_size
+    false) is left as it is."""
     from .parameters import PARAMETERS
     from .spec import GaitSpec, Keys, Sequence
 
@@ -182,6 +183,8 @@ def to_size(gait, ratio_of):
             else value * factor
 
     def one(spec: GaitSpec) -> GaitSpec:
+        if not spec.scale_to_size:
+            return spec
         ratio = ratio_of(spec)
         if abs(ratio - 1.0) < 1e-12:
             return spec

@@ -45,13 +45,16 @@ def bad_inputs(tmp_path: Path):
                             "expected a .json file"),
         "tolerance below float32": (["--gait", "trot", "--tolerance", "0.0001", "-o", out],
                                     "--tolerance"),
+        "not true or false": (["--gait", spec_file(GOOD_SPEC + "scale_to_size: 1\n"), "-o",
+                               out], "scale_to_size: 1 is not true or false; expected true or "
+                                     "false"),
     }
 
 
 CASES = ["missing gait file", "unknown preset", "yaml syntax", "misspelt key", "out of range",
          "bad option", "bad value", "unknown format", "missing output", "folder under a file",
          "folder output is a file", "unknown skeleton", "report not json",
-         "tolerance below float32"]
+         "tolerance below float32", "not true or false"]
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -74,6 +74,8 @@ def test_a_minimal_spec_takes_the_defaults(write_yaml):
     (GOOD + "paper_motion_frequency: 4\n", 8, "paper_motion_frequency", "only one"),
     (GOOD.replace("stride_frequency_hz: 1.5\n", ""), 1, "stride_frequency_hz", "missing"),
     (GOOD + "tail: 3\n", 8, "tail", "expected a mapping"),
+    (GOOD + "scale_to_size: 'false'\n", 8, "scale_to_size", "'false' is not true or false"),
+    (GOOD + "scale_to_size: 1\n", 8, "scale_to_size", "1 is not true or false"),
     ("- 1\n- 2\n", 1, "(top level)", "expected a mapping"),
 ])
 def test_bad_specs_name_file_line_key_and_expectation(write_yaml, text, line, key, words):
@@ -83,6 +85,11 @@ def test_bad_specs_name_file_line_key_and_expectation(write_yaml, text, line, ke
     assert words in error.message
     assert error.one_line().startswith(f"{path}:{line}: {key}: ")
     assert "\n" not in error.one_line()
+
+
+def test_a_spec_scales_to_size_unless_it_pins_its_values(write_yaml):
+    assert gait_file.load(write_yaml(GOOD)).scale_to_size is True
+    assert gait_file.load(write_yaml(GOOD + "scale_to_size: false\n")).scale_to_size is False
 
 
 def test_yaml_syntax_error_names_the_line(write_yaml):

@@ -76,8 +76,9 @@ GOOD = ("stride_frequency_hz: 1.5\nspeed_m_s: 3.0\nlegs:\n" + "".join(
     ("  hind_right: {impact_phase: 0.25, impact_duration: 0.5}\n", ""),  # a leg missing
     ("legs:", "body: {bounces_per_stride: 1.5}\nlegs:"),  # not a whole number
     ("legs:", "user_layer:\n  - {joint: head, mode: multiply}\nlegs:"),  # not a mode
+    ("legs:", "scale_to_size: 0\nlegs:"),  # not true or false
 ], ids=["misspelt", "type", "range", "keyed range", "both frequencies", "no frequency",
-        "leg missing", "integer", "mode"])
+        "leg missing", "integer", "mode", "boolean"])
 def test_what_the_loader_refuses_the_schema_refuses_too(write_yaml, change):
     text = GOOD.replace(*change)
     assert text != GOOD

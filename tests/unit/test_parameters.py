@@ -21,7 +21,7 @@ LEGS = "".join(f"  {leg}: {{impact_phase: 0.25, impact_duration: 0.5}}\n"
 def test_the_spec_types_have_an_attribute_for_each_declared_parameter_and_no_other():
     gait_fields = [field.name for field in dataclasses.fields(spec.GaitSpec)]
     assert gait_fields == ["name", "source", *parameters.GAIT_ATTRIBUTES, "legs", "user_layer",
-                           "skeleton"]
+                           "skeleton", "scale_to_size"]
     assert [field.name for field in dataclasses.fields(spec.LegTiming)] == \
         list(parameters.LEG_ATTRIBUTES) == ["impact_phase", "duty_factor", "lift"]
     for attribute in parameters.GAIT_ATTRIBUTES + parameters.LEG_ATTRIBUTES:

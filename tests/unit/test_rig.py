@@ -13,6 +13,7 @@ from dataclasses import replace
 import numpy as np
 import pygltflib as gl
 import pytest
+import yaml
 
 from quadbake import api, export
 from quadbake.export import gltf
@@ -21,8 +22,8 @@ from quadbake.rig import quat
 from quadbake.rig.clip import on_frames
 from quadbake.rig.kinematics import forward_kinematics
 
-from conftest import horse, validate_gltf
-from readers import glb_json, gltf_skinned, placed, usd_joint_paths, usd_skinned_points
+from conftest import ROOT, horse, validate_gltf
+from readers import glb_json, gltf_document, gltf_skinned, placed, usd_joint_paths, usd_skinned_points
 
 TURN = quat.from_euler_xyz(np.radians([20.0, 35.0, -50.0]))  # each joint's own axes, turned
 
@@ -270,6 +271,49 @@ def test_the_printed_rig_map_is_the_one_quadbake_reads_the_rig_by(tmp_path, cli_
     unknown = cli_run("--rig", strange(tmp_path, "renamed", rename=True), "--print-rig-map")
     assert unknown.exit_code == 0
     assert "Not recognised" in unknown.stdout and "bone_front_hoof_l" in unknown.stdout
+
+
+def half_horse(tmp_path):
+    """quadbake's horse file (its proxy mesh and skin, no animation) at half its size: the
+    node above its joints scaled by 0.5, as an exporter scales a rig (a 0.66 m hip)."""
+    source = tmp_path / "plain.glb"
+    export.write(source, horse(), [])
+    document = gl.GLTF2().load(str(source))
+    top = document.skins[0].joints[0]
+    armature = next(i for i, node in enumerate(document.nodes) if top in (node.children or []))
+    document.nodes[armature].scale = [0.5] * 3
+    path = tmp_path / "half.glb"
+    document.save_binary(str(path))
+    return path
+
+
+@pytest.mark.parametrize("pinned", [False, True])
+def test_a_pinned_gait_keeps_its_speed_and_stride_frequency_on_a_rig_of_half_the_size(
+        tmp_path, pinned):
+    """The walk on a horse of half the size: carried by dynamic similarity, it walks
+    sqrt(0.5) as fast at 1 / sqrt(0.5) the strides a second; with `scale_to_size: false` at
+    the spec's own speed and stride frequency. Both read from the file: one stride's duration
+    (its last key time) and the travel of the rig's top joint, in the armature's metres (half
+    the file's units)."""
+    text = (ROOT / "gaits" / "walk.yaml").read_text()
+    written = yaml.safe_load(text)
+    spec = tmp_path / "walk.yaml"
+    spec.write_text(text + ("scale_to_size: false\n" if pinned else ""))
+    out = tmp_path / "out.glb"
+    api.bake(str(spec), skeleton=str(half_horse(tmp_path)), fps=30).save(out)
+    document, accessor = gltf_document(out)
+    (animation,) = [a for a in document.animations if a.name == "walk"]
+    top = document.nodes.index(next(n for n in document.nodes if n.name == "root"))
+    (channel,) = [c for c in animation.channels
+                  if c.target.node == top and c.target.path == "translation"]
+    times = accessor(animation.samplers[channel.sampler].input)
+    travel = np.ptp(accessor(animation.samplers[channel.sampler].output)[:, 2]) * 0.5
+    frequency, speed = 1.0 / float(times[-1]), travel / float(times[-1])
+    similar = 1.0 if pinned else np.sqrt(0.5)  # speed with sqrt(hip height), frequency 1 / it
+    # A looping clip's stride is a whole number of frames (README): the nearest to the asked.
+    asked = written["stride_frequency_hz"] / similar
+    assert frequency == pytest.approx(30 / round(30 / asked), rel=1e-6)
+    assert speed == pytest.approx(written["speed_m_s"] * similar, rel=1e-4)
 
 
 def test_a_rotation_matrix_gives_back_its_quaternion():
