@@ -4,7 +4,8 @@ reports its error and leaves the other jobs, and the job's other outputs, to be 
 
 Planning needs no numpy: the bake's modules are imported where a job is baked, so that a batch's
 parent plans and starts its worker processes (parallel.py runs the jobs) before any of them is
-imported.
+imported. A batch with --speed is the exception: its speeds are checked against the hip height of
+each skeleton they move, which the parent loads.
 """
 
 from __future__ import annotations
@@ -116,12 +117,10 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
         gait_names = [speed.gait_for(speeds[0], hip_height(rig), rig.species)]
         species = rig.species
     else:
-        if speeds:
-            from .model import speed
-            for value in speeds:
-                speed.check(value)
         species = _species(skeleton_name, rig_map)
     gaits = expand_gaits(gait_names, species)
+    if speeds:
+        _check_speeds(speeds, gaits, skeleton_name, rig_map)
     variants = family(speeds, turns, slopes)
     jobs = _outputs(gaits, variants, output, formats)
     if base_layer:
@@ -318,6 +317,30 @@ def _species(skeleton_name: str | None, rig_map: str | None) -> str:
         return rig_file.load_any(skeleton_name, rig_map).species
     except QuadbakeError:
         return resources.HORSE
+
+
+def _check_speeds(speeds: list[float], gaits: list[Path], skeleton_name: str | None,
+                  rig_map: str | None) -> None:
+    """Each speed within the bounds of every skeleton the gaits are baked on (the one given,
+    else each one's own: model/speed.check, the horse's carried to its hip height), before any
+    bake. It loads them (numpy): a batch with speeds only. A gait or skeleton that cannot be
+    read is left to its bake, which names the problem."""
+    from .inputs import gait_file, rig_file
+    from .model import speed
+    from .rig.skeleton import hip_height
+    named = {skeleton_name} if skeleton_name else set()
+    for gait in [] if skeleton_name else gaits:
+        try:
+            named.add(gait_file.load(gait).skeleton or resources.HORSE)
+        except QuadbakeError:
+            continue
+    for name in sorted(named):
+        try:
+            hips = hip_height(rig_file.load_any(name, rig_map))
+        except QuadbakeError:
+            continue
+        for value in speeds:
+            speed.check(value, hips)
 
 
 def _named_skeleton(job: Job, specs: list) -> str:

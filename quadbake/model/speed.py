@@ -47,7 +47,7 @@ TROT_DUTY = ((0.5, 0.47), (0.75, 0.44), (1.0, 0.39))
 # the fitted power absurd.
 FREQUENCY_POWER_RANGE = (0.0, 1.0)
 
-if TYPE_CHECKING:  # a batch's parent checks --speed without numpy (see batch.py)
+if TYPE_CHECKING:  # imported without numpy: the CLI's --speed needs none of the model
     from .spec import GaitSpec
 
 # Per species, (gait, highest Froude number it is used at). The horse: walk to trot at Fr 0.35
@@ -66,7 +66,9 @@ BANDS = {
     "greyhound": (("trot", 1.5), ("gallop", float("inf"))),
     "lion": (("walk", float("inf")),),
 }
-SLOWEST, FASTEST = 0.3, 17.0  # m/s: the reference's gallop tops out at 17
+# m/s, for the bundled horse (HORSE_HIP_M at the hip): the reference's gallop tops out at 17.
+# Another size's bounds are these at the same Froude numbers (check).
+SLOWEST, FASTEST = 0.3, 17.0
 
 
 def froude(speed: float, hip_height: float) -> float:
@@ -112,16 +114,25 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
 def gait_for(speed: float, hip_height: float, species: str = "horse") -> str:
     """The preset name an animal of this species and hip height uses at `speed` (m/s); a
     species without bands of its own, the horse's."""
-    check(speed)
+    check(speed, hip_height)
     number = froude(speed, hip_height)
     return next(name for name, highest in BANDS.get(species, BANDS["horse"])
                 if number < highest)
 
 
-def check(speed: float) -> None:
-    if not SLOWEST <= speed <= FASTEST:
-        raise QuadbakeError(f"{speed:g} m/s is out of range; expected {SLOWEST:g} to "
-                            f"{FASTEST:g} m/s", key="--speed")
+def check(speed: float, hip_height: float = HORSE_HIP_M) -> None:
+    """A QuadbakeError unless `speed` (m/s) lies within the horse's bounds carried to an animal
+    of `hip_height` m by dynamic similarity: at the same Froude numbers, so with the square
+    root of the hip height (a cat's 0.26 m hip: 0.13 to 7.5 m/s)."""
+    similar = math.sqrt(hip_height / HORSE_HIP_M)
+    slowest, fastest = SLOWEST * similar, FASTEST * similar
+    # The bundled horse's hip height, summed from its template's offsets, misses 1.32 m by
+    # 1e-16: its own bounds hold to a part in 1e9.
+    if not slowest * (1.0 - 1e-9) <= speed <= fastest * (1.0 + 1e-9):
+        raise QuadbakeError(f"{speed:g} m/s is out of range; expected {slowest:.3g} to "
+                            f"{fastest:.3g} m/s at a {hip_height:.3g} m hip height (the horse's "
+                            f"{SLOWEST:g} to {FASTEST:g} m/s at {HORSE_HIP_M:g} m, by dynamic "
+                            "similarity)", key="--speed")
 
 
 # A walking gait stays walking (some hoof always down: duty factor above 0.5) and a running gait
@@ -136,7 +147,7 @@ LOWEST_EXTRA_DROP = 0.08  # m
 def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
     """The gait moved to `speed`: its stride from the published figures (see the module's
     notes); the trunk lowered where longer stances or strides need the legs' reach."""
-    check(speed)
+    check(speed, hip_height)
     number = froude(speed, hip_height)
     trot = spec.name == "trot"
     if trot:

@@ -3,11 +3,14 @@ bad input; an existing file never clobbered by a failed run."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
 
+from quadbake import api
 from quadbake.inputs import resources
+from quadbake.rig.skeleton import hip_height
 
 from conftest import ROOT
 
@@ -89,6 +92,33 @@ def test_bad_speeds(tmp_path, monkeypatch, cli_run, args, words):
     result = cli_run(*args)
     assert result.exit_code == 2 and words in result.stderr and len(result.stderr.splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+def one_error_line(result) -> str:
+    lines = result.stderr.splitlines()
+    assert result.exit_code == 2 and len(lines) == 1, result.stderr
+    return lines[0]
+
+
+def test_a_speed_is_bounded_by_the_size_of_the_skeleton_it_moves(tmp_path, cli_run):
+    """The horse's 0.3 to 17 m/s carried to the cat's hip height at the same Froude numbers
+    (speed with its square root): 9 m/s gallops a horse, not a cat, and 0.2 m/s trots a cat,
+    not a horse; with a gait named (planned before any bake) or the cat's gait for the speed."""
+    out = str(tmp_path / "out.glb")
+    hips = {"horse": 1.32, "cat": hip_height(api.load_skeleton("cat"))}
+    assert 0.2 < hips["cat"] < 0.3  # a cat's hip: the bounds below are not the horse's
+    fastest, slowest = (f"{bound * math.sqrt(hips['cat'] / 1.32):.3g}" for bound in (17, 0.3))
+    assert cli_run("--gait", "gallop", "--speed", "9", "-o", out).exit_code == 0
+    for asked in (["--gait", "cat/gallop"], ["--gait", "gallop", "--skeleton", "cat"],
+                  ["--skeleton", "cat"]):
+        line = one_error_line(cli_run(*asked, "--speed", "9", "-o", str(tmp_path / "no.glb")))
+        assert f"9 m/s is out of range; expected {slowest} to {fastest} m/s" in line, line
+        assert f"at a {hips['cat']:.3g} m hip height" in line, line
+    assert "expected 0.3 to 17 m/s" in one_error_line(
+        cli_run("--gait", "trot", "--speed", "0.2", "-o", str(tmp_path / "no.glb")))
+    assert cli_run("--gait", "cat/trot", "--speed", "0.2", "-o", out).exit_code == 0
+    assert cli_run("--gait", "cat/gallop", "--speed", "7", "-o", out).exit_code == 0
+    assert not (tmp_path / "no.glb").exists()
 
 
 @pytest.mark.parametrize("content, words", [

@@ -316,6 +316,21 @@ def test_a_pinned_gait_keeps_its_speed_and_stride_frequency_on_a_rig_of_half_the
     assert speed == pytest.approx(written["speed_m_s"] * similar, rel=1e-4)
 
 
+def test_a_speed_on_a_rig_is_bounded_by_its_size(tmp_path, cli_run):
+    """A horse of half the size (a 0.66 m hip) gallops up to 17 * sqrt(0.5) = 12.0 m/s, the
+    bundled horse's top speed at the same Froude number: 13 m/s is one line naming that bound
+    and the hip height, exit 2; 11 m/s bakes."""
+    rig = half_horse(tmp_path)
+    out = tmp_path / "out.glb"
+    result = cli_run("--gait", "gallop", "--rig", rig, "--speed", "13", "-o", out)
+    assert result.exit_code == 2 and len(result.stderr.splitlines()) == 1, result.stderr
+    assert "13 m/s is out of range; expected 0.212 to 12 m/s at a 0.66 m hip height" \
+        in result.stderr, result.stderr
+    assert not out.exists()
+    result = cli_run("--gait", "gallop", "--rig", rig, "--speed", "11", "-o", out)
+    assert result.exit_code == 0, result.stderr
+
+
 def test_a_rotation_matrix_gives_back_its_quaternion():
     """Nodes given as matrices are read, and written back as TRS, through quat.from_matrix:
     every rotation, half turns included."""
@@ -343,9 +358,10 @@ def test_quadbakes_own_species_files_are_read_as_their_species(tmp_path, cli_run
 def test_a_rig_map_without_a_rig_is_an_error_and_loop_names_keep_the_checks(tmp_path):
     with pytest.raises(api.QuadbakeError, match="maps a rig's joints"):
         api.bake("trot", rig_map=tmp_path / "map.yaml")
-    # Named for Godot, a clip is still checked against its gait's published figures.
-    plain = api.bake("gallop", skeleton="dog", speed=17).warnings()
-    named = api.bake("gallop", skeleton="dog", speed=17, godot_loop_names=True).warnings()
+    # Named for Godot, a clip is still checked against its gait's published figures (a trot at
+    # 9 m/s: its duty factors below the published).
+    plain = api.bake("trot", speed=9).warnings()
+    named = api.bake("trot", speed=9, godot_loop_names=True).warnings()
     assert any("duty factor" in line for line in plain)
     assert [line.split(": ", 1)[1] for line in named] == \
         [line.split(": ", 1)[1] for line in plain]
