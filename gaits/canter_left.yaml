@@ -6,7 +6,7 @@ cycle: 1                        # phases and durations below are stride fraction
 stride_frequency_hz: 1.8        # stride_hz 1.6-2.06 (Wickler et al. 2002: 1.85 at 5 m/s)
 speed_m_s: 5.5                  # speed_m_s 4.4-7.5
 body:
-  height_m: -0.02               # not in the reference: a slightly lowered trunk lengthens the reach
+  height_m: -0.04               # not in the reference: a slightly lowered trunk lengthens the reach
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1         # the canter rocks once a stride
   bounce_phase: 0.2             # lowest with the diagonal pair down

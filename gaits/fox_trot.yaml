@@ -6,6 +6,8 @@ cycle: 1                        # phases and durations below are stride fraction
 stride_frequency_hz: 1.64       # stride_hz 1.59-1.69
 speed_m_s: 3.17                 # speed_m_s 3.17
 body:
+  height_m: -0.03              # not in the reference: the fore stance is long (0.54 of a 1.9 m stride); level, the
+                                # shoulder opened to 152 deg, past the 145 it reaches (equine anatomy texts)
   bounce_m: 0.015               # not in the reference
   bounce_phase: 0.1
   pitch_deg: 0.8

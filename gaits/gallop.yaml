@@ -6,7 +6,7 @@ cycle: 1                        # phases and durations below are stride fraction
 stride_frequency_hz: 2.1        # stride_hz 2.0-2.4
 speed_m_s: 10.0                 # speed_m_s 9-17: a 4.8 m stride
 body:
-  height_m: -0.11               # not in the reference: a galloping horse stretches low (and the
+  height_m: -0.15               # not in the reference: a galloping horse stretches low (and the
                                 # stances below need the reach)
   bounce_m: 0.03                # not in the reference
   bounces_per_stride: 1

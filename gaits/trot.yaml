@@ -22,6 +22,9 @@ spine:
 leg_action:
   carpus_flex_deg: 90           # carpus range of motion 90.8 +/- 7.1 deg (Lanovaz et al. 2002, as quoted): 80
   hoof_flex_deg: 80             # fore fetlock range of motion 80.6 +/- 7.1 deg (as quoted): 70
+  hind_hoof_flex_deg: 45        # tarsus range of motion 51-55 deg (Back et al. 1995, as quoted): 54
+  hock_drive_deg: 3             # the hock's push-off: the tarsus range above is least at about 3
+  hind_breakover_share: 0.25    # hind fetlock range of motion 85 +/- 7.7 deg (as quoted): 93
 legs:                           # lateral phase 0.5; duty factor 0.43 (0.39-0.47, J Exp Biol 209:455)
   hind_left:   {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.12}
   front_right: {impact_phase: 0.0, impact_duration: 0.43, lift_m: 0.15}

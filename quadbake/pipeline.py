@@ -104,8 +104,9 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         curvature = procedural.body_curvature(values, trunk_length(skeleton))
         # On the spot the body has no speed to lean with (its speed is its hooves' round it).
         leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
+        crest = _crest_drop(skeleton, values, path, travel)
         body_yaw = _on_the_way(skeleton, values, curvature, slope, leaning, translations,
-                               rotations)
+                               rotations, crest)
 
     body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
                                          skeleton.layer_aliases)
@@ -137,19 +138,39 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
         carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
         coffin_flex=procedural.coffin_flex(values, cycle, is_fore), hoof_yaw=hoof_yaw,
-        leg_twist=twist)
+        leg_twist=twist, hock_extension=procedural.hock_extension(values, cycle, is_fore))
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
 
 
+def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray) -> np.ndarray:
+    """How far (F,) m the ground where the legs reach falls below the trunk's line over a
+    crest, where the way turns from uphill to down: the trunk pitches with the ground beneath
+    its root, so a hind hoof leaving behind on the climb, or a fore hoof landing ahead down
+    the far side, would be out of reach by that much. Read at each girdle's reach along the way
+    (its distance from the root and three quarters of a stance's travel, as slope_crouch); 0 on
+    straight slopes and in hollows."""
+    rest_positions, _ = rest_model_transforms(skeleton)
+    girdles = [leg.joint("scapula" if leg.is_fore else "femur") for leg in skeleton.legs]
+    along = rest_positions[girdles, 2] - rest_positions[0, 2]
+    duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
+    reach = 0.75 * values.speed * duty / np.maximum(values.stride_frequency, 1e-9)
+    _, height, _, _, slope = path.at(travel)
+    drops = [np.zeros(len(travel))]
+    for ahead in (along.max() + reach, along.min() - reach):
+        _, there, _, _, _ = path.at(travel + ahead)
+        drops.append(height + ahead * np.sin(slope) - there)
+    return np.max(drops, axis=0)
+
+
 def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.ndarray,
                 leaning: np.ndarray, translations: np.ndarray,
-                rotations: np.ndarray) -> np.ndarray:
+                rotations: np.ndarray, crest: np.ndarray) -> np.ndarray:
     """Bend the body along an arc of `curvature` (F,) 1/m through the root, lean it `leaning`
-    (F,) rad into the turn and pitch its trunk with the ground's `slope` (F,) rad, in place on
-    the pose's
+    (F,) rad into the turn and pitch its trunk with the ground's `slope` (F,) rad, carried
+    `crest` (F,) m lower over a crest (_crest_drop), in place on the pose's
     local (F, J, 3) translations and (F, J, 4) rotations. Returns each joint's yaw (F, J) rad
     off the root's heading (0 off the body's midline): the body's heading at each girdle.
 
@@ -173,7 +194,7 @@ def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.nda
                 rotations[:, joint] = quat.multiply(rotations[:, joint], quat.about_y(
                     yaw[:, joint] - yaw[:, skeleton.parents[joint]]))
     pelvis = skeleton.pelvis
-    translations[:, pelvis, 1] -= procedural.slope_crouch(values, slope)
+    translations[:, pelvis, 1] -= procedural.slope_crouch(values, slope) + crest
     left, ahead = procedural.arc_point(curvature,
                                        rest_positions[pelvis, 2] - rest_positions[0, 2])
     offset = translations[:, pelvis] + np.stack([left, np.zeros_like(left), ahead], axis=-1)

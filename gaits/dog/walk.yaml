@@ -29,7 +29,7 @@ spine:
   m_osc_deg: 2.0                # not in the reference: a dog's trunk swings side to side at the walk
   wave_lag: 0.02
 legs:                           # lateral phase 0.19 (0.12-0.27, from a diagonal phase of 0.31); duty
-  hind_left:   {impact_phase: 0.00, impact_duration: 0.65, lift_m: 0.035}   # factor 0.65 (0.55-0.75;
+  hind_left:   {impact_phase: 0.00, impact_duration: 0.65, lift_m: 0.03}   # factor 0.65 (0.55-0.75;
   front_left:  {impact_phase: 0.19, impact_duration: 0.65, lift_m: 0.04}    # allometric 0.66, C)
-  hind_right:  {impact_phase: 0.50, impact_duration: 0.65, lift_m: 0.035}
+  hind_right:  {impact_phase: 0.50, impact_duration: 0.65, lift_m: 0.03}
   front_right: {impact_phase: 0.69, impact_duration: 0.65, lift_m: 0.04}

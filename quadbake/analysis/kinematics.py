@@ -40,10 +40,21 @@ class JointAngle:
     side: str
 
 
+# The gait labs' pelvis segment runs from the hip (the greater trochanter's marker) to the tuber
+# coxae, along the ilium. A rig has no joint there, so the segment is a direction fixed in the
+# pelvis joint's frame (+Z forward, +Y up at rest): up and forward at the ilium's inclination to
+# the trunk, some 35 deg in a standing horse (equine anatomy texts put the pelvis at 30-35 deg
+# to the horizontal). The sacrum, the pelvis joint itself, sits almost over the hip joint and
+# would read the hip some 15 deg more open than the labs do.
+ILIUM = "ilium"
+ILIUM_INCLINATION = np.radians(35.0)
+ILIUM_DIRECTION = np.array([0.0, np.sin(ILIUM_INCLINATION), np.cos(ILIUM_INCLINATION)])
+
+
 # The joints of each leg, after the gait labs' segment definitions (scapula, humerus, radius,
 # metacarpus, pastern; pelvis, femur, tibia, metatarsus, pastern), on their flexor sides:
 # shoulder caudal, elbow cranial, carpus palmar, fetlock palmar / plantar; hip cranial, stifle
-# caudal, tarsus dorsal. The pelvis segment runs from the hip joint to the sacrum. A paw's
+# caudal, tarsus dorsal. The pelvis segment is the ilium (ILIUM above). A paw's
 # "fetlock" is its metacarpo- or metatarsophalangeal joint, its digits the pastern.
 FORE_ANGLES = (
     JointAngle("shoulder", "humerus", "scapula", "humerus", "radius", CAUDAL),
@@ -52,7 +63,7 @@ FORE_ANGLES = (
     JointAngle("fetlock", "pastern", "cannon", "pastern", "hoof", CAUDAL),
 )
 HIND_ANGLES = (
-    JointAngle("hip", "femur", "pelvis", "femur", "tibia", CRANIAL),
+    JointAngle("hip", "femur", ILIUM, "femur", "tibia", CRANIAL),
     JointAngle("stifle", "tibia", "femur", "tibia", "hock", CAUDAL),
     JointAngle("tarsus", "hock", "tibia", "cannon", "pastern", CRANIAL),
     JointAngle("fetlock", "pastern", "cannon", "pastern", "hoof", CAUDAL),
@@ -97,9 +108,10 @@ def leg_joints(rig: Rig) -> dict[str, dict[str, int]] | None:
     return None
 
 
-def joint_angles(positions: np.ndarray, joints: dict[str, int], angle: JointAngle) -> np.ndarray:
-    """(F,) deg: one joint's angle at every frame of (F, J, 3) world positions, its leg's
-    joints by role (leg_joints).
+def joint_angles(positions: np.ndarray, rotations: np.ndarray, joints: dict[str, int],
+                 angle: JointAngle) -> np.ndarray:
+    """(F,) deg: one joint's angle at every frame of (F, J, 3) world positions and (F, J, 4)
+    rotations (the pelvis's, for the ilium), its leg's joints by role (leg_joints).
 
     Turning counter-clockwise (forward -> up -> back -> down) from the proximal segment, which
     points up from the joint, to the distal one, which points down, sweeps the caudal side.
@@ -108,7 +120,10 @@ def joint_angles(positions: np.ndarray, joints: dict[str, int], angle: JointAngl
         return positions[:, joints[role]]
 
     vertex = at(angle.vertex)
-    proximal = _sagittal_angle(at(angle.proximal) - vertex)
+    if angle.proximal == ILIUM:
+        proximal = _sagittal_angle(quat.rotate(rotations[:, joints["pelvis"]], ILIUM_DIRECTION))
+    else:
+        proximal = _sagittal_angle(at(angle.proximal) - vertex)
     distal = _sagittal_angle(at(angle.distal_to) - at(angle.distal_from))
     caudal = np.mod(distal - proximal, 2.0 * np.pi)
     return np.degrees(caudal if angle.side == CAUDAL else 2.0 * np.pi - caudal)
@@ -120,15 +135,16 @@ def _summary(angles: np.ndarray, down: np.ndarray) -> dict:
             "range_deg": float(np.ptp(angles))}
 
 
-def limb_kinematics(positions: np.ndarray, legs: dict[str, dict[str, int]],
-                    down: np.ndarray) -> dict:
+def limb_kinematics(positions: np.ndarray, rotations: np.ndarray,
+                    legs: dict[str, dict[str, int]], down: np.ndarray) -> dict:
     """Per leg, per joint: stance peak, swing flexion and range (deg). positions (F, J, 3)
-    world m over one loop (the last key left out); legs: leg_joints; down (F, L) bool: the hoof
-    on the ground."""
+    world m and rotations (F, J, 4) over one loop (the last key left out); legs: leg_joints;
+    down (F, L) bool: the hoof on the ground."""
     result = {}
     for leg_index, leg in enumerate(LEG_NAMES):
         angles = FORE_ANGLES if leg.startswith("front") else HIND_ANGLES
-        result[leg] = {angle.name: _summary(joint_angles(positions, legs[leg], angle),
+        result[leg] = {angle.name: _summary(joint_angles(positions, rotations, legs[leg],
+                                                         angle),
                                             down[:, leg_index]) for angle in angles}
     return result
 
@@ -182,8 +198,8 @@ def measure(clip: Clip, rig: Rig, positions: np.ndarray, rotations: np.ndarray,
     loop = slice(0, max(1, clip.frame_count - 1))  # a looping clip's last key is its first
     heights = heights[loop]
     legs = leg_joints(rig)
-    result = {"limbs": None if legs is None else limb_kinematics(positions[loop], legs,
-                                                                 down[loop])}
+    result = {"limbs": None if legs is None else limb_kinematics(
+        positions[loop], rotations[loop], legs, down[loop])}
     result.update(body_kinematics(positions[loop], rotations[loop], rig))
     result["hoof_flight"] = hoof_flight(heights)
     return result

@@ -214,7 +214,17 @@ PARAMETERS = (
     _degrees("breakover", "leg_action", "breakover_deg", 25.0,
              "heel lift reached at lift-off, rolling over the toe", 0.0, 80.0),
     Parameter("breakover_share", "leg_action", "breakover_share", 0.2, "",
-              "last share of the stance spent breaking over", 0.0, 0.5),
+              "last share of a fore stance spent breaking over", 0.0, 0.5),
+    Parameter("blade_follow_through", "leg_action", "blade_follow_through", 0.5, "",
+              "how fast a fore leg's shoulder blade keeps retracting after lift-off, as a share "
+              "of the ground's speed under the body; below 0 it swings forward from lift-off, "
+              "and the elbow flexes later in the swing", -1.0, 1.0),
+    Parameter("hind_breakover_share", "leg_action", "hind_breakover_share", 0.2, "",
+              "last share of a hind stance spent breaking over", 0.0, 0.5),
+    _degrees("hock_drive", "leg_action", "hock_drive_deg", 0.0,
+             "the hock's own push-off: from this much flexed at landing it extends through the "
+             "stance to this much extended at lift-off, beyond what the reciprocal apparatus "
+             "couples to the stifle, and flexes back over the swing", -10.0, 45.0),
 
     Parameter("impact_phase", "legs", "impact_phase", REQUIRED, CYCLE,
               "when the hoof lands (the paper's L_ip), measured from the stride's start", 0.0,

@@ -32,9 +32,9 @@ TAU = 2.0 * np.pi
 # Where in the swing (0..1) the hoof is highest and the knee most bent: horses lift early.
 SWING_PEAK = 0.4
 # How fast, as a share of the body's speed, the place a fore leg's shoulder blade aims at in
-# swing moves back under the body as the hoof lifts and as it lands (blade_aim): the blade
-# keeps retracting a little after lift-off and retracts before landing, as a horse's limb does
-# (a full share makes the aim overshoot and the blade swing back and forth in fast gaits).
+# swing moves back under the body as the hoof lands (blade_aim): the blade retracts before
+# landing, as a horse's limb does (a full share makes the aim overshoot and the blade swing back
+# and forth in fast gaits). After lift-off the gait's blade_follow_through says.
 BLADE_RETRACTION = 0.5
 # Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
 SWING_RAMP = 0.12
@@ -162,7 +162,8 @@ class LegCycle:
     this stance (or in this swing): 0 where that swing lasts no time (a standing horse's
     hooves never lift, and must not break over), 1 where it lasts as long as its gait's steady
     swing (or LIFT_RAMP_S, if longer): a hurried swing, as when a sequence leaves a stand,
-    lifts the hoof less.
+    lifts the hoof less. landed_lifting: the lifting of the swing that landed the stance the
+    hoof is in or last left.
     """
 
     in_stance: np.ndarray
@@ -171,6 +172,7 @@ class LegCycle:
     planted: np.ndarray
     next_planted: np.ndarray
     lifting: np.ndarray
+    landed_lifting: np.ndarray
     left_z: np.ndarray
     left_velocity: np.ndarray
     landing_z: np.ndarray
@@ -203,14 +205,16 @@ def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
         columns["left_z"].append(planted[stance] - events.travel_at_liftoff[leg][stance])
         columns["landing_z"].append(planted[stance + 1]
                                     - events.travel_at_touchdown[leg][stance + 1])
-        columns["left_velocity"].append(-BLADE_RETRACTION * swing
-                                        * events.speed_at_liftoff[leg][stance])
-        columns["landing_velocity"].append(-BLADE_RETRACTION * swing
-                                           * events.speed_at_touchdown[leg][stance + 1])
+        columns["left_velocity"].append(-swing * events.speed_at_liftoff[leg][stance])
+        columns["landing_velocity"].append(-swing * events.speed_at_touchdown[leg][stance + 1])
         # A swing shorter than its gait's steady swing lifts the hoof less: hurried, as when a
         # sequence leaves a stand, it would flick.
-        full = np.maximum(LIFT_RAMP_S, events.steady_swing[leg][stance])
-        columns["lifting"].append(smoothstep((lands_next - lifted) / full))
+        def lifting(after: np.ndarray) -> np.ndarray:  # of the swing after stance `after`
+            full = np.maximum(LIFT_RAMP_S, events.steady_swing[leg][after])
+            return smoothstep((touchdown[after + 1] - liftoff[after]) / full)
+        columns["lifting"].append(lifting(stance))
+        columns["landed_lifting"].append(np.where(stance > 0, lifting(np.maximum(stance - 1, 0)),
+                                                  lifting(stance)))
     return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 
@@ -276,8 +280,9 @@ def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: 
     """Where each fore leg's shoulder blade aims the leg below it: (toe (F, L, 3) world m, hoof
     pitch (F, L) rad). In stance, the hoof itself. In swing, a point on the ground that moves
     smoothly under the body (a cubic Hermite in the body's frame) from where the hoof left the
-    ground to where it will land, at BLADE_RETRACTION of the speed those places move back under
-    the body, its pitch easing from the breakover to flat: so the blade turns as smoothly as the
+    ground to where it will land, at blade_follow_through of the speed the place it left moves
+    back under the body and BLADE_RETRACTION of the speed the place it will land does, its
+    pitch easing from the breakover to flat: so the blade turns as smoothly as the
     body moves, and the elbow and knee fold and reach to the swinging hoof itself. Aimed at the
     hoof, the blade would swing as fast as the hoof speeds up at lift-off and slows at landing,
     and jolt the point of shoulder in a frame (and aimed at the hoof's height, it would follow
@@ -287,8 +292,10 @@ def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: 
     (toe_targets, hoof_pitch)."""
     s = cycle.swing_progress
     s2, s3 = s * s, s * s * s
-    z = ((2 * s3 - 3 * s2 + 1) * cycle.left_z + (s3 - 2 * s2 + s) * cycle.left_velocity
-         + (3 * s2 - 2 * s3) * cycle.landing_z + (s3 - s2) * cycle.landing_velocity)
+    left_velocity = _column(values.blade_follow_through) * cycle.left_velocity
+    z = ((2 * s3 - 3 * s2 + 1) * cycle.left_z + (s3 - 2 * s2 + s) * left_velocity
+         + (3 * s2 - 2 * s3) * cycle.landing_z
+         + (s3 - s2) * BLADE_RETRACTION * cycle.landing_velocity)
     swinging = np.stack([toes[..., 0], np.zeros(z.shape), rest_toes[:, 2] + z + travel[:, None]],
                         axis=-1)
     swinging_pitch = _column(values.breakover) * cycle.lifting * (1.0 - ease(s))
@@ -300,7 +307,8 @@ def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: 
 def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Pastern and hoof pitch (F, L) rad: flat in stance, breaking over the toe before lift-off,
     flexed toe-back in swing, flat again at landing."""
-    share = _column(values.breakover_share)
+    share = np.where(is_fore, _column(values.breakover_share),
+                     _column(values.hind_breakover_share))
     breaking = np.clip((cycle.stance_progress - (1.0 - share)) / np.maximum(share, 1e-9),
                        0.0, 1.0)
     breakover = _column(values.breakover) * cycle.lifting
@@ -329,3 +337,20 @@ def coffin_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nd
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
     return (_hoof_flex(values, is_fore) / 3.0 * cycle.lifting
             * swing_bump(cycle.swing_progress))
+
+
+def hock_extension(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+    """The hock's own extension (F, L) rad, beyond its coupling to the stifle: hock_drive
+    flexed at landing, extending through the stance (a half cosine, so it starts and ends at
+    rest) to hock_drive extended at lift-off, and back over the swing; 0 for fore legs and for
+    hooves that do not lift. It is the push-off that carries the hoof back behind the hip
+    while the femur retracts less (the hip moves through some 23 deg at the walk, Nicodemus &
+    Holt 2006). Over a stance the share of it shifts from the lifting of the swing that landed
+    it to the lifting of the swing after, so it has no jump where they differ (a sequence
+    coming to a stand)."""
+    progress = cycle.stance_progress
+    stance = -np.cos(np.pi * progress) * (cycle.landed_lifting + (
+        cycle.lifting - cycle.landed_lifting) * smoothstep(progress))
+    swing = np.cos(np.pi * cycle.swing_progress) * cycle.lifting
+    drive = _column(values.hock_drive) * np.where(cycle.in_stance, stance, swing)
+    return np.where(is_fore, 0.0, drive)

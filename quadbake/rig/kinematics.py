@@ -38,13 +38,6 @@ def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
     return positions, rotations
 
 
-# The hock turns this many times the stifle's bend the other way (the reciprocal apparatus
-# couples them; at 1 the metatarsus would keep the femur's angle and the tarsus range would equal
-# the stifle's). Published tarsus ranges, 40 +/- 9 deg at the walk and 51-55 at the trot
-# (Nicodemus & Holt 2006; Back et al. 1995, as quoted), sit above the stifle's: 1.1.
-HOCK_COUPLING = 1.1
-HOCK_ITERATIONS = 4
-
 # Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).
 # The lengths here and BLADE_SOFT below are the horse's: a skeleton scales them by its size.
 SOFT_LENGTH = 0.02
@@ -112,18 +105,22 @@ def solve_two_segment(upper: np.ndarray, lower: np.ndarray, target: np.ndarray,
 
 def rest_bend_signs(skeleton: Skeleton) -> np.ndarray:
     """(L,) the side each leg's two-segment solve bends to, read off the rest pose."""
-    upper, lower = _segments(skeleton, np.zeros((1, len(skeleton.legs))))
+    flat = np.zeros((1, len(skeleton.legs)))
+    upper, lower = _segments(skeleton, flat, flat)
     return np.sign(wrap(np.angle(lower[0]) - np.angle(upper[0])))
 
 
-def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _segments(skeleton: Skeleton, carpus_flex: np.ndarray,
+              hock_extension: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The two solved segments of every leg, complex (F, L).
 
     Fore: upper = humerus (shoulder to elbow); lower = elbow to fetlock with the carpus bent by
-    carpus_flex (F, L) rad. Hind, as if the hock turned by exactly minus the stifle angle (hock
-    and cannon keeping their rest angle to the femur): upper = femur + hock + cannon (fixed in
-    the femur's frame), lower = tibia, bent at the stifle; the solve that starts from, before
-    _coupled_hind makes it exact for the hock's HOCK_COUPLING.
+    carpus_flex (F, L) rad. Hind: the reciprocal apparatus (peroneus tertius in front,
+    superficial digital flexor behind) makes femur, tibia and metatarsus a parallelogram (Back
+    et al. 1995): the hock turns by minus the stifle's bend, so the metatarsus keeps its angle
+    to the femur, turned by the hock's own extension hock_extension (F, L) rad. So upper = femur
+    + metatarsus (fixed in the femur's frame but for that extension), lower = tibia, bent at
+    the stifle.
     """
     offsets = skeleton.rest_translations
     uppers, lowers = [], []
@@ -135,10 +132,9 @@ def _segments(skeleton: Skeleton, carpus_flex: np.ndarray) -> tuple[np.ndarray, 
             lowers.append(in_plane(offsets[leg.joint("carpus")])
                           + np.exp(1j * carpus_flex[:, leg_index]) * below_carpus)
         else:
-            uppers.append(np.broadcast_to(in_plane(offsets[leg.joint("tibia")]
-                                                   + offsets[leg.joint("cannon")]
-                                                   + offsets[leg.joint("pastern")]),
-                                          carpus_flex.shape[:1]))
+            metatarsus = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
+            uppers.append(in_plane(offsets[leg.joint("tibia")])
+                          + np.exp(1j * hock_extension[:, leg_index]) * metatarsus)
             lowers.append(np.broadcast_to(in_plane(offsets[leg.joint("hock")]),
                                           carpus_flex.shape[:1]))
     return np.stack(uppers, axis=1), np.stack(lowers, axis=1)
@@ -149,7 +145,8 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
                blade_aim: tuple[np.ndarray, np.ndarray, np.ndarray | None],
                carpus_flex: np.ndarray, coffin_flex: np.ndarray,
                hoof_yaw: np.ndarray | None = None,
-               leg_twist: np.ndarray | None = None) -> tuple[dict[int, np.ndarray], np.ndarray]:
+               leg_twist: np.ndarray | None = None, hock_extension: np.ndarray | None = None
+               ) -> tuple[dict[int, np.ndarray], np.ndarray]:
     """Local rotations of every leg joint that put each toe on its target.
 
     body_positions (F, J, 3), body_rotations (F, J, 4): world transforms with the legs still at
@@ -161,7 +158,9 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     (procedural.blade_aim). carpus_flex (F, L) rad: the fore knee bend asked for, lessened
     where the leg would otherwise fall short. coffin_flex (F, L) rad. leg_twist (F, L) rad:
     where given, each leg turns about its girdle's vertical axis by it at its IK root (the
-    humerus or femur), so its joints hinge across its hoof's heading.
+    humerus or femur), so its joints hinge across its hoof's heading. hock_extension (F, L)
+    rad: each hind hock's extension beyond its coupling to the stifle (procedural.
+    hock_extension); none where not given.
     Returns {joint: (F, 4) local rotation} for every leg joint (leg joints have no rest
     rotation, skeleton.load sees to that), and unreached (F, L) bool.
     """
@@ -187,7 +186,8 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     root_positions = np.empty((frames, len(legs), 3))
     # The leg below the blade as it stands, knee straight (straight in stance, and in swing the
     # blade aims at a path under the body where the leg would stand).
-    straight_upper, straight_lower = _segments(skeleton, np.zeros_like(carpus_flex))
+    straight_upper, straight_lower = _segments(skeleton, np.zeros_like(carpus_flex),
+                                               np.zeros_like(carpus_flex))
     carpus_flex = carpus_flex.copy()
     local: dict[int, np.ndarray] = {}
     for leg_index, leg in enumerate(legs):
@@ -240,12 +240,10 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     reach = quat.rotate(quat.conjugate(twisted), fetlock_targets - root_positions)
     abduction = np.arctan2(reach[..., 0], -reach[..., 1])
     target = -np.hypot(reach[..., 0], reach[..., 1]) + 1j * reach[..., 2]
-    upper, lower = _segments(skeleton, carpus_flex)
+    if hock_extension is None:
+        hock_extension = np.zeros(carpus_flex.shape)
+    upper, lower = _segments(skeleton, carpus_flex, hock_extension)
     swing, bend, reached = solve_two_segment(upper, lower, target, bend_signs)
-    for leg_index, leg in enumerate(legs):
-        if not leg.is_fore:
-            swing[:, leg_index], bend[:, leg_index] = _coupled_hind(
-                skeleton, leg, target[:, leg_index], bend[:, leg_index])
 
     root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
     if leg_twist is not None:
@@ -261,7 +259,8 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         else:
             chain = [(leg.joint("femur"), root_rotations[:, leg_index]),
                      (leg.joint("tibia"), bend_rotations[:, leg_index]),
-                     (leg.joint("hock"), quat.about_x(-HOCK_COUPLING * bend[:, leg_index])),
+                     (leg.joint("hock"), quat.about_x(hock_extension[:, leg_index]
+                                                      - bend[:, leg_index])),
                      (leg.joint("cannon"), identity)]
         world = parent_rotations[:, leg_index]
         for joint, rotation in chain:
@@ -296,30 +295,6 @@ def _blade_swing(reach: np.ndarray, blade: complex, working: np.ndarray, longest
     swing, _, _ = solve_two_segment(np.broadcast_to(blade, reach.shape), virtual, reach,
                                     np.full(reach.shape, blade_sign))
     return swing
-
-
-def _coupled_hind(skeleton: Skeleton, leg, target: np.ndarray,
-                  bend: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """A hind leg's root swing and stifle bend (F,) rad that put its fetlock on `target`
-    (complex (F,), in the hip's leg plane) with the hock turning HOCK_COUPLING times the
-    stifle's bend the other way: femur A, tibia B bent by b, metatarsus C by (1 - k) b, so
-    |A + e^{ib} B + e^{i(1-k)b} C| = |target|. Newton's method from `bend`, the solve with the
-    hock turning as much as the stifle (k = 1, where the metatarsus keeps the femur's angle)."""
-    offsets = skeleton.rest_translations
-    femur = in_plane(offsets[leg.joint("tibia")])
-    tibia = in_plane(offsets[leg.joint("hock")])
-    metatarsus = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
-    share = 1.0 - HOCK_COUPLING
-    distance = np.abs(target)
-    for _ in range(HOCK_ITERATIONS):
-        chain = femur + np.exp(1j * bend) * tibia + np.exp(1j * share * bend) * metatarsus
-        slope = 1j * np.exp(1j * bend) * tibia + 1j * share * np.exp(1j * share * bend) * metatarsus
-        # d|chain|^2 / db = 2 Re(conj(chain) * slope)
-        change = 2.0 * np.real(np.conj(chain) * slope)
-        step = (np.abs(chain) ** 2 - distance ** 2) / np.where(np.abs(change) > 1e-9, change, 1e-9)
-        bend = bend - np.clip(step, -0.2, 0.2)
-    chain = femur + np.exp(1j * bend) * tibia + np.exp(1j * share * bend) * metatarsus
-    return wrap(np.angle(target) - np.angle(chain)), bend
 
 
 def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,

@@ -38,24 +38,30 @@ joints:
   - {name: front_cannon_r, parent: front_carpus_r, offset: [0, -0.07, 0]}
   - {name: front_pastern_r, parent: front_cannon_r, offset: [0, -0.26, 0]}  # fetlock
   - {name: front_hoof_r, parent: front_pastern_r, offset: [0, -0.17, 0.11], tip: [0, 0, -0.13]}  # toe, on the ground; the tip is the heel
-  - {name: hind_femur_l, parent: pelvis, offset: [0.2, -0.1, -0.08]}  # hip joint
-  - {name: hind_tibia_l, parent: hind_femur_l, offset: [0, -0.4, 0.24]}  # stifle (patella)
-  - {name: hind_hock_l, parent: hind_tibia_l, offset: [0, -0.35, -0.34]}  # hock (calcaneus)
-  - {name: hind_cannon_l, parent: hind_hock_l, offset: [0, -0.08, 0]}
-  - {name: hind_pastern_l, parent: hind_cannon_l, offset: [0, -0.32, 0.02]}  # fetlock
-  - {name: hind_hoof_l, parent: hind_pastern_l, offset: [0, -0.17, 0.11], tip: [0, 0, -0.12]}  # toe, on the ground; the tip is the heel
-  - {name: hind_femur_r, parent: pelvis, offset: [-0.2, -0.1, -0.08]}  # hip joint
-  - {name: hind_tibia_r, parent: hind_femur_r, offset: [0, -0.4, 0.24]}  # stifle (patella)
-  - {name: hind_hock_r, parent: hind_tibia_r, offset: [0, -0.35, -0.34]}  # hock (calcaneus)
-  - {name: hind_cannon_r, parent: hind_hock_r, offset: [0, -0.08, 0]}
-  - {name: hind_pastern_r, parent: hind_cannon_r, offset: [0, -0.32, 0.02]}  # fetlock
-  - {name: hind_hoof_r, parent: hind_pastern_r, offset: [0, -0.17, 0.11], tip: [0, 0, -0.12]}  # toe, on the ground; the tip is the heel
+  - {name: hind_femur_l, parent: pelvis, offset: [0.2, -0.1, -0.08]}  # hip joint (greater trochanter)
+  - {name: hind_tibia_l, parent: hind_femur_l, offset: [0, -0.31, 0.17]}  # stifle
+  - {name: hind_hock_l, parent: hind_tibia_l, offset: [0, -0.443, -0.305]}  # hock (tarsus)
+  - {name: hind_cannon_l, parent: hind_hock_l, offset: [0, -0.08, 0.008]}
+  - {name: hind_pastern_l, parent: hind_cannon_l, offset: [0, -0.316, 0.053]}  # fetlock
+  - {name: hind_hoof_l, parent: hind_pastern_l, offset: [0, -0.171, 0.103], tip: [0, 0, -0.12]}  # toe, on the ground; the tip is the heel
+  - {name: hind_femur_r, parent: pelvis, offset: [-0.2, -0.1, -0.08]}  # hip joint (greater trochanter)
+  - {name: hind_tibia_r, parent: hind_femur_r, offset: [0, -0.31, 0.17]}  # stifle
+  - {name: hind_hock_r, parent: hind_tibia_r, offset: [0, -0.443, -0.305]}  # hock (tarsus)
+  - {name: hind_cannon_r, parent: hind_hock_r, offset: [0, -0.08, 0.008]}
+  - {name: hind_pastern_r, parent: hind_cannon_r, offset: [0, -0.316, 0.053]}  # fetlock
+  - {name: hind_hoof_r, parent: hind_pastern_r, offset: [0, -0.171, 0.103], tip: [0, 0, -0.12]}  # toe, on the ground; the tip is the heel
 body:
   pelvis: pelvis                                          # hind leg frame; bounce and pitch
   spine: [spine_1, spine_2, spine_3, spine_4, chest]      # travelling swing wave (eq. 1); the last is the front leg frame (sternum, eq. 4)
   neck: [neck_1, neck_2, neck_3]                          # nod (eq. 2), High and Head High
   head: head                                              # Head Pos
   tail: [tail_1, tail_2, tail_3, tail_4, tail_5]          # Tail Swing (eq. 2)
+# The hind leg's proportions are fitted, with the hock's parallelogram (rig/kinematics.py) and
+# its push-off (procedural.hock_extension), so that the walk's stances reach the published stance
+# peaks (Nicodemus & Holt 2006: hip 111, stifle 157, tarsus 167, hind fetlock 216 deg; measured
+# 117, 149, 164, 216): a shorter femur and a longer tibia than the leg had, the hip joint where it
+# was. Standing, the leg is bent 117 deg at the stifle and 136 at the tarsus, the metatarsus
+# 9 deg off vertical (its foot forward), the pastern 31 deg.
 legs:
   front_left: [front_scapula_l, front_humerus_l, front_radius_l, front_carpus_l, front_cannon_l, front_pastern_l, front_hoof_l]
   front_right: [front_scapula_r, front_humerus_r, front_radius_r, front_carpus_r, front_cannon_r, front_pastern_r, front_hoof_r]

@@ -4,18 +4,20 @@ model meets them today. The README's kinematics table shows every figure, met or
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from quadbake.analysis import preset_table
+from quadbake.analysis import kinematics, preset_table
 
 # A single published figure (no SD or range given) is met within this (deg, or mm for vertical
 # motion): about the spread between horses that the papers with SDs report.
 SINGLE_FIGURE_TOLERANCE = 10.0
 
-# (gait, row of the kinematics table) held inside its band. Not yet met, and shown as such in the
-# README: the walk's elbow swing flexion, the hip, stifle, tarsus and hind fetlock stance
-# peaks.
+# (gait, row of the kinematics table) held inside its band: every figure the reference has for
+# the walk and the trot, and the canter's and gallop's.
 HELD = [
+    ("walk", "Elbow, swing flexion"), ("walk", "Hip, stance peak"), ("walk", "Stifle, stance peak"),
+    ("walk", "Tarsus, stance peak"), ("walk", "Hind fetlock, stance peak"),
     ("walk", "Fore fetlock, stance peak"), ("walk", "Fore fetlock, range"),
     ("walk", "Hip, swing flexion"), ("walk", "Carpus, stance peak"),
     ("walk", "Elbow, stance peak"), ("walk", "Tarsus, range"), ("walk", "Hind fetlock, range"),
@@ -68,6 +70,22 @@ def test_the_figure_is_inside_its_published_band(reports, gait, heading):
     assert inside(value, band, means), (gait, heading, value, band)
 
 
+def test_no_preset_opens_the_shoulder_past_its_anatomical_limit():
+    """The shoulder extends to 145 degrees at most (equine anatomy texts, as the reference
+    quotes them), in every moving horse preset, not only the four of the table."""
+    from quadbake.api import bake, load_gait
+    from quadbake.inputs import resources
+    from quadbake.model.spec import GaitSpec
+    _, limit = preset_table.published_band("walk", ("*", "shoulder_joint_deg", "max_extension"))
+    moving = [name for name in resources.names(resources.gaits_folder())
+              if isinstance(spec := load_gait(name), GaitSpec) and spec.is_steady and spec.speed]
+    assert len(moving) >= 10
+    for name in moving:
+        limbs = bake(name, fps=60).report["kinematics"]["limbs"]
+        for leg in ("front_left", "front_right"):
+            assert limbs[leg]["shoulder"]["stance_peak_deg"] <= limit, (name, leg)
+
+
 def test_every_head_neck_and_trunk_rotation_stays_within_20_degrees(reports):
     for gait, report in reports.items():
         for line, figures in report["kinematics"]["pitch_deg"].items():
@@ -84,10 +102,22 @@ def test_head_and_neck_carried_lower_and_the_tail_higher_as_the_gaits_quicken(re
     assert carriage == sorted(carriage) and carriage[-1] > carriage[0]
 
 
-def test_the_hock_moves_on_its_own_curve_coupled_to_the_stifle_not_equal_to_it(reports):
-    """The reciprocal apparatus couples them, so the hock flexes with the stifle; the hock
-    turning 1.1 times the stifle's bend gives it the larger range the papers measure."""
-    for gait in ("walk", "trot"):
-        hind = reports[gait]["kinematics"]["limbs"]["hind_left"]
-        stifle, tarsus = hind["stifle"]["range_deg"], hind["tarsus"]["range_deg"]
-        assert 1.03 * stifle < tarsus < 1.3 * stifle, (gait, stifle, tarsus)
+@pytest.mark.parametrize("gait", preset_table.KINEMATIC_GAITS)
+def test_the_hock_follows_the_stifle_and_adds_its_own_push_off(gait):
+    """The reciprocal apparatus keeps the metatarsus parallel to the femur, so the tarsus angle
+    follows the stifle's; the hock's own push-off (hock_drive, flexed at landing, extended at
+    lift-off) is what their difference does: it sweeps twice hock_drive over the stride, and
+    nothing where a gait has none. Angles measured by forward kinematics of the clip."""
+    from quadbake.api import bake, load_gait
+    from quadbake.rig.kinematics import forward_kinematics
+    result = bake(gait, fps=60)
+    clip, rig = result.clip, result.skeleton
+    positions, rotations = forward_kinematics(rig.parents, clip.local_translations,
+                                              clip.local_rotations)
+    joints = kinematics.leg_joints(rig)["hind_left"]
+    angle = {a.name: kinematics.joint_angles(positions, rotations, joints, a)
+             for a in kinematics.HIND_ANGLES}
+    difference = angle["tarsus"] - angle["stifle"]
+    drive = load_gait(gait).hock_drive
+    assert np.ptp(difference) == pytest.approx(2.0 * np.degrees(drive), abs=0.5), gait
+    assert np.corrcoef(angle["tarsus"], angle["stifle"])[0, 1] > 0.6, gait
