@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .spec import GaitSpec
-from .timeline import LIFT_RAMP_S, LegEvents, smoothstep
+from .timeline import LegEvents, smoothstep
 
 TAU = 2.0 * np.pi
 # Where in the swing (0..1) the hoof is highest and the knee most bent: horses lift early.
@@ -161,7 +161,7 @@ class LegCycle:
     the swing after it (s). lifting: 0..1, how far the hoof really lifts in the swing after
     this stance (or in this swing): 0 where that swing lasts no time (a standing horse's
     hooves never lift, and must not break over), 1 where it lasts as long as its gait's steady
-    swing (or LIFT_RAMP_S, if longer): a hurried swing, as when a sequence leaves a stand,
+    swing (or its lift_ramp, if longer): a hurried swing, as when a sequence leaves a stand,
     lifts the hoof less. landed_lifting: the lifting of the swing that landed the stance the
     hoof is in or last left.
     """
@@ -210,7 +210,7 @@ def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
         # A swing shorter than its gait's steady swing lifts the hoof less: hurried, as when a
         # sequence leaves a stand, it would flick.
         def lifting(after: np.ndarray) -> np.ndarray:  # of the swing after stance `after`
-            full = np.maximum(LIFT_RAMP_S, events.steady_swing[leg][after])
+            full = np.maximum(events.lift_ramp[leg], events.steady_swing[leg][after])
             return smoothstep((touchdown[after + 1] - liftoff[after]) / full)
         columns["lifting"].append(lifting(stance))
         columns["landed_lifting"].append(np.where(stance > 0, lifting(np.maximum(stance - 1, 0)),

@@ -71,6 +71,10 @@ class LegEvents:
     speed_at_liftoff: tuple[np.ndarray, ...]
     # (n,) s: how long the swing after stance k lasts in the steady gait of that moment.
     steady_swing: tuple[np.ndarray, ...]
+    # s, per leg: a swing shorter than this (and than its steady swing) moves and lifts its hoof
+    # only part of the way: LIFT_RAMP_S, or the shortest swing of the track's gaits where that
+    # is shorter (a cat's walk at 0.3 m/s swings in 0.11 s), so no steady gait is hurried.
+    lift_ramp: tuple[float, ...]
 
 
 # A swing shorter than this (s) moves its hoof only part of the way to the next spot (a smooth
@@ -85,14 +89,14 @@ def smoothstep(x: np.ndarray) -> np.ndarray:
 
 def planted_spots(touchdown: np.ndarray, liftoff: np.ndarray, grid_times: np.ndarray,
                   travel: np.ndarray, speed: np.ndarray, steady_swing: np.ndarray,
-                  reach: float) -> tuple[np.ndarray, np.ndarray]:
+                  reach: float, lift_ramp: float = LIFT_RAMP_S) -> tuple[np.ndarray, np.ndarray]:
     """Where each stance plants its hoof, and when it lifts: (planted (n,) m, liftoff (n,) s).
 
     A hoof lands half the body's travel during its stance ahead of its rest place, so a steady
     stance is centred on the rest place; where the body stops during the stance, ahead by up to
     all of it (at most `reach` m), so a stopping horse stands square. A hoof moves only as far
     as its swing lets it (all the way in a swing as long as its gait's steady swing, or
-    LIFT_RAMP_S if longer; none in a swing of no length), and lifts before the body has gone
+    `lift_ramp` s if longer; none in a swing of no length), and lifts before the body has gone
     `reach` m past it: a horse that starts from a stand steps off, a short step first, instead
     of sliding its hooves. travel (G,) m (never decreasing), speed (G,) m/s and steady_swing
     (G,) s at grid_times (G,) s.
@@ -109,7 +113,7 @@ def planted_spots(touchdown: np.ndarray, liftoff: np.ndarray, grid_times: np.nda
     planted, liftoff = aimed.copy(), liftoff.copy()
     for k in range(len(touchdown)):
         if k:
-            full = max(LIFT_RAMP_S, float(at(steady_swing, liftoff[k - 1])))
+            full = max(lift_ramp, float(at(steady_swing, liftoff[k - 1])))
             moves = smoothstep((touchdown[k] - liftoff[k - 1]) / full)
             planted[k] = planted[k - 1] + moves * (aimed[k] - planted[k - 1])
         # The first grid time the body is more than `reach` past the hoof.
@@ -254,16 +258,22 @@ class Track:
                         for speed in every_value(segment.spec.speed)
                         for duty in every_value(segment.spec.legs[leg_index].duty_factor)
                         for stride in every_value(segment.spec.stride_frequency))
+            ramp = min([LIFT_RAMP_S] + [(1.0 - duty) / stride
+                                        for segment in self.segments
+                                        for duty in every_value(
+                                            segment.spec.legs[leg_index].duty_factor)
+                                        for stride in every_value(segment.spec.stride_frequency)
+                                        if duty < 1.0])
             steady = (1.0 - leg.duty_factor) / np.maximum(frequency, 1e-9)
             spots, lifted = planted_spots(landed, lifted, times, grid["travel"],
-                                          values.speed, steady, reach)
+                                          values.speed, steady, reach, ramp)
             touchdowns.append(landed)
             liftoffs.append(lifted)
             planted.append(spots)
             moving.append([np.interp(when, times, along) for along in (grid["travel"], values.speed)
-                           for when in (landed, lifted)] + [np.interp(lifted, times, steady)])
+                           for when in (landed, lifted)] + [np.interp(lifted, times, steady), ramp])
         grid["events"] = LegEvents(tuple(touchdowns), tuple(liftoffs), tuple(planted),
-                                   *(tuple(leg[field] for leg in moving) for field in range(5)))
+                                   *(tuple(leg[field] for leg in moving) for field in range(6)))
         return grid
 
     def _in_step(self, times: np.ndarray, cycles: np.ndarray, count: np.ndarray,
