@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 from typing import Callable
 
+from . import interrupts
 from .errors import QuadbakeError
 
 
@@ -66,24 +67,38 @@ def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
     except OSError as error:
         raise QuadbakeError(f"cannot make its folder ({error.strerror})", file=str(path)) from None
     _remove_stale(folder, path)
+    temporary_path: Path | None = None
     try:
-        # The real suffix goes last: some libraries (usd-core) pick the format from it.
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.stem}.",
-                                             suffix=f".partial{path.suffix}", dir=folder)
-    except OSError as error:
-        raise QuadbakeError(f"cannot write here ({error.strerror})", file=str(path)) from None
-    os.close(handle)
-    temporary_path = Path(temporary)
-    try:
+        # Ctrl-C and SIGTERM wait until the temporary file's name is kept, and arrive inside
+        # this try: between its making and that, it would be left behind.
+        with interrupts.held():
+            try:
+                # The real suffix goes last: some libraries (usd-core) pick the format from it.
+                handle, temporary = tempfile.mkstemp(prefix=f".{path.stem}.",
+                                                     suffix=f".partial{path.suffix}", dir=folder)
+            except OSError as error:
+                raise QuadbakeError(f"cannot write here ({error.strerror})",
+                                    file=str(path)) from None
+            os.close(handle)
+            temporary_path = Path(temporary)
         write(temporary_path)
         os.chmod(temporary_path, 0o644)
         os.replace(temporary_path, path)
     except OSError as error:
-        temporary_path.unlink(missing_ok=True)
+        _discard(temporary_path)
         raise QuadbakeError(f"cannot write ({error.strerror})", file=str(path)) from None
     except BaseException:
-        temporary_path.unlink(missing_ok=True)
+        _discard(temporary_path)
         raise
+
+
+def _discard(temporary_path: Path | None) -> None:
+    """Remove a temporary file, Ctrl-C and SIGTERM waiting meanwhile: a batch's worker gets
+    both (Ctrl-C from the terminal, SIGTERM from its parent), and the second, arriving in the
+    handler of the first before the removal, would leave the file behind."""
+    with interrupts.held():
+        if temporary_path is not None:
+            temporary_path.unlink(missing_ok=True)
 
 
 def write_bytes(path: Path, data: bytes) -> None:
