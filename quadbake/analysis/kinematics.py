@@ -5,8 +5,9 @@ flexor side, in degrees: 180 is straight, larger is more extended. "Stance peak"
 angle while the hoof is down, "swing flexion" the smallest while it is in the air, "range" the
 largest less the smallest over the stride. Pitch is the angle of a line above horizontal (deg):
 the trunk from sacrum to withers, the neck from its base to the poll, the head from the poll to
-the muzzle. Everything is read from joint world positions alone (forward kinematics of the
-clip), so a glTF file with quadbake's joint names measures as a bake does.
+the muzzle. Everything is read from joint world positions and rotations (forward kinematics of
+the clip; the rotations for the pelvis's ilium and the head's muzzle), so a glTF file with
+quadbake's joint names measures as a bake does.
 
 The sagittal plane is the world's Y (up) and Z (forward) for a clip that travels straight, as
 every clip does today.

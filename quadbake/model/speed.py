@@ -42,9 +42,11 @@ FALLBACK_FREQUENCY_POWER = 1.0 - 2.0 * STRIDE_LAW_POWER
 # length) and (Froude, duty factor).
 TROT_RELATIVE_STRIDE = ((0.5, 1.43), (1.0, 1.66))
 TROT_DUTY = ((0.5, 0.47), (0.75, 0.44), (1.0, 0.39))
-# The powers of speed a stride frequency may rise with: the published ranges' corners can sit
-# close to a preset's speed (the trot's slowest, 3.2 m/s, beside its 3.25), which would make
-# the fitted power absurd.
+# The powers of speed a stride frequency may rise with. A published corner can sit close to a
+# preset's speed and off its trend (the cat's walk: 0.65 m/s at 1.9 Hz, the horse's slowest walk
+# carried to its size 0.62 m/s at 1.91 Hz), which makes the fitted power absurd (-0.18): then
+# the stride law's (FALLBACK_FREQUENCY_POWER) stands, not the nearest bound, which would keep
+# the frequency where it is (a cat shuffling 16 cm strides at 1.9 Hz at 0.3 m/s).
 FREQUENCY_POWER_RANGE = (0.0, 1.0)
 
 if TYPE_CHECKING:  # imported without numpy: the CLI's --speed needs none of the model
@@ -105,9 +107,10 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
         # slower than its gait's published speeds, as a dog's gallop is than the horse's
         # carried to its size, has none below it).
         if (speeds[corner] - spec.speed) * (speed - spec.speed) > 0:
-            power = math.log(frequencies[corner] / spec.stride_frequency) / math.log(
+            fitted = math.log(frequencies[corner] / spec.stride_frequency) / math.log(
                 speeds[corner] / spec.speed)
-            power = min(max(power, FREQUENCY_POWER_RANGE[0]), FREQUENCY_POWER_RANGE[1])
+            if FREQUENCY_POWER_RANGE[0] <= fitted <= FREQUENCY_POWER_RANGE[1]:
+                power = fitted
     return spec.stride_frequency * (speed / spec.speed) ** power
 
 

@@ -84,3 +84,19 @@ def test_the_stride_law_matches_the_reference_text():
     law = reference.published()["scaling"]["stride_vs_speed"]
     gain, power = map(float, re.search(r"=\s*([\d.]+)\s*\*\s*Froude\^([\d.]+)", law).groups())
     assert (gain, power) == (speed.STRIDE_LAW_GAIN, speed.STRIDE_LAW_POWER)
+
+
+def test_a_corner_off_the_presets_trend_leaves_the_stride_law_to_say():
+    """The cat's walk (0.65 m/s at 1.9 Hz) sits just above the horse's slowest walk carried to
+    its size (0.62 m/s at 1.91 Hz): that corner says the frequency falls as speed rises. So below
+    its preset speed the stride law's power stands (stride / hip height = 2.3 Fr^0.3, so
+    frequency goes as speed^0.4), and a slower cat strides slower and longer, not at its
+    walking cadence in 16 cm shuffles."""
+    from quadbake.api import bake
+    for metres_per_second in (0.3, 0.45):
+        report = bake("cat/walk", speed=metres_per_second, skeleton="cat").report
+        expected = 1.9 * (metres_per_second / 0.65) ** 0.4
+        # The stride rounds to whole frames at 30 fps: within a frame's worth of a stride.
+        frames = 30.0 / expected
+        assert abs(report["stride_frequency_hz"] - expected) <= expected / (frames - 1), \
+            (metres_per_second, report["stride_frequency_hz"], expected)

@@ -183,18 +183,24 @@ def test_a_hoof_moves_only_as_far_as_its_swing_lets_it_and_lifts_before_the_body
     assert spots[0] == pytest.approx(stops[-1], abs=1e-9)
 
 
-@pytest.mark.parametrize("speed", [0.2, 0.3, 0.5])
-def test_a_small_animals_quick_steady_steps_are_whole_steps(speed):
-    """A cat walking slowly at its own cadence (1.9 strides a second, duty factor 0.8) swings
-    each hoof in about 0.11 s, quicker than the hurried-swing ramp a horse's sequences use
-    (timeline.LIFT_RAMP_S): each steady swing still carries its hoof the whole stride, so no
-    planted hoof slips and the loop closes (they slipped 32-54 mm and the loop opened 48-54 mm
-    when the ramp held for every gait). Measured from the clip's keys by forward kinematics."""
+@pytest.mark.parametrize("duty", [0.7, 0.8])
+def test_a_small_animals_quick_steady_steps_are_whole_steps(tmp_path, duty):
+    """A cat walking slowly with long stances at its own cadence (1.9 strides a second) swings
+    each hoof in 0.11-0.16 s, about as quick as or quicker than the hurried-swing ramp a
+    horse's sequences use (timeline.LIFT_RAMP_S): each steady swing still carries its hoof the
+    whole stride, so no planted hoof slips and the loop closes (at duty 0.8 they slipped 32 mm
+    and the loop opened 48 mm when the ramp held for every gait). Measured from the clip's keys
+    by forward kinematics."""
     from quadbake.api import bake
-    result = bake("cat/walk", speed=speed, skeleton="cat")
-    swing = (1.0 - result.track.segments[0].spec.legs[0].duty_factor) / \
-        result.track.segments[0].spec.stride_frequency
-    assert swing < timeline.LIFT_RAMP_S
+    from quadbake.inputs import resources
+    text = resources.find_gait("cat/walk").read_text()
+    text = text.replace("impact_duration: 0.62", f"impact_duration: {duty}").replace(
+        "speed_m_s: 0.65", "speed_m_s: 0.3")
+    spec = tmp_path / "slow_cat_walk.yaml"
+    spec.write_text(text)
+    result = bake(str(spec), skeleton="cat")
+    steady = result.track.segments[0].spec
+    assert (1.0 - steady.legs[0].duty_factor) / steady.stride_frequency < 0.17
     clip = on_frames(result.clip)
     positions = metrics.joint_world_positions(clip, result.skeleton)
     hooves = positions[:, result.skeleton.hoof_joints]
@@ -202,6 +208,6 @@ def test_a_small_animals_quick_steady_steps_are_whole_steps(speed):
     for leg in range(hooves.shape[1]):
         for first, last in metrics.contact_runs(down[:, leg]):
             drift = np.linalg.norm(hooves[first:last + 1, leg] - hooves[first, leg], axis=-1)
-            assert drift.max() < 1e-6, (speed, leg)
+            assert drift.max() < 1e-6, (duty, leg)
     travelled = positions[-1, 0] - positions[0, 0]
     assert np.abs((positions[-1] - travelled) - positions[0]).max() < 1e-6
