@@ -121,6 +121,22 @@ def test_a_speed_is_bounded_by_the_size_of_the_skeleton_it_moves(tmp_path, cli_r
     assert not (tmp_path / "no.glb").exists()
 
 
+def test_the_cheetah_sprints_to_its_own_published_top_speed(tmp_path, cli_run):
+    """The horse's 17 m/s carried to a cheetah's hip would stop it at 13 m/s; the reference's
+    wild top speed (Wilson et al. 2013, 25.9 m/s) bounds it instead: 20 and 25 m/s gallop, 27
+    is one line naming the cheetah's top speed."""
+    hips = hip_height(api.load_skeleton("cheetah"))
+    assert 17 * math.sqrt(hips / 1.32) < 15  # the horse's bound would stop it below 20
+    out = str(tmp_path / "out.glb")
+    for asked in ("20", "25"):
+        result = cli_run("--skeleton", "cheetah", "--speed", asked, "-o", out)
+        assert result.exit_code == 0, result.stderr
+    line = one_error_line(cli_run("--skeleton", "cheetah", "--speed", "27",
+                                  "-o", str(tmp_path / "no.glb")))
+    assert "expected 0.231 to 25.9 m/s" in line and "the cheetah's 25.9 m/s" in line, line
+    assert not (tmp_path / "no.glb").exists()
+
+
 @pytest.mark.parametrize("content, words", [
     (b"not a gltf", "not a readable glTF"),
 ])
