@@ -24,7 +24,6 @@ ranges.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import replace
 from typing import TYPE_CHECKING
@@ -72,12 +71,13 @@ BANDS = {
 # m/s, for the bundled horse (HORSE_HIP_M at the hip): the reference's gallop tops out at 17.
 # Another size's bounds are these at the same Froude numbers (check).
 SLOWEST, FASTEST = 0.3, 17.0
-# m/s: the fastest published for a species that sprints beyond the horse's Froude numbers, at
-# the size of its bundled template (species_gaits.yaml); another size's, at the same Froude
-# number. Where it is faster than the horse's 17 m/s carried to that size, it is the bound.
-# (Not the greyhound's 17-19: above about 11 m/s its gallop's stances, keeping the preset's
-# ground covered, already fall below the published duty factors; nor the lion's, which walks.)
-TOP_SPEEDS = {"cheetah": 25.9}  # wild top speed (Wilson et al. 2013 Nature 498:185, A)
+# (m/s, m): the fastest published for a species that sprints beyond the horse's Froude numbers
+# (species_gaits.yaml), and the hip height of its bundled template, the size it is set for (a
+# test holds the two equal); another size's, at the same Froude number. Where it is faster than
+# the horse's 17 m/s carried to that size, it is the bound. (Not the greyhound's 17-19: above
+# about 11 m/s its gallop's stances, keeping the preset's ground covered, already fall below the
+# published duty factors; nor the lion's, which walks.)
+TOP_SPEEDS = {"cheetah": (25.9, 0.782)}  # wild top speed (Wilson et al. 2013 Nature 498:185, A)
 
 
 def froude(speed: float, hip_height: float) -> float:
@@ -100,7 +100,8 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
     """Strides a second of `spec` (a gait other than the trot) at `speed`: a power of the speed
     through the spec's own (speed, frequency), the power fitted to the corners of its gait's
     published ranges for the horse (speed_m_s and stride_hz, carried to `hip_height` m by
-    dynamic similarity) on the side `speed` lies, where given."""
+    dynamic similarity) on the side `speed` lies, where given and within
+    FREQUENCY_POWER_RANGE; else the stride law's."""
     from ..analysis.reference import gait as published
     figures = published(spec.name)
     speeds, frequencies = figures.get("speed_m_s"), figures.get("stride_hz")
@@ -139,24 +140,17 @@ def check(speed: float, hip_height: float = HORSE_HIP_M, species: str = "horse")
     slowest, fastest = SLOWEST * similar, FASTEST * similar
     reason = f"the horse's {SLOWEST:g} to {FASTEST:g} m/s at {HORSE_HIP_M:g} m"
     if species in TOP_SPEEDS:
-        top = TOP_SPEEDS[species] * math.sqrt(hip_height / _template_hip_height(species))
+        published, its_hip = TOP_SPEEDS[species]
+        top = published * math.sqrt(hip_height / its_hip)
         if top > fastest:
             fastest = top
-            reason += f"; the {species}'s {TOP_SPEEDS[species]:g} m/s at its template's size"
+            reason += f"; the {species}'s {published:g} m/s at {its_hip:g} m"
     # The bundled horse's hip height, summed from its template's offsets, misses 1.32 m by
     # 1e-16: its own bounds hold to a part in 1e9.
     if not slowest * (1.0 - 1e-9) <= speed <= fastest * (1.0 + 1e-9):
         raise QuadbakeError(f"{speed:g} m/s is out of range; expected {slowest:.3g} to "
                             f"{fastest:.3g} m/s at a {hip_height:.3g} m hip height ({reason}, "
                             "by dynamic similarity)", key="--speed")
-
-
-@functools.cache
-def _template_hip_height(species: str) -> float:
-    """The hip height (m) of a species' bundled skeleton template."""
-    from ..inputs import resources, skeleton_file
-    from ..rig.skeleton import hip_height
-    return hip_height(skeleton_file.load(resources.find_skeleton(species)))
 
 
 # A walking gait stays walking (some hoof always down: duty factor above 0.5) and a running gait

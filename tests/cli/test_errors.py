@@ -10,6 +10,7 @@ import pytest
 
 from quadbake import api
 from quadbake.inputs import resources
+from quadbake.model import speed
 from quadbake.rig.skeleton import hip_height
 
 from conftest import ROOT
@@ -133,8 +134,11 @@ def test_the_cheetah_sprints_to_its_own_published_top_speed(tmp_path, cli_run):
         assert result.exit_code == 0, result.stderr
     line = one_error_line(cli_run("--skeleton", "cheetah", "--speed", "27",
                                   "-o", str(tmp_path / "no.glb")))
-    assert "expected 0.231 to 25.9 m/s" in line and "the cheetah's 25.9 m/s" in line, line
+    assert "expected 0.231 to 25.9 m/s" in line and "the cheetah's 25.9 m/s at 0.782 m" in line, \
+        line
     assert not (tmp_path / "no.glb").exists()
+    # The top speed is set for the template's size: the two stay equal.
+    assert speed.TOP_SPEEDS["cheetah"][1] == pytest.approx(hips, abs=5e-4)
 
 
 @pytest.mark.parametrize("content, words", [
