@@ -23,8 +23,8 @@ leg_action:
   carpus_flex_deg: 57           # carpus range of motion 54 +/- 4 deg (Nicodemus & Holt 2006): 56
   hoof_flex_deg: 50             # fore fetlock range of motion 45 +/- 8 deg (Nicodemus & Holt 2006): 59
   hind_hoof_flex_deg: 25        # hind fetlock range of motion 60 +/- 10 deg (Nicodemus & Holt 2006)
-  blade_follow_through: -0.8     # elbow swing flexion 109 deg, flexing most late in the swing (Nicodemus & Holt 2006): 104
-  hock_drive_deg: 17            # hip stance peak 111 and swing flexion 88 deg, tarsus stance peak 167 (Nicodemus & Holt 2006): 116, 81, 165
+  blade_follow_through: -0.8     # elbow swing flexion 109 deg, flexing most late in the swing (Nicodemus & Holt 2006): 103
+  hock_drive_deg: 17            # hip stance peak 111 and swing flexion 88 deg, tarsus stance peak 167 (Nicodemus & Holt 2006): 117, 81, 164
   hind_breakover_share: 0.4     # hind fetlock stance peak 216 deg (Nicodemus & Holt 2006): 216
 spine:
   m_osc_deg: 1.5

@@ -96,7 +96,7 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
         rig = load_skeleton(spec.skeleton or "horse")
     from .inputs.skeleton_file import fit
     spec = fit(spec, rig)
-    spec = speeds.steered(spec, hip_height(rig), speed, turn, slope, rig.species)
+    spec = speeds.steered(spec, hip_height(rig), speed, turn, slope)
     return pipeline.bake(spec, rig, settings)
 
 

@@ -270,8 +270,7 @@ def bake_job(job: Job, skeleton_name: str | None, settings: Settings, measure: b
         for ((gait, spec), variant), plot_path in zip(
                 clips_asked, job.plots or [None] * (len(job.gaits) * len(job.variants))):
             gait_spec = speed.steered(skeleton_file.fit(spec, skeleton), hip_height(skeleton),
-                                      variant.speed, variant.turn, variant.slope,
-                                      skeleton.species)
+                                      variant.speed, variant.turn, variant.slope)
             if variant.name:  # one of a family: named for its value
                 gait_spec = replace(gait_spec, name=f"{gait_spec.name}_{variant.name}")
             result = pipeline.bake(gait_spec, skeleton, settings)
@@ -337,11 +336,11 @@ def _check_speeds(speeds: list[float], gaits: list[Path], skeleton_name: str | N
             continue
     for name in sorted(named):
         try:
-            moving = rig_file.load_any(name, rig_map)
+            hips = hip_height(rig_file.load_any(name, rig_map))
         except QuadbakeError:
             continue
         for value in speeds:
-            speed.check(value, hip_height(moving), moving.species)
+            speed.check(value, hips)
 
 
 def _named_skeleton(job: Job, specs: list) -> str:

@@ -95,10 +95,18 @@ def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
 def _discard(temporary_path: Path | None) -> None:
     """Remove a temporary file, Ctrl-C and SIGTERM waiting meanwhile: a batch's worker gets
     both (Ctrl-C from the terminal, SIGTERM from its parent), and the second, arriving in the
-    handler of the first before the removal, would leave the file behind."""
-    with interrupts.held():
-        if temporary_path is not None:
-            temporary_path.unlink(missing_ok=True)
+    handler of the first before the removal, would leave the file behind. One that arrives
+    before they are held is caught, the removal tried again, and then raised."""
+    late: BaseException | None = None
+    while temporary_path is not None:
+        try:
+            with interrupts.held():
+                temporary_path.unlink(missing_ok=True)
+            break
+        except BaseException as error:  # stopping, but the file goes first
+            late = error
+    if late is not None:
+        raise late
 
 
 def write_bytes(path: Path, data: bytes) -> None:

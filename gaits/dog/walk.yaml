@@ -28,6 +28,8 @@ leg_action:
 spine:
   m_osc_deg: 2.0                # not in the reference: a dog's trunk swings side to side at the walk
   wave_lag: 0.02
+# Hoof lifts are not in the reference: the hind's 3 cm is what keeps its stifle's last step into
+# a landing from jumping at 30 fps (at 3.5 cm: 10.7 mm in a frame, 1.4 and 2.6 either side).
 legs:                           # lateral phase 0.19 (0.12-0.27, from a diagonal phase of 0.31); duty
   hind_left:   {impact_phase: 0.00, impact_duration: 0.65, lift_m: 0.03}   # factor 0.65 (0.55-0.75;
   front_left:  {impact_phase: 0.19, impact_duration: 0.65, lift_m: 0.04}    # allometric 0.66, C)

@@ -212,9 +212,10 @@ def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
         def lifting(after: np.ndarray) -> np.ndarray:  # of the swing after stance `after`
             full = np.maximum(events.lift_ramp[leg], events.steady_swing[leg][after])
             return smoothstep((touchdown[after + 1] - liftoff[after]) / full)
-        columns["lifting"].append(lifting(stance))
+        lifts = lifting(stance)
+        columns["lifting"].append(lifts)
         columns["landed_lifting"].append(np.where(stance > 0, lifting(np.maximum(stance - 1, 0)),
-                                                  lifting(stance)))
+                                                  lifts))
     return LegCycle(**{name: np.stack(column, axis=1) for name, column in columns.items()})
 
 

@@ -71,13 +71,6 @@ BANDS = {
 # m/s, for the bundled horse (HORSE_HIP_M at the hip): the reference's gallop tops out at 17.
 # Another size's bounds are these at the same Froude numbers (check).
 SLOWEST, FASTEST = 0.3, 17.0
-# (m/s, m): the fastest published for a species that sprints beyond the horse's Froude numbers
-# (species_gaits.yaml), and the hip height of its bundled template, the size it is set for (a
-# test holds the two equal); another size's, at the same Froude number. Where it is faster than
-# the horse's 17 m/s carried to that size, it is the bound. (Not the greyhound's 17-19: above
-# about 11 m/s its gallop's stances, keeping the preset's ground covered, already fall below the
-# published duty factors; nor the lion's, which walks.)
-TOP_SPEEDS = {"cheetah": (25.9, 0.782)}  # wild top speed (Wilson et al. 2013 Nature 498:185, A)
 
 
 def froude(speed: float, hip_height: float) -> float:
@@ -125,32 +118,25 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
 def gait_for(speed: float, hip_height: float, species: str = "horse") -> str:
     """The preset name an animal of this species and hip height uses at `speed` (m/s); a
     species without bands of its own, the horse's."""
-    check(speed, hip_height, species)
+    check(speed, hip_height)
     number = froude(speed, hip_height)
     return next(name for name, highest in BANDS.get(species, BANDS["horse"])
                 if number < highest)
 
 
-def check(speed: float, hip_height: float = HORSE_HIP_M, species: str = "horse") -> None:
+def check(speed: float, hip_height: float = HORSE_HIP_M) -> None:
     """A QuadbakeError unless `speed` (m/s) lies within the horse's bounds carried to an animal
     of `hip_height` m by dynamic similarity: at the same Froude numbers, so with the square
-    root of the hip height (a cat's 0.26 m hip: 0.13 to 7.5 m/s); for a species of TOP_SPEEDS,
-    up to its own top speed where that is faster (a cheetah's 25.9 m/s)."""
+    root of the hip height (a cat's 0.26 m hip: 0.13 to 7.5 m/s)."""
     similar = math.sqrt(hip_height / HORSE_HIP_M)
     slowest, fastest = SLOWEST * similar, FASTEST * similar
-    reason = f"the horse's {SLOWEST:g} to {FASTEST:g} m/s at {HORSE_HIP_M:g} m"
-    if species in TOP_SPEEDS:
-        published, its_hip = TOP_SPEEDS[species]
-        top = published * math.sqrt(hip_height / its_hip)
-        if top > fastest:
-            fastest = top
-            reason += f"; the {species}'s {published:g} m/s at {its_hip:g} m"
     # The bundled horse's hip height, summed from its template's offsets, misses 1.32 m by
     # 1e-16: its own bounds hold to a part in 1e9.
     if not slowest * (1.0 - 1e-9) <= speed <= fastest * (1.0 + 1e-9):
         raise QuadbakeError(f"{speed:g} m/s is out of range; expected {slowest:.3g} to "
-                            f"{fastest:.3g} m/s at a {hip_height:.3g} m hip height ({reason}, "
-                            "by dynamic similarity)", key="--speed")
+                            f"{fastest:.3g} m/s at a {hip_height:.3g} m hip height (the horse's "
+                            f"{SLOWEST:g} to {FASTEST:g} m/s at {HORSE_HIP_M:g} m, by dynamic "
+                            "similarity)", key="--speed")
 
 
 # A walking gait stays walking (some hoof always down: duty factor above 0.5) and a running gait
@@ -162,12 +148,10 @@ STRIDE_DROP = 0.03  # m of trunk height per m of extra stride length
 LOWEST_EXTRA_DROP = 0.08  # m
 
 
-def at_speed(spec: GaitSpec, speed: float, hip_height: float,
-             species: str = "horse") -> GaitSpec:
-    """The gait moved to `speed` (within check's bounds for an animal of `species` and
-    `hip_height` m): its stride from the published figures (see the module's notes); the trunk
-    lowered where longer stances or strides need the legs' reach."""
-    check(speed, hip_height, species)
+def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
+    """The gait moved to `speed`: its stride from the published figures (see the module's
+    notes); the trunk lowered where longer stances or strides need the legs' reach."""
+    check(speed, hip_height)
     number = froude(speed, hip_height)
     trot = spec.name == "trot"
     if trot:
@@ -267,11 +251,9 @@ def within_reach(gait, reach):
 
 
 def steered(spec, hip_height: float, speed: float | None = None,
-            turn_deg_s: float | None = None, slope_deg: float | None = None,
-            species: str = "horse"):
-    """The gait as asked for beside its spec (the command line's --speed, --turn, --slope) of
-    an animal of `species` and `hip_height` m: moved to `speed` m/s by dynamic similarity
-    (at_speed), turning at `turn_deg_s` and on
+            turn_deg_s: float | None = None, slope_deg: float | None = None):
+    """The gait as asked for beside its spec (the command line's --speed, --turn, --slope):
+    moved to `speed` m/s by dynamic similarity (at_speed), turning at `turn_deg_s` and on
     ground of `slope_deg`, where given. Only a gait is steered: a sequence keys its own."""
     from .parameters import PARAMETERS
     from .spec import GaitSpec
@@ -282,7 +264,7 @@ def steered(spec, hip_height: float, speed: float | None = None,
         if spec.speed <= 0:  # its stride is scaled from its own speed
             raise QuadbakeError("a speed moves a moving gait; this one stands (speed_m_s 0)",
                                 file=spec.source, argument="speed")
-        spec = at_speed(spec, speed, hip_height, species)
+        spec = at_speed(spec, speed, hip_height)
     for attribute, value in (("turn", turn_deg_s), ("slope", slope_deg)):
         if value is None:
             continue

@@ -10,7 +10,6 @@ import pytest
 
 from quadbake import api
 from quadbake.inputs import resources
-from quadbake.model import speed
 from quadbake.rig.skeleton import hip_height
 
 from conftest import ROOT
@@ -120,25 +119,6 @@ def test_a_speed_is_bounded_by_the_size_of_the_skeleton_it_moves(tmp_path, cli_r
     assert cli_run("--gait", "cat/trot", "--speed", "0.2", "-o", out).exit_code == 0
     assert cli_run("--gait", "cat/gallop", "--speed", "7", "-o", out).exit_code == 0
     assert not (tmp_path / "no.glb").exists()
-
-
-def test_the_cheetah_sprints_to_its_own_published_top_speed(tmp_path, cli_run):
-    """The horse's 17 m/s carried to a cheetah's hip would stop it at 13 m/s; the reference's
-    wild top speed (Wilson et al. 2013, 25.9 m/s) bounds it instead: 20 and 25 m/s gallop, 27
-    is one line naming the cheetah's top speed."""
-    hips = hip_height(api.load_skeleton("cheetah"))
-    assert 17 * math.sqrt(hips / 1.32) < 15  # the horse's bound would stop it below 20
-    out = str(tmp_path / "out.glb")
-    for asked in ("20", "25"):
-        result = cli_run("--skeleton", "cheetah", "--speed", asked, "-o", out)
-        assert result.exit_code == 0, result.stderr
-    line = one_error_line(cli_run("--skeleton", "cheetah", "--speed", "27",
-                                  "-o", str(tmp_path / "no.glb")))
-    assert "expected 0.231 to 25.9 m/s" in line and "the cheetah's 25.9 m/s at 0.782 m" in line, \
-        line
-    assert not (tmp_path / "no.glb").exists()
-    # The top speed is set for the template's size: the two stay equal.
-    assert speed.TOP_SPEEDS["cheetah"][1] == pytest.approx(hips, abs=5e-4)
 
 
 @pytest.mark.parametrize("content, words", [

@@ -121,3 +121,9 @@ def test_the_hock_follows_the_stifle_and_adds_its_own_push_off(gait):
     drive = load_gait(gait).hock_drive
     assert np.ptp(difference) == pytest.approx(2.0 * np.degrees(drive), abs=0.5), gait
     assert np.corrcoef(angle["tarsus"], angle["stifle"])[0, 1] > 0.6, gait
+    if drive:  # extended at lift-off, flexed at landing: the push-off, not the other way round
+        heights = positions[:, joints["hoof"], 1]
+        on_ground = heights < 1e-4
+        landing = np.nonzero(on_ground & ~np.roll(on_ground, 1))[0][0]
+        lift_off = np.nonzero(~on_ground & np.roll(on_ground, 1))[0][0] - 1
+        assert difference[lift_off] > difference[landing] + np.degrees(drive), gait

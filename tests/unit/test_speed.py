@@ -87,16 +87,20 @@ def test_the_stride_law_matches_the_reference_text():
 
 
 def test_a_corner_off_the_presets_trend_leaves_the_stride_law_to_say():
-    """The cat's walk (0.65 m/s at 1.9 Hz) sits just above the horse's slowest walk carried to
+    """A corner whose fitted power lies outside 0 to 1 says nothing about the trend. The cat's walk (0.65 m/s at 1.9 Hz) sits just above the horse's slowest walk carried to
     its size (0.62 m/s at 1.91 Hz): that corner says the frequency falls as speed rises. So below
     its preset speed the stride law's power stands (stride / hip height = 2.3 Fr^0.3, so
     frequency goes as speed^0.4), and a slower cat strides slower and longer, not at its
     walking cadence in 16 cm shuffles."""
     from quadbake.api import bake
-    for metres_per_second in (0.3, 0.45):
-        report = bake("cat/walk", speed=metres_per_second, skeleton="cat").report
-        expected = 1.9 * (metres_per_second / 0.65) ** 0.4
+    # Below it, the greyhound's gallop (6 m/s at 3.5 Hz) meets a corner that says the
+    # frequency all but stops with speed (a power of 14): the stride law stands there too.
+    for gait, preset_speed, preset_hz, metres_per_second in (
+            ("cat/walk", 0.65, 1.9, 0.3), ("cat/walk", 0.65, 1.9, 0.45),
+            ("greyhound/gallop", 6.0, 3.5, 4.5)):
+        report = bake(gait, speed=metres_per_second, skeleton=gait.split("/")[0]).report
+        expected = preset_hz * (metres_per_second / preset_speed) ** 0.4
         # The stride rounds to whole frames at 30 fps: within a frame's worth of a stride.
         frames = 30.0 / expected
         assert abs(report["stride_frequency_hz"] - expected) <= expected / (frames - 1), \
-            (metres_per_second, report["stride_frequency_hz"], expected)
+            (gait, metres_per_second, report["stride_frequency_hz"], expected)

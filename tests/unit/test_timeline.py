@@ -183,10 +183,10 @@ def test_a_hoof_moves_only_as_far_as_its_swing_lets_it_and_lifts_before_the_body
     assert spots[0] == pytest.approx(stops[-1], abs=1e-9)
 
 
-@pytest.mark.parametrize("duty", [0.7, 0.8])
+@pytest.mark.parametrize("duty", [0.75, 0.8])
 def test_a_small_animals_quick_steady_steps_are_whole_steps(tmp_path, duty):
     """A cat walking slowly with long stances at its own cadence (1.9 strides a second) swings
-    each hoof in 0.11-0.16 s, about as quick as or quicker than the hurried-swing ramp a
+    each hoof in 0.11-0.13 s, quicker than the hurried-swing ramp a
     horse's sequences use (timeline.LIFT_RAMP_S): each steady swing still carries its hoof the
     whole stride, so no planted hoof slips and the loop closes (at duty 0.8 they slipped 32 mm
     and the loop opened 48 mm when the ramp held for every gait). Measured from the clip's keys
@@ -200,7 +200,7 @@ def test_a_small_animals_quick_steady_steps_are_whole_steps(tmp_path, duty):
     spec.write_text(text)
     result = bake(str(spec), skeleton="cat")
     steady = result.track.segments[0].spec
-    assert (1.0 - steady.legs[0].duty_factor) / steady.stride_frequency < 0.17
+    assert (1.0 - steady.legs[0].duty_factor) / steady.stride_frequency < timeline.LIFT_RAMP_S
     clip = on_frames(result.clip)
     positions = metrics.joint_world_positions(clip, result.skeleton)
     hooves = positions[:, result.skeleton.hoof_joints]
