@@ -85,9 +85,15 @@ def _stances(heights: np.ndarray, positions: np.ndarray, step: float,
                                            heights[first])) * step
         liftoff = (last + 1 - _crossing(heights[last + 1], heights[last + 2],
                                         heights[last])) * step
-        slip = np.max(np.linalg.norm(positions[first:last + 1] - positions[first], axis=-1))
-        stances.append((touchdown, liftoff, float(slip)))
+        stances.append((touchdown, liftoff, _slide(positions[first:last + 1])))
     return stances
+
+
+def _slide(points: np.ndarray) -> float:
+    """The most (m) a hoof's (k, 3) world points over one contact move in plan from the first:
+    how far it slides. Its height, under CONTACT_HEIGHT all the while, is the sinking's to
+    measure: a hoof's last descent onto its spot is no slide."""
+    return float(np.max(np.linalg.norm((points - points[0])[:, [0, 2]], axis=-1)))
 
 
 def _crossing(near: float, far: float, ground: float) -> float:
@@ -231,9 +237,8 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
             one = world[:, index]
             stances[name] = [(0.0, period, float(np.max(np.linalg.norm(one - one[0], axis=-1))))]
         slips[name] = max([slip for _, _, slip in stances[name]] + [
-            float(np.max(np.linalg.norm(world[first:last + 1, index] - world[first, index],
-                                        axis=-1)))
-            for first, last in contact_runs(down[:, index])], default=0.0)  # 0: never down
+            _slide(world[first:last + 1, index]) for first, last in contact_runs(down[:, index])],
+            default=0.0)  # 0: never down
     if looping:
         strides = max(1, len(stances["hind_left"]))
         stride_period = period / strides

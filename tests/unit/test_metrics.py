@@ -119,6 +119,24 @@ def test_slip_is_measured_in_the_world():
     assert legs["front_right"]["max_stance_slip_m"] < 1e-9
 
 
+def test_a_hoof_settling_onto_its_spot_is_no_slip():
+    """A hoof's last descent onto its spot, inside the contact height, moves it straight down:
+    no slide along the ground (the gallop's front right reported 0.625 mm so, its toe at the
+    key before landing 0.625 mm over the spot). Within that contact, a drag along the ground
+    still counts."""
+    clip, rig = synthetic(TROT, duty=0.4)
+    translations = clip.local_translations.copy()
+    hoof = HOOVES["front_right"]
+    landed = np.nonzero((translations[1:, hoof, 1] == 0) & (translations[:-1, hoof, 1] > 0))[0] + 1
+    translations[landed, hoof, 1] = 0.0006  # each landing key still 0.6 mm over the spot
+    settling = Clip("settling", clip.fps, clip.times, translations, clip.local_rotations)
+    assert metrics.measure(settling, rig)["legs"]["front_right"]["max_stance_slip_m"] < 1e-9
+    translations[landed, hoof, 2] -= 0.0006  # and 0.6 mm short of it
+    dragged = Clip("dragged", clip.fps, clip.times, translations, clip.local_rotations)
+    assert metrics.measure(dragged, rig)["legs"]["front_right"]["max_stance_slip_m"] == \
+        pytest.approx(0.0006, abs=1e-6)
+
+
 def test_a_standing_clip_has_every_hoof_down():
     clip, rig = synthetic(TROT, duty=0.4, speed=0.0)
     translations = clip.local_translations.copy()
