@@ -104,7 +104,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         curvature = procedural.body_curvature(values, trunk_length(skeleton))
         # On the spot the body has no speed to lean with (its speed is its hooves' round it).
         leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
-        crest = _crest_drop(skeleton, values, path, travel)
+        crest = _crest_drop(skeleton, values, path, travel, way_height, slope)
         body_yaw = _on_the_way(skeleton, values, curvature, slope, leaning, translations,
                                rotations, crest)
 
@@ -145,19 +145,18 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     return Pose(translations, quat.normalize(rotations), unreached)
 
 
-def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray) -> np.ndarray:
+def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray, height: np.ndarray,
+                slope: np.ndarray) -> np.ndarray:
     """How far (F,) m the ground where the legs reach falls below the trunk's line over a
     crest, where the way turns from uphill to down: the trunk pitches with the ground beneath
     its root, so a hind hoof leaving behind on the climb, or a fore hoof landing ahead down
     the far side, would be out of reach by that much. Read at each girdle's reach along the way
-    (its distance from the root and three quarters of a stance's travel, as slope_crouch); 0 on
-    straight slopes and in hollows."""
+    (its distance from the root and procedural.stance_reach, as slope_crouch); 0 on straight
+    slopes and in hollows. height, slope (F,): the way's at the root's `travel` (path.at)."""
     rest_positions, _ = rest_model_transforms(skeleton)
     girdles = [leg.joint("scapula" if leg.is_fore else "femur") for leg in skeleton.legs]
     along = rest_positions[girdles, 2] - rest_positions[0, 2]
-    duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
-    reach = 0.75 * values.speed * duty / np.maximum(values.stride_frequency, 1e-9)
-    _, height, _, _, slope = path.at(travel)
+    reach = procedural.stance_reach(values)
     drops = [np.zeros(len(travel))]
     for ahead in (along.max() + reach, along.min() - reach):
         _, there, _, _, _ = path.at(travel + ahead)
@@ -270,9 +269,10 @@ class BakeResult:
              tolerance_mm: float | None = None, bvh_units: str = "m") -> Path:
         """Write the clip (and the base, as a second animation `<name>_base`, where there is
         one) to `path`, the format from its suffix unless named: glb, gltf, usda, usdc, usdz,
-        bvh, html (a viewer page). tolerance_mm (glTF only): keep only the keys linear interpolation needs to hold
-        every joint within that many millimetres. bvh_units: "m" or "cm". Written to a
-        temporary file and renamed: a failure leaves no file. Returns the path."""
+        bvh, html (a viewer page). tolerance_mm (glTF only): keep only the keys linear
+        interpolation needs to hold every joint within that many millimetres. bvh_units: "m" or
+        "cm". Written to a temporary file and renamed: a failure leaves no file. Returns the
+        path."""
         from . import export
         path = Path(path)
         name = export.check_format(format) if format else export.format_of(path)

@@ -235,7 +235,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
             stances[name] = _stances(heights[:, index], world[:, index], step, whole=True)
         if not stances[name] and down[:-1, index].all():
             one = world[:, index]
-            stances[name] = [(0.0, period, float(np.max(np.linalg.norm(one - one[0], axis=-1))))]
+            stances[name] = [(0.0, period, _slide(one))]
         slips[name] = max([slip for _, _, slip in stances[name]] + [
             _slide(world[first:last + 1, index]) for first, last in contact_runs(down[:, index])],
             default=0.0)  # 0: never down

@@ -123,16 +123,24 @@ def turn_lean(values: GaitSpec) -> np.ndarray:
     return values.lean_share * np.arctan(values.speed * values.turn / GRAVITY)
 
 
+# How far along the ground (a share of the longest stance's travel) a leg reaches from under its
+# girdle, where the trunk is lowered for the ground: half a stance is how far ahead of its rest
+# place a hoof lands, and the rest a margin for the knee and blade (half alone left a downhill
+# trot's fore leg two frames short).
+STANCE_REACH_SHARE = 0.75
+
+
+def stance_reach(values: GaitSpec) -> np.ndarray:
+    """(F,) m: STANCE_REACH_SHARE of the longest stance's travel, speed x duty / frequency."""
+    duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
+    return STANCE_REACH_SHARE * (values.speed * duty / np.maximum(values.stride_frequency, 1e-9))
+
+
 def slope_crouch(values: GaitSpec, slope: np.ndarray) -> np.ndarray:
     """How far (F,) m the trunk is carried lower on ground of `slope` (F,) rad: by as much as
-    the ground falls over three quarters of a stance's travel, so the leg that reaches down
-    the slope (a fore hoof landing ahead downhill, a hind hoof leaving behind uphill) still
-    reaches it: half a stance is how far ahead of its rest place a hoof lands, and the rest a
-    margin for the knee and blade (half alone left a downhill trot's fore leg two frames
-    short)."""
-    duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
-    stance_travel = values.speed * duty / np.maximum(values.stride_frequency, 1e-9)
-    return 0.75 * stance_travel * np.abs(np.sin(slope))
+    the ground falls over a leg's stance_reach, so the leg that reaches down the slope (a fore
+    hoof landing ahead downhill, a hind hoof leaving behind uphill) still reaches it."""
+    return stance_reach(values) * np.abs(np.sin(slope))
 
 
 def arc_point(curvature: np.ndarray, along: float) -> tuple[np.ndarray, np.ndarray]:

@@ -253,16 +253,13 @@ class Track:
             landed, lifted = np.interp(counts, own, times), np.interp(counts, lifting, times)
             # How far behind its rest place the leg may leave its hoof: the farthest any of the
             # track's steady gaits takes it, half its stance's travel (m).
-            reach = max(0.5 * speed * duty / stride
-                        for segment in self.segments
+            steadies = [(speed, duty, stride) for segment in self.segments
                         for speed in every_value(segment.spec.speed)
                         for duty in every_value(segment.spec.legs[leg_index].duty_factor)
-                        for stride in every_value(segment.spec.stride_frequency))
-            ramp = min([LIFT_RAMP_S] + [(1.0 - duty) / stride
-                                        for segment in self.segments
-                                        for duty in every_value(
-                                            segment.spec.legs[leg_index].duty_factor)
-                                        for stride in every_value(segment.spec.stride_frequency)
+                        for stride in every_value(segment.spec.stride_frequency)]
+            reach = max(0.5 * speed * duty / stride for speed, duty, stride in steadies)
+            # The hurried-swing ramp, never longer than a steady swing of the track's gaits.
+            ramp = min([LIFT_RAMP_S] + [(1.0 - duty) / stride for _, duty, stride in steadies
                                         if duty < 1.0])
             steady = (1.0 - leg.duty_factor) / np.maximum(frequency, 1e-9)
             spots, lifted = planted_spots(landed, lifted, times, grid["travel"],
