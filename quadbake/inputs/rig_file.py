@@ -57,7 +57,9 @@ from .yaml_reader import Field, Reader, read_yaml
 # not standing on its four feet.
 UNEVEN_SHARE = 0.05
 ROOT_NAME = "quadbake_root"
-_MAP_KEYS = ["pelvis", "spine", "neck", "head", "tail", "legs", "contact", "species"]
+_MAP_KEYS = ["pelvis", "spine", "neck", "head", "tail", "legs", "contact", "species", "units"]
+# A rig file's length units (--rig-units, a map's `units:`), in metres.
+UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 _CONTACT = Field("contact", "vector3", None, "m", "offset in the last joint's frame")
 _SPECIES = Field("species", "string", "horse", "", "whose presets a bare gait name means")
 
@@ -74,6 +76,8 @@ class UserRig:
     scale: float
     turn: np.ndarray
     shift: np.ndarray
+    # Warnings about the rig as read (its size), one line each, for every bake on it.
+    notes: tuple[str, ...] = ()
 
     def body(self, skeleton: Retargeted) -> Body:
         """The meshes of the file, placed as `skeleton` (the rig read from it) stands (`body`):
@@ -92,13 +96,40 @@ def _local(node) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             np.array(node.scale or [1.0, 1.0, 1.0], dtype=float))
 
 
-def load(path: Path, map_path: Path | None = None) -> Retargeted:
-    """A rig file (and its map) as the skeleton it is baked on: the rig placed in quadbake's
-    frame (its `rig_file` the UserRig it came from). Every problem is a QuadbakeError naming
-    the file (and the map's line and key)."""
-    from ..export.gltf import accessor_values, open_document
+@dataclass(frozen=True)
+class _Read:
+    """A rig file's skeleton as stored: its joints' nodes (J, parents first), names, parents
+    (-1 at the top), local (translation, rotation, scale) and model-space rest (the armature's
+    frame, file units), and the armature's similarity to the scene (scale, turn, move)."""
+
+    document: object
+    blob: bytes
+    skin: object
+    joints: list[int]
+    names: list[str]
+    parents: list[int]
+    local: list
+    model_positions: np.ndarray
+    model_rotations: np.ndarray
+    scale: float
+    turn: np.ndarray
+    move: np.ndarray
+
+    def world(self, scale: float | None = None) -> np.ndarray:
+        """(J, 3) the joints' rest positions in the scene (+Y up), at `scale` (the armature's
+        by default) times the turn and move of the nodes above them."""
+        return (self.scale if scale is None else scale) * quat.rotate(
+            self.turn, self.model_positions) + self.move
+
+
+def _read(path: Path) -> _Read:
+    """The skeleton of a rig file as stored; a file quadbake cannot place is a QuadbakeError."""
+    from ..export.gltf import open_document
     document, blob = open_document(path)
     nodes = document.nodes
+    if not document.skins:
+        raise QuadbakeError("has no skin; expected a skinned glTF file (a mesh bound to a "
+                            "skeleton)", file=str(path))
     skin = document.skins[0]
     listed = list(skin.joints)
     parent_of = {child: index for index, node in enumerate(nodes)
@@ -148,8 +179,25 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         twice = sorted({name for name in names if names.count(name) > 1})
         raise QuadbakeError(f"names two joints {twice[0]!r}; expected unique joint names",
                             file=str(path))
-    parents_of = {names[i]: (names[p] if p >= 0 else None) for i, p in enumerate(parents)}
-    parts, contact, species, reader = _map(path, map_path, names, skin.name, parents_of)
+    return _Read(document, blob, skin, joints, names, parents, local, model_positions,
+                 model_rotations, scale, turn, move)
+
+
+def load(path: Path, map_path: Path | None = None, units: str | None = None) -> Retargeted:
+    """A rig file (and its map) as the skeleton it is baked on: the rig placed in quadbake's
+    frame (its `rig_file` the UserRig it came from). `units` (m, cm or mm; else the map's, else
+    metres) is the file's length unit: the rig's scale is it times its nodes' scales. Every
+    problem is a QuadbakeError naming the file (and the map's line and key)."""
+    from ..export.gltf import accessor_values
+    read = _read(path)
+    document, blob, skin, joints = read.document, read.blob, read.skin, read.joints
+    names, parents, local = read.names, read.parents, read.local
+    model_positions, model_rotations = read.model_positions, read.model_rotations
+    turn, move = read.turn, read.move
+    found = _map(path, map_path, read)
+    parts, contact, species, reader = found.parts, found.contact, found.species, found.reader
+    unit = _unit(units, found)
+    scale = read.scale * UNITS[unit]
     index = {name: names.index(name) for name in names}
     world = scale * quat.rotate(turn, model_positions) + move
     pelvis, head = index[parts["pelvis"]], index[parts["head"]]
@@ -176,6 +224,7 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
                             f"{abs(contacts_placed[LEG_NAMES.index(worst), 1] - ground):.3g} m "
                             "above the lowest; expected the rig standing on its four feet in "
                             "its rest pose", file=str(path))
+    notes = _size_notes(path, hips, unit, units is not None or found.units is not None)
     origin = np.array([placed[pelvis, 0], ground, 0.0])
     placed = placed - origin
     contacts_placed = contacts_placed - origin
@@ -213,15 +262,69 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1])
     except Unfit as unfit:
         raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
-    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift))
+    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift,
+                                              notes))
 
 
-def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None = None,
-         parents_of: dict | None = None):
-    """The body parts and legs by the rig's joint names, the contact (\"mesh\" or an offset),
-    the species, and the map's reader (None for a recognised rig)."""
+# A hip higher than this (m) or lower, once the file's nodes scale it, is almost certainly in
+# other units: no quadruped's hip stands above 5 m (an African elephant's, the tallest, about
+# 1.9 m) nor below 2 cm (a shrew's, about 2 cm).
+HIP_RANGE_M = (0.02, 5.0)
+
+
+def _size_notes(path: Path, hips: float, unit: str, told: bool) -> tuple[str, ...]:
+    """The warning (one line, or none) for a rig whose hip stands at `hips` m: out of
+    HIP_RANGE_M, with the unit that would bring it in."""
+    low, high = HIP_RANGE_M
+    if low <= hips <= high:
+        return ()
+    said = f" as {unit}" if told else ""
+    if hips > high:
+        fits = [name for name, metres in UNITS.items()
+                if low <= hips * metres / UNITS[unit] <= high and metres < UNITS[unit]]
+        fix = (f"give --rig-units {fits[0]} (or units: {fits[0]} in its rig map) if it is in "
+               f"{ {'cm': 'centimetres', 'mm': 'millimetres', 'm': 'metres'}[fits[0]]}"
+               if fits else "scale the node above its joints to metres")
+    else:
+        fits = [name for name, metres in UNITS.items()
+                if low <= hips * metres / UNITS[unit] <= high and metres > UNITS[unit]]
+        fix = (f"give --rig-units {fits[0]} (or units: {fits[0]} in its rig map)" if fits
+               else "check the scale of the node above its joints")
+    return (f"{path}: its hip stands {hips:.3g} m high read{said} with its nodes' scales; "
+            f"expected {low * 100:g} cm to {high:g} m: {fix}",)
+
+
+@dataclass(frozen=True)
+class _Found:
+    """Which joint is which: the parts (pelvis, spine, neck, head, tail, legs: joint names), the
+    contact ("mesh" or an offset (3,) m), the species, the map's reader (None without a map),
+    why each key was found (without a map: `--print-rig-map`'s comments) and the map's units
+    (None where it names none)."""
+
+    parts: dict
+    contact: object
+    species: str
+    reader: Reader | None
+    reasons: dict
+    units: str | None = None
+
+
+def _map(path: Path, map_path: Path | None, read: _Read) -> _Found:
+    """The body parts and legs of a rig: by its map, else as recognised (quadbake's templates,
+    Rigify's metarigs), else found by names and shape (rig_map.automatic)."""
+    names = read.names
+    parents_of = {names[i]: (names[p] if p >= 0 else None) for i, p in enumerate(read.parents)}
     if map_path is None:
-        return _recognised(path, names, hint) + (None,)
+        try:
+            parts, contact, species, why = _recognised(path, names, read.skin.name)
+        except QuadbakeError:
+            from .rig_map import automatic
+            found = automatic(names, read.parents, read.world(), str(path))
+            species, why = _species_guess(path, read.skin.name)
+            return _Found(found.parts, "mesh", species, None,
+                          {**found.reasons, "species": why})
+        keys = ["pelvis", "spine", "neck", "head", "tail"] + [f"legs.{leg}" for leg in LEG_NAMES]
+        return _Found(parts, contact, species, None, {key: why for key in keys + ["species"]})
     reader = Reader(str(map_path))
     top = reader.mapping(read_yaml(map_path), "", _MAP_KEYS)
 
@@ -233,8 +336,10 @@ def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None =
             raise reader.fail(f"{node.value!r} is not a joint of {path.name}{hint}", node, key)
         return node.value
 
-    def chain(key: str, node) -> list[str]:
-        if not isinstance(node.value, list) or not node.value:
+    def chain(key: str, node, optional: bool = False) -> list[str]:
+        if node.value is None and optional:  # `tail:` with nothing after it
+            return []
+        if not isinstance(node.value, list) or not (node.value or optional):
             raise reader.fail("expected a list of joint names", node, key)
         return [joint(item, f"{key}[{i}]") for i, item in enumerate(node.value)]
 
@@ -246,8 +351,10 @@ def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None =
         parts[key] = joint(top[key], key)
     for key in ("spine", "neck", "tail"):
         if key in top:
-            parts[key] = chain(key, top[key])
-        elif key != "tail":
+            parts[key] = chain(key, top[key], optional=key == "tail")
+        elif key == "tail":
+            parts[key] = []  # optional: a rig without a tail
+        else:
             raise reader.fail("missing; a rig map names pelvis, spine, neck, head and legs",
                               None, key)
     if "legs" not in top:
@@ -265,7 +372,47 @@ def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None =
     if "contact" in top and top["contact"].value != "mesh":
         contact = np.array(reader.field(top["contact"], _CONTACT, ""), dtype=float)
     species = reader.field(top.get("species"), _SPECIES, "")
-    return parts, contact, species, reader
+    units = None
+    if "units" in top:
+        units = top["units"].value
+        if units not in UNITS:
+            raise reader.fail(f"{units!r}; expected the file's length unit: "
+                              f"{', '.join(UNITS)}", top["units"], "units")
+    return _Found(parts, contact, species, reader, {}, units)
+
+
+def _unit(given: str | None, found: _Found) -> str:
+    """The file's length unit: the one given (--rig-units), else the map's, else metres; the
+    two disagreeing is an error."""
+    if given is not None and given not in UNITS:
+        raise QuadbakeError(f"{given!r}; expected one of {', '.join(UNITS)}",
+                            argument="rig_units")
+    if given is not None and found.units is not None and given != found.units:
+        raise QuadbakeError(f"--rig-units {given} and the map's units: {found.units} disagree; "
+                            "expected one unit (or the same in both)",
+                            file=found.reader.file, key="units")
+    return given or found.units or "m"
+
+
+# Words in a rig file's name (or its skin's) that say whose presets its gaits should be.
+_SPECIES_WORDS = {
+    "dog": ("dog", "fox", "wolf", "hound", "coyote", "jackal", "puppy", "husky"),
+    "cat": ("cat", "lion", "tiger", "leopard", "cheetah", "panther", "lynx", "puma", "cougar",
+            "jaguar"),
+    "horse": ("horse", "pony", "donkey", "zebra", "mule", "foal", "deer", "cow", "goat"),
+}
+
+
+def _species_guess(path: Path, hint: str | None) -> tuple[str, str]:
+    """The species of a rig found without a map, and why: by a word in its file's or skin's
+    name, else the horse."""
+    for name in (path.stem, hint or ""):
+        words = [word.lower() for word in re.findall(r"[A-Za-z][a-z]*", name)]
+        for species, known in _SPECIES_WORDS.items():
+            word = next((word for word in words if word in known), None)
+            if word:
+                return species, f"name: {name!r} (its file or skin) names a {word}"
+    return "horse", "default: no animal in its name (dog or cat for paws)"
 
 
 def _side(chain: list[str], side: str) -> list[str]:
@@ -324,18 +471,27 @@ def _check_map(reader: Reader, top: dict, parts: dict, names: list[str],
               ("head", [parts["head"]]), ("tail", parts.get("tail") or [])]
     chains += [(f"legs.{leg}", chain) for leg, chain in parts["legs"].items()]
     for key, chain in chains:
-        node = top["legs"].value[key[5:]] if key.startswith("legs.") else top[key]
         for position, joint in enumerate(chain):
+            node = top["legs"].value[key[5:]] if key.startswith("legs.") else top[key]
             if joint in used:
-                raise reader.fail(f"{joint!r} is {used[joint]}'s too; expected each joint in "
-                                  "one part", node, key)
+                raise reader.fail(
+                    f"names {joint!r} twice; expected each joint once" if used[joint] == key
+                    else f"{joint!r} is {used[joint]}'s too; expected each joint in one part",
+                    node, key)
             used[joint] = key
             # A leg's roles are read from its ends: a leg listed upward would read hoof as
             # hip. (Body chains are placed by where their joints stand: Rigify's deform rigs
-            # hang some upside down, their tails from the tip.)
-            if key.startswith("legs.") and position and below(chain[position - 1], joint):
-                raise reader.fail(f"{joint!r} is above {chain[position - 1]!r}; a chain runs "
-                                  "from each joint to one below it", node, f"{key}[{position}]")
+            # hang some upside down, their tails from the tip.) A joint left out between two
+            # is carried by the one above it.
+            if key.startswith("legs.") and position:
+                above = chain[position - 1]
+                if below(above, joint):
+                    raise reader.fail(f"{joint!r} is above {above!r}; a chain runs from each "
+                                      "joint to one below it", node, f"{key}[{position}]")
+                if not below(joint, above):
+                    raise reader.fail(f"{joint!r} does not hang from {above!r}; a chain runs "
+                                      "from each joint to one below it (its child, or a joint "
+                                      "further down)", node, f"{key}[{position}]")
 
 
 
@@ -351,7 +507,13 @@ def _recognised(path: Path, names: list[str], hint: str | None = None):
             if prefix + marker in present:
                 found = _prefixed(parts, prefix)
                 found["tail"] = [name for name in found["tail"] if name in present]
-                return found, "mesh", species
+                needed = [found["pelvis"], found["head"], *found["spine"], *found["neck"],
+                          *(joint for chain in found["legs"].values() for joint in chain)]
+                # A bone renamed (or left out) makes it another rig: found by rig_map.
+                if set(needed) <= present:
+                    kind = "deform bones of a Rigify rig" if prefix else "Rigify metarig"
+                    return found, "mesh", species, f"name: {prefix + marker} marks the " \
+                        f"{species}'s {kind}"
     # quadbake's digitigrade templates share their joints' names: the one the file names
     # (its skin and scene carry the template's name) first.
     templates = sorted(bundled(skeletons_folder()), key=lambda name: name != hint)
@@ -364,7 +526,8 @@ def _recognised(path: Path, names: list[str], hint: str | None = None):
                      "neck": named(known.neck), "head": known.joint_names[known.head],
                      "tail": named(known.tail),
                      "legs": {leg.name: named(leg.joints) for leg in known.legs}}
-            return parts, np.zeros(3), known.species
+            return parts, np.zeros(3), known.species, \
+                f"name: the joints of quadbake's {template} template"
     raise QuadbakeError("its joints are not named as any of quadbake's templates "
                         f"({', '.join(bundled(skeletons_folder()))}) nor as a Rigify quadruped "
                         "(horse, wolf, cat); expected a rig map "
@@ -434,7 +597,11 @@ def _contact_point(leg: LegChain, contact, placed, placed_rotations, document, b
         if lowest is None or candidate[1] < lowest[1]:
             lowest = candidate
     if lowest is None:
-        return placed[last]  # no mesh moves it: the joint itself
+        name = document.nodes[joints[last]].name or f"joint_{joints[last]}"
+        raise QuadbakeError(f"contact: mesh, and no skinned vertex follows {name!r}, the leg's "
+                            "last joint (by a weight of 0.5 or more); expected the foot's "
+                            "mesh skinned to it, or contact: [x, y, z], an offset in its "
+                            "frame in the rig map", file=str(path), key=f"legs.{leg.name}")
     return lowest
 
 
@@ -559,36 +726,63 @@ def body(skeleton: Retargeted) -> Body:
     return Body(tuple(meshes), tuple(materials), frozen(bind))
 
 
-def guessed_map(path: Path) -> str:
+def guessed_map(path: Path, units: str | None = None) -> str:
     """The rig map of a rig file as quadbake reads it without one, as YAML for the user to
-    correct (`--print-rig-map`); for a rig it does not recognise, the map's keys to fill in
-    and the rig's joints to fill them with."""
-    from ..export.gltf import open_document
-    document, _ = open_document(path)
-    names = [document.nodes[joint].name or f"joint_{joint}" for joint in document.skins[0].joints]
+    correct (`--print-rig-map`), each line with a comment saying why; for a rig it cannot map,
+    the map's keys to fill in and the rig's joints to fill them with."""
+    read = _read(path)
+    names = read.names
     lines = [f"# The rig map of {path.name}: which joint is which (--rig-map FILE)."]
     try:
-        parts, contact, species = _recognised(path, names, document.skins[0].name)
-    except QuadbakeError:
+        found = _map(path, None, read)
+    except QuadbakeError as error:
         lines += ["# Not recognised: name each part with the rig's joints, listed at the end.",
-                  "pelvis: ", "spine: []        # from the pelvis toward the withers",
-                  "neck: []", "head: ", "tail: []         # optional", "legs:"]
-        lines += [f"  {leg}: []   # from the shoulder blade or hip down" for leg in LEG_NAMES]
-        lines += ["contact: mesh", "species: horse", "# joints: " + ", ".join(names)]
+                  f"# ({error.message})",
+                  "pelvis:          # the hips' joint",
+                  "spine: []        # from the pelvis toward the withers",
+                  "neck: []         # from the withers toward the head", "head:           #",
+                  "tail: []         # optional", "legs:            # each from the shoulder "
+                  "blade or hip down"]
+        lines += [f"  {leg}: []   # joints from the shoulder blade or hip down"
+                  for leg in LEG_NAMES]
+        lines += ["contact: mesh    # the lowest skinned vertices of each leg's last joint",
+                  "species: horse   # whose presets a bare gait name means",
+                  "# joints: " + ", ".join(names)]
         return "\n".join(lines) + "\n"
+    parts, reasons = found.parts, found.reasons
 
     def listed(chain) -> str:
-        return "[" + ", ".join(chain) + "]"
-    lines += [f"pelvis: {parts['pelvis']}", f"spine: {listed(parts['spine'])}",
-              f"neck: {listed(parts['neck'])}", f"head: {parts['head']}"]
-    if parts.get("tail"):
-        lines.append(f"tail: {listed(parts['tail'])}")
-    lines.append("legs:")
-    lines += [f"  {leg}: {listed(parts['legs'][leg])}" for leg in LEG_NAMES]
-    lines.append("contact: mesh" if isinstance(contact, str)
-                 else "contact: [" + ", ".join(f"{v:g}" for v in contact) + "]")
-    lines.append(f"species: {species}")
+        return "[" + ", ".join(map(_yaml_name, chain)) + "]"
+    rows = [(f"pelvis: {_yaml_name(parts['pelvis'])}", reasons["pelvis"]),
+            (f"spine: {listed(parts['spine'])}", reasons["spine"]),
+            (f"neck: {listed(parts['neck'])}", reasons["neck"]),
+            (f"head: {_yaml_name(parts['head'])}", reasons["head"]),
+            (f"tail: {listed(parts.get('tail') or [])}", reasons["tail"]),
+            ("legs:", "each from the shoulder blade (or upper arm) or hip down")]
+    rows += [(f"  {leg}: {listed(parts['legs'][leg])}", reasons[f"legs.{leg}"])
+             for leg in LEG_NAMES]
+    rows.append(("contact: mesh", "the lowest skinned vertices of each leg's last joint")
+                if isinstance(found.contact, str) else
+                ("contact: [" + ", ".join(f"{v:g}" for v in found.contact) + "]",
+                 "an offset (m) in each leg's last joint's frame"))
+    rows.append((f"species: {found.species}", reasons["species"]))
+    unit = units or "m"
+    rows.append((f"units: {unit}", "given: --rig-units" if units else
+                 "default: the file's lengths in metres (cm or mm if they are not)"))
+    width = min(max(len(text) for text, _ in rows), 40) + 2
+    lines += [f"{text:<{width}}# {why}" if len(text) < width else f"{text}  # {why}"
+              for text, why in rows]
     return "\n".join(lines) + "\n"
+
+
+def _yaml_name(name: str) -> str:
+    """A joint's name as a YAML scalar: plain where YAML reads it back as that text, else
+    double-quoted (JSON's quoting is YAML's)."""
+    import json
+    if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.\- ]*[A-Za-z0-9_.]|[A-Za-z_]", name) and \
+            name.lower() not in ("y", "n", "yes", "no", "on", "off", "true", "false", "null"):
+        return name
+    return json.dumps(name)
 
 
 def load_any(name_or_path: str, rig_map: str | None = None) -> Skeleton:

@@ -29,11 +29,14 @@ TURN = quat.from_euler_xyz(np.radians([20.0, 35.0, -50.0]))  # each joint's own 
 
 
 def strange(tmp_path, name: str, rename: bool = False, scale: float = 1.0,
-            facing_back: bool = False, move=(0.0, 0.0, 0.0)):
+            facing_back: bool = False, move=(0.0, 0.0, 0.0), node_scale: float | None = None):
     """quadbake's horse file (its proxy mesh and skin, no animation) rewritten: every joint's axes turned by TURN (its offsets
     and its children's rewritten so every joint stands where it did), joints renamed `bone_*`,
     translations in 1/scale units under an armature node scaled by `scale`, turned to face -Z;
-    the inverse bind matrices remade for it, so its mesh binds as before."""
+    the inverse bind matrices remade for it, so its mesh binds as before. `node_scale`: the
+    armature node's scale where it is not `scale` (1: centimetres with no scale node, the
+    mesh then binding 100 times smaller than the skeleton)."""
+    node_scale = scale if node_scale is None else node_scale
     source = tmp_path / "plain.glb"
     export.write(source, horse(), [])  # a rig with its mesh and skin, and no animation
     document = gl.GLTF2().load(str(source))
@@ -57,17 +60,17 @@ def strange(tmp_path, name: str, rename: bool = False, scale: float = 1.0,
         if rename:
             node.name = f"bone_{node.name}"
     turn = quat.about_y(np.pi) if facing_back else quat.IDENTITY
-    document.nodes[armature].scale = [scale] * 3
+    document.nodes[armature].scale = [node_scale] * 3
     document.nodes[armature].rotation = [float(v) for v in turn]
     document.nodes[armature].translation = [float(v) for v in move]
     # The joints' world rest transforms, and their inverses as the new bind matrices.
     world_rotation = quat.multiply(turn, TURN)
     matrices = []
     for joint in range(len(joints)):
-        rotation = quat.to_matrix(world_rotation) * scale
+        rotation = quat.to_matrix(world_rotation) * node_scale
         matrix = np.eye(4)
         matrix[:3, :3] = rotation
-        matrix[:3, 3] = quat.rotate(turn, positions[joint]) + np.array(move)
+        matrix[:3, 3] = quat.rotate(turn, positions[joint]) * (node_scale / scale) + np.array(move)
         matrices.append(np.linalg.inv(matrix).T.reshape(16))
     accessor = document.accessors[skin.inverseBindMatrices]
     view = document.bufferViews[accessor.bufferView]
@@ -227,11 +230,9 @@ def test_a_rig_map_finds_the_contacts_on_the_mesh(tmp_path):
     assert height.min() > -1e-3
 
 
-def test_a_rig_that_cannot_be_mapped_says_which_part_is_missing(tmp_path, cli_run):
+def test_a_rig_map_that_cannot_be_read_says_which_part_is_wrong(tmp_path, cli_run):
+    """(A rig that cannot be mapped at all: tests/unit/test_rig_map.py.)"""
     source = strange(tmp_path, "renamed", rename=True)
-    result = cli_run("--gait", "trot", "--rig", source, "-o", tmp_path / "out.glb")
-    assert result.exit_code == 2
-    assert "expected a rig map" in result.stderr and "pelvis" in result.stderr
     broken = rig_map(tmp_path)
     broken.write_text(broken.read_text().replace("head: bone_head", "head: bone_haed"))
     result = cli_run("--gait", "trot", "--rig", source, "--rig-map", broken,
@@ -255,22 +256,29 @@ def test_a_rig_that_cannot_be_mapped_says_which_part_is_missing(tmp_path, cli_ru
         assert len(result.stderr.strip().splitlines()) == 1
 
 
-def test_the_printed_rig_map_is_the_one_quadbake_reads_the_rig_by(tmp_path, cli_run):
-    recognised = strange(tmp_path, "centimetres", scale=0.01)
-    printed = cli_run("--rig", recognised, "--print-rig-map")
+@pytest.mark.parametrize("case", ["template", "renamed"])
+def test_the_printed_rig_map_is_the_one_quadbake_reads_the_rig_by(tmp_path, cli_run, case):
+    """A rig named as quadbake's template, or renamed (found by rig_map.py): its printed map,
+    every line commented with why, loads back and bakes the same file byte for byte."""
+    source = (strange(tmp_path, "centimetres", scale=0.01) if case == "template"
+              else strange(tmp_path, "renamed", rename=True))
+    printed = cli_run("--rig", source, "--print-rig-map")
     assert printed.exit_code == 0, printed.stderr
-    assert "pelvis: pelvis" in printed.stdout and "species: horse" in printed.stdout
+    prefix = "" if case == "template" else "bone_"
+    assert f"pelvis: {prefix}pelvis " in printed.stdout and "species: horse " in printed.stdout
+    assert all("#" in line for line in printed.stdout.splitlines()), printed.stdout
+    reason = ("name: the joints of quadbake's horse template" if case == "template"
+              else "name: bone_hind_femur_l is a left femur")
+    assert f"  hind_left: [{prefix}hind_femur_l, {prefix}hind_tibia_l, " in printed.stdout
+    assert reason in printed.stdout
     written = tmp_path / "map.yaml"
     written.write_text(printed.stdout)
     outputs = []
     for extra in ([], ["--rig-map", written]):
         out = tmp_path / f"out{len(outputs)}.glb"
-        assert cli_run("--gait", "walk", "--rig", recognised, *extra, "-o", out).exit_code == 0
+        assert cli_run("--gait", "walk", "--rig", source, *extra, "-o", out).exit_code == 0
         outputs.append(out.read_bytes())
     assert outputs[0] == outputs[1]
-    unknown = cli_run("--rig", strange(tmp_path, "renamed", rename=True), "--print-rig-map")
-    assert unknown.exit_code == 0
-    assert "Not recognised" in unknown.stdout and "bone_front_hoof_l" in unknown.stdout
 
 
 def half_horse(tmp_path):
