@@ -37,6 +37,9 @@ FORE_WORDS = ("clavicle", "scapula", "shoulder", "collar", "upperarm", "lowerarm
 HIND_WORDS = ("horselink", "upperleg", "lowerleg", "upleg", "thigh", "femur", "calf", "shin",
               "tibia", "knee", "stifle", "ankle", "hock", "tarsus", "tarsal", "foot", "heel",
               "toe", "ball", "hip", "leg")
+# Words as a reason spells them.
+SPOKEN = {"upperarm": "upper arm", "lowerarm": "lower arm", "horselink": "horse link",
+          "upperleg": "upper leg", "lowerleg": "lower leg", "upleg": "upper leg"}
 # Words that say which end a sided joint belongs to, whatever its leg word.
 FORE_MARKS = ("front", "fore")
 HIND_MARKS = ("hind", "rear")
@@ -181,7 +184,7 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
                                 and all(tree.below(root, j) for root in hind_roots)
                                 and j not in in_legs])
     if pelvis is not None:
-        reasons["pelvis"] = f"name: {names[pelvis]} is a {labels[pelvis].word}"
+        reasons["pelvis"] = f"name: {names[pelvis]} is a pelvis ({labels[pelvis].word})"
     else:
         pelvis = tree.meet(hind_roots)
         if pelvis < 0:
@@ -207,7 +210,7 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
     head = _shallowest(tree, [j for j, label in enumerate(labels)
                               if label.part == "head" and label.side is None and j not in taken])
     if head is not None:
-        reasons["head"] = f"name: {names[head]} is a {labels[head].word}"
+        reasons["head"] = f"name: {names[head]} is a head"
         neck = [j for j in tree.between(spine[-1] if spine else pelvis, head)[:-1]
                 if j not in taken]
         reasons["neck"] = (_named_chain(names, labels, neck)
@@ -236,7 +239,7 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
     tails = [j for j, label in enumerate(labels) if label.part == "tail" and j not in taken]
     if tails:
         tail = sorted(tails, key=tree.depth)
-        reasons["tail"] = f"name: {names[tail[0]]} is a tail"
+        reasons["tail"] = f"name: {_ends(names, tail)}, named tail"
     else:
         length = float(np.dot(_mean(tree, fore_roots) - _mean(tree, hind_roots), forward))
         tail = []
@@ -259,8 +262,11 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
 
 def _named_chain(names: list[str], labels: list[Named], chain: list[int]) -> str:
     words = " or ".join(dict.fromkeys(labels[j].word for j in chain))
-    ends = names[chain[0]] + (f" to {names[chain[-1]]}" if len(chain) > 1 else "")
-    return f"name: {ends}, named {words}"
+    return f"name: {_ends(names, chain)}, named {words}"
+
+
+def _ends(names: list[str], chain: list[int]) -> str:
+    return names[chain[0]] + (f" to {names[chain[-1]]}" if len(chain) > 1 else "")
 
 
 def _shallowest(tree: _Tree, joints: list[int]) -> int | None:
@@ -323,7 +329,9 @@ def _named_legs(tree: _Tree, labels: list[Named], reasons: dict) -> tuple[dict, 
             missing[leg] = members
             continue
         legs[leg] = chain
-        reasons[f"legs.{leg}"] = f"name: {tree.names[chain[0]]} is a {side} {labels[chain[0]].word}"
+        word = labels[chain[0]].word
+        reasons[f"legs.{leg}"] = (f"name: {tree.names[chain[0]]} is a {side} "
+                                  f"{SPOKEN.get(word, word)}")
     shared = [leg for leg in legs if any(set(legs[leg]) & set(legs[other])
                                          for other in legs if other != leg)]
     for leg in shared:  # two legs share a joint: the names do not tell them apart
@@ -396,8 +404,9 @@ def _shaped_legs(tree: _Tree, labels: list[Named], reasons: dict, where: str,
         for side, i in zip(("left", "right"), ordered):
             legs[f"{end}_{side}"] = chains[i]
             reasons[f"legs.{end}_{side}"] = (
-                f"topology: ends at the ground nearer the {'head' if end == 'front' else 'tail'}"
-                f" ({why}), {side} of the midline")
+                f"topology: ends at the ground nearer the head ({why}), {side} of the midline"
+                if end == "front" else
+                f"topology: ends at the ground nearer the tail, {side} of the midline")
     return legs
 
 
@@ -412,7 +421,8 @@ def _fore_pair(tree: _Tree, labels: list[Named], roots: list[int], first, second
             at = tree.positions[marked].mean(axis=0)
             distances = [float(np.linalg.norm(at - end)) for end in ends]
             first_is = (distances[0] < distances[1]) == nearer
-            return (first if first_is else second), f"joints named {part}"
+            return (first if first_is else second), f"{'nearer' if nearer else 'farther from'} " \
+                f"the joints named {part}"
     axis = ends[0] - ends[1]
     axis[1] = 0.0
     along = tree.positions @ axis
@@ -421,4 +431,4 @@ def _fore_pair(tree: _Tree, labels: list[Named], roots: list[int], first, second
     height = tree.positions[:, 1]
     top_first = height[beyond_first].max() if beyond_first.any() else -np.inf
     top_second = height[beyond_second].max() if beyond_second.any() else -np.inf
-    return (first if top_first >= top_second else second), "the higher end"
+    return (first if top_first >= top_second else second), "its end stands higher"
