@@ -43,12 +43,15 @@ def load_gait(gait: str | os.PathLike, species: str = "horse") -> GaitSpec | Seq
 
 
 def load_skeleton(skeleton: str | os.PathLike = "horse",
-                  rig_map: str | os.PathLike | None = None) -> Skeleton:
+                  rig_map: str | os.PathLike | None = None,
+                  rig_units: str | None = None) -> Skeleton:
     """A skeleton, validated: a bundled name (`"horse"`), a template's YAML file, or a user's
     rig, a skinned .glb or .gltf file (with `rig_map`, a YAML file naming its joints, where
-    they are not quadbake's names)."""
+    they are not quadbake's names; `rig_units`, "m", "cm" or "mm", the file's length unit where
+    it is not metres)."""
     from .inputs import rig_file
-    return rig_file.load_any(os.fspath(skeleton), None if rig_map is None else os.fspath(rig_map))
+    return rig_file.load_any(os.fspath(skeleton), None if rig_map is None else os.fspath(rig_map),
+                             rig_units)
 
 
 def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
@@ -56,7 +59,7 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
          seconds: float | None = None, root_motion: str = "travel",
          speed: float | None = None, turn: float | None = None, slope: float | None = None,
          layers: bool = False, rig_map: str | os.PathLike | None = None,
-         godot_loop_names: bool = False) -> BakeResult:
+         godot_loop_names: bool = False, rig_units: str | None = None) -> BakeResult:
     """Bake one gait into a clip.
 
     gait: a preset name, a spec file, or a spec from load_gait; None with a `speed`: the gait
@@ -68,7 +71,8 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
     turn (deg/s, left +) and slope (deg, uphill +): the gait's turn_deg_s and slope_deg.
     layers: also bake the procedural base alone (`result.base`), to compare with a user_layer.
     A skeleton that is a user's rig (a .glb or .gltf, `rig_map` naming its joints) bakes onto
-    its own joints; `.save` writes the rig's file back with the clip added. godot_loop_names:
+    its own joints; `.save` writes the rig's file back with the clip added; rig_units ("m",
+    "cm", "mm") is the rig file's length unit, where it is not metres. godot_loop_names:
     a looping clip is named `<name>-loop`, which Godot's importer loops.
     Returns a BakeResult: `.clip`, `.base`, `.report`, `.save(path)`.
     """
@@ -82,11 +86,13 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
     if gait is None and speed is None:
         raise QuadbakeError("missing; expected a preset name, a spec file or a spec, or a "
                             "speed", argument="gait")
-    if rig_map is not None and (skeleton is None or isinstance(skeleton, Skeleton)):
-        raise QuadbakeError("maps a rig's joints; expected skeleton= a .glb or .gltf rig beside "
-                            "it", argument="rig_map")
+    for name, given, what in (("rig_map", rig_map, "maps a rig's joints"),
+                              ("rig_units", rig_units, "is a rig file's unit")):
+        if given is not None and (skeleton is None or isinstance(skeleton, Skeleton)):
+            raise QuadbakeError(f"{what}; expected skeleton= a .glb or .gltf rig beside it",
+                                argument=name)
     rig = skeleton if isinstance(skeleton, Skeleton) else (
-        None if skeleton is None else load_skeleton(skeleton, rig_map))
+        None if skeleton is None else load_skeleton(skeleton, rig_map, rig_units))
     if gait is None:
         moving = rig or load_skeleton()
         gait = speeds.gait_for(speed, hip_height(moving), moving.species)
@@ -137,6 +143,7 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
                tolerance_mm: float | None = None, bvh_units: str = "m", report: bool = False,
                plot: str | None = None, jobs: int | None = 1, strict: bool = False,
                rig_map: str | os.PathLike | None = None, godot_loop_names: bool = False,
+               rig_units: str | None = None,
                on_outcome: Callable[[batch.Outcome, int, int], None] | None = None
                ) -> list[batch.Outcome]:
     """Bake gaits and write them, as the command line does.
@@ -151,7 +158,8 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
     Outcome's `reports`). plot: a PNG file or a folder for footfall diagrams. jobs: processes
     (None: the machine's cores); the files are byte-identical either way. strict: a gait whose
     bake measured a problem (its Outcome's `warnings`) writes nothing, its warnings its
-    errors. on_outcome: called
+    errors. rig_map, rig_units: a rig file's map and length unit ("m", "cm", "mm"), as
+    load_skeleton takes them. on_outcome: called
     as each job finishes, in order, with its Outcome, the jobs finished and the jobs in all
     (one job per gait for a folder, one for a file). A failing gait or file is an error line
     in its Outcome; the others are still written. Returns every Outcome, in order.
@@ -174,7 +182,8 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
     planned = batch.plan(names, os.fspath(output), list(formats) if formats else None,
                          plot=plot, speeds=_values(speed), turns=_values(turn),
                          slopes=_values(slope), skeleton_name=skeleton, base_layer=layers,
-                         rig_map=None if rig_map is None else os.fspath(rig_map))
+                         rig_map=None if rig_map is None else os.fspath(rig_map),
+                         rig_units=rig_units)
     if tolerance_mm is not None and not any(export.FORMATS[name].several_clips
                                             for job in planned for _, name in job.outputs):
         raise QuadbakeError("reduces glTF keys, and no output is glTF (USD and BVH key every "
@@ -185,7 +194,7 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
         from . import parallel
     results = parallel.run_all(planned, workers, skeleton, settings, options, report,
                                None if tolerance_mm is None else tolerance_mm / 1000.0, strict,
-                               None if rig_map is None else os.fspath(rig_map))
+                               None if rig_map is None else os.fspath(rig_map), rig_units)
     try:
         for outcome in results:
             outcomes.append(outcome)

@@ -64,6 +64,7 @@ class Outcome:
     reports: tuple[dict, ...]
     errors: tuple[QuadbakeError, ...]
     warnings: tuple[QuadbakeError, ...] = ()
+    hip_height_m: float | None = None  # of the skeleton baked on, as the gait was timed for it
 
 
 def expand_gaits(names: list[str], species: str = resources.HORSE) -> list[Path]:
@@ -91,7 +92,7 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
          plot: str | None = None, speeds: list[float] | None = None,
          skeleton_name: str | None = None, base_layer: bool = False,
          rig_map: str | None = None, turns: list[float] | None = None,
-         slopes: list[float] | None = None) -> list[Job]:
+         slopes: list[float] | None = None, rig_units: str | None = None) -> list[Job]:
     """The jobs for one batch; every usage problem is a QuadbakeError before any bake.
 
     Each gait is baked once for each combination of `speeds`, `turns` and `slopes` given (its
@@ -113,14 +114,14 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
         from .inputs import rig_file
         from .model import speed
         from .rig.skeleton import hip_height
-        rig = rig_file.load_any(skeleton_name or resources.HORSE, rig_map)
+        rig = rig_file.load_any(skeleton_name or resources.HORSE, rig_map, rig_units)
         gait_names = [speed.gait_for(speeds[0], hip_height(rig), rig.species)]
         species = rig.species
     else:
-        species = _species(skeleton_name, rig_map)
+        species = _species(skeleton_name, rig_map, rig_units)
     gaits = expand_gaits(gait_names, species)
     if speeds:
-        _check_speeds(speeds, gaits, skeleton_name, rig_map)
+        _check_speeds(speeds, gaits, skeleton_name, rig_map, rig_units)
     variants = family(speeds, turns, slopes)
     jobs = _outputs(gaits, variants, output, formats)
     if base_layer:
@@ -243,10 +244,12 @@ class BakedJob:
     plots: tuple[Path, ...]  # drawn
     error: QuadbakeError | None  # when the bake failed
     warnings: tuple[QuadbakeError, ...] = ()
+    hip_height_m: float | None = None  # of the skeleton baked on
 
 
 def bake_job(job: Job, skeleton_name: str | None, settings: Settings, measure: bool = False,
-             tolerance_m: float | None = None, rig_map: str | None = None) -> BakedJob:
+             tolerance_m: float | None = None, rig_map: str | None = None,
+             rig_units: str | None = None) -> BakedJob:
     """Bake a job's clips, measure each where asked, draw its plots and reduce the keys for its
     glTF outputs where a tolerance asks; a QuadbakeError is kept as the job's error. The
     skeleton: `skeleton_name`, else the one the job's specs name, else the horse."""
@@ -265,7 +268,8 @@ def bake_job(job: Job, skeleton_name: str | None, settings: Settings, measure: b
     frames_only = any(name == "bvh" for _, name in job.outputs)
     try:
         specs = [gait_file.load(gait) for gait in job.gaits]
-        skeleton = rig_file.load_any(skeleton_name or _named_skeleton(job, specs), rig_map)
+        skeleton = rig_file.load_any(skeleton_name or _named_skeleton(job, specs), rig_map,
+                                     rig_units)
         clips_asked = product(zip(job.gaits, specs), job.variants)
         for ((gait, spec), variant), plot_path in zip(
                 clips_asked, job.plots or [None] * (len(job.gaits) * len(job.variants))):
@@ -302,10 +306,11 @@ def bake_job(job: Job, skeleton_name: str | None, settings: Settings, measure: b
         return BakedJob(job, None, (), None, tuple(clip_keys), tuple(reports), tuple(plots),
                         error, tuple(warnings))
     return BakedJob(job, skeleton, tuple(clips), reduced, tuple(clip_keys), tuple(reports),
-                    tuple(plots), None, tuple(warnings))
+                    tuple(plots), None, tuple(warnings), hip_height(skeleton))
 
 
-def _species(skeleton_name: str | None, rig_map: str | None) -> str:
+def _species(skeleton_name: str | None, rig_map: str | None,
+             rig_units: str | None = None) -> str:
     """Whose presets a bare gait name means: the skeleton's species (a rig's, read from it and
     its map; horse where it cannot be read: its bake names the problem)."""
     if not skeleton_name:
@@ -314,13 +319,13 @@ def _species(skeleton_name: str | None, rig_map: str | None) -> str:
         return resources.species_of(skeleton_name)  # the parent imports no numpy for these
     from .inputs import rig_file
     try:
-        return rig_file.load_any(skeleton_name, rig_map).species
+        return rig_file.load_any(skeleton_name, rig_map, rig_units).species
     except QuadbakeError:
         return resources.HORSE
 
 
 def _check_speeds(speeds: list[float], gaits: list[Path], skeleton_name: str | None,
-                  rig_map: str | None) -> None:
+                  rig_map: str | None, rig_units: str | None = None) -> None:
     """Each speed within the bounds of every skeleton the gaits are baked on (the one given,
     else each one's own: model/speed.check, the horse's carried to its hip height), before any
     bake. It loads them (numpy): a batch with speeds only. A gait or skeleton that cannot be
@@ -336,7 +341,7 @@ def _check_speeds(speeds: list[float], gaits: list[Path], skeleton_name: str | N
             continue
     for name in sorted(named):
         try:
-            hips = hip_height(rig_file.load_any(name, rig_map))
+            hips = hip_height(rig_file.load_any(name, rig_map, rig_units))
         except QuadbakeError:
             continue
         for value in speeds:
@@ -390,10 +395,11 @@ def write_output(baked: BakedJob, output: tuple[Path, str],
 
 def run(job: Job, skeleton_name: str, settings: Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None,
-        strict: bool = False, rig_map: str | None = None) -> Outcome:
+        strict: bool = False, rig_map: str | None = None,
+        rig_units: str | None = None) -> Outcome:
     """Bake one job and write each of its outputs; every output is tried whatever became of
     the others. `strict`: a job with warnings writes nothing, its warnings its errors."""
-    baked = bake_job(job, skeleton_name, settings, measure, tolerance_m, rig_map)
+    baked = bake_job(job, skeleton_name, settings, measure, tolerance_m, rig_map, rig_units)
     if baked.error is not None:
         return Outcome(job, baked.plots, baked.clip_keys, baked.reports, (baked.error,),
                        baked.warnings)
@@ -402,7 +408,8 @@ def run(job: Job, skeleton_name: str, settings: Settings, options: export.Option
     errors = [write_output(baked, output, options) for output in job.outputs]
     written = tuple(path for (path, _), error in zip(job.outputs, errors) if error is None)
     return Outcome(job, baked.plots + written, baked.clip_keys, baked.reports,
-                   tuple(error for error in errors if error is not None), baked.warnings)
+                   tuple(error for error in errors if error is not None), baked.warnings,
+                   baked.hip_height_m)
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:

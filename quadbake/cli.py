@@ -32,7 +32,7 @@ FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": 
          "turn": "--turn", "turn_deg_s": "--turn", "slope": "--slope", "slope_deg": "--slope",
          "report": "--report",
          "plot": "--plot", "measure": "--measure", "strict": "--strict",
-         "rig_map": "--rig-map", "gltf_file": "--view"}
+         "rig_map": "--rig-map", "rig_units": "--rig-units", "gltf_file": "--view"}
 
 EXAMPLES = """
 \b
@@ -121,6 +121,10 @@ def _say(line: str) -> None:
 @click.option("--rig-map", "rig_map", metavar="FILE.yaml",
               help="Which of the rig's joints is which (pelvis, spine, neck, head, tail, legs, "
                    "contact), where they are not named as quadbake's.")
+@click.option("--rig-units", "rig_units", type=click.Choice(["m", "cm", "mm"]),
+              help="The rig file's length unit, where it is not metres (a file in "
+                   "centimetres with no scale node): the gait is timed for its true size and "
+                   "written in its own units.")
 @click.option("--godot-loop-names", is_flag=True,
               help="Name each looping clip <name>-loop: Godot's scene importer sets the loop "
                    "flag of animations so named.")
@@ -201,7 +205,7 @@ def _say(line: str) -> None:
                    "published ones.")
 @click.version_option(__version__, prog_name="quadbake")
 @click.pass_context
-def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names,
+def main(context, gait_names, skeleton_name, rig_path, rig_map, rig_units, godot_loop_names,
          print_rig_map, output, formats, fps, cycles, root_motion,
          in_place, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, turn_deg_s,
          slope_deg, report, plot_to, measure_paths, view_path, print_spec_reference, json_schema,
@@ -232,7 +236,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
         if rig_path is None:
             raise click.UsageError("--print-rig-map prints a rig's map; expected --rig FILE.glb")
         from .inputs import rig_file
-        click.echo(rig_file.guessed_map(Path(rig_path)), nl=False)
+        click.echo(rig_file.guessed_map(Path(rig_path), rig_units), nl=False)
     elif mode == "view_path":
         if output is None:
             raise click.UsageError("--view writes a page; expected -o FILE.html")
@@ -247,11 +251,13 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
             raise click.UsageError("--rig and --skeleton name two skeletons; give one")
         if rig_map is not None and rig_path is None:
             raise click.UsageError("--rig-map maps a rig's joints; expected --rig FILE.glb")
+        if rig_units is not None and rig_path is None:
+            raise click.UsageError("--rig-units is a rig file's unit; expected --rig FILE.glb")
         if rig_path is not None:
             if not resources.is_rig(rig_path):
                 raise click.UsageError(f"--rig {rig_path}: expected a .glb or .gltf file")
             skeleton_name = rig_path
-        _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles,
+        _bake(gait_names, skeleton_name, rig_map, rig_units, output, formats, fps, cycles,
               "in_place" if in_place else root_motion.replace("-", "_"), seconds, layers,
               tolerance_mm, jobs, bvh_units, _numbers(speed_m_s, "speed_m_s"),
               _numbers(turn_deg_s, "turn_deg_s"), _numbers(slope_deg, "slope_deg"), report,
@@ -261,7 +267,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
 # Each mode but baking, with the options it takes beside it.
 MODES = {
     "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table_kind": (),
-    "measure_paths": ("report", "plot_to", "quiet"), "print_rig_map": ("rig_path",),
+    "measure_paths": ("report", "plot_to", "quiet"), "print_rig_map": ("rig_path", "rig_units"),
     "view_path": ("output", "quiet"),
 }
 
@@ -311,9 +317,9 @@ def _numbers(text: str | None, name: str) -> list[float] | None:
     return values
 
 
-def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root_motion,
-          seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, turn_deg_s, slope_deg,
-          report, plot_to, strict, quiet, godot_loop_names) -> None:
+def _bake(gait_names, skeleton_name, rig_map, rig_units, output, formats, fps, cycles,
+          root_motion, seconds, layers, tolerance_mm, jobs, bvh_units, speed_m_s, turn_deg_s,
+          slope_deg, report, plot_to, strict, quiet, godot_loop_names) -> None:
     if not gait_names and speed_m_s is None:
         raise click.UsageError("missing --gait (a preset name, a YAML file or a folder) or "
                                "--speed")
@@ -337,7 +343,8 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
             root_motion=root_motion, speed=speed_m_s, turn=turn_deg_s, slope=slope_deg,
             layers=layers, tolerance_mm=tolerance_mm,
             bvh_units=bvh_units, report=report is not None, plot=plot_to, jobs=jobs,
-            strict=strict, rig_map=rig_map, godot_loop_names=godot_loop_names,
+            strict=strict, rig_map=rig_map, rig_units=rig_units,
+            godot_loop_names=godot_loop_names,
             on_outcome=show)
     failed = [outcome for outcome in outcomes if outcome.errors]
     for outcome in outcomes:
@@ -349,6 +356,9 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
     if report is not None:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
+    hips = {f"{outcome.hip_height_m:.3g}" for outcome in outcomes
+            if outcome.hip_height_m is not None}
+    hip_height = f"; hip height {hips.pop()} m" if len(hips) == 1 else ""
     if quiet:
         pass
     elif len(outcomes) == 1 and not failed:
@@ -358,11 +368,12 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
                 + (f", {kept} joint keys kept by --tolerance" if kept is not None else "")
                 if len(clips) == 1 else
                 f"{len(clips)} clips: {', '.join(name for name, *_ in clips)}")
-        _say(f"quadbake: wrote {', '.join(map(str, written))} ({what})")
+        _say(f"quadbake: wrote {', '.join(map(str, written))} ({what}{hip_height})")
     elif len(outcomes) > 1:
         _say(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
              f"{len(outcomes)} gaits into {output}"
-             + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}" if failed else ""))
+             + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}" if failed else "")
+             + (f" ({hip_height[2:]})" if hip_height else ""))
     if failed:
         sys.exit(2)
 

@@ -29,11 +29,12 @@ STOP_WAIT_S = 10.0  # for stopped workers to unwind before they are killed
 
 def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: Settings,
             options: export.Options, measure: bool = False, tolerance_m: float | None = None,
-            strict: bool = False, rig_map: str | None = None):
+            strict: bool = False, rig_map: str | None = None, rig_units: str | None = None):
     """Outcomes of every job, in order, as they finish; on `workers` processes where more than
     one (each job is independent and deterministic, so the files are the same either way)."""
     run = partial(batch.run, skeleton_name=skeleton_name, settings=settings, options=options,
-                  measure=measure, tolerance_m=tolerance_m, strict=strict, rig_map=rig_map)
+                  measure=measure, tolerance_m=tolerance_m, strict=strict, rig_map=rig_map,
+                  rig_units=rig_units)
     if workers <= 1 or len(jobs) <= 1:
         yield from map(run, jobs)
         return

@@ -243,9 +243,11 @@ class BakeResult:
     def warnings(self, frames_only: bool = False) -> list[str]:
         """One line per problem the bake measured (analysis/trouble.py): legs out of reach,
         slip, toes below the ground, duty factors off the published ones, an open loop,
-        hooves straying between keys (between whole frames alone where `frames_only`: BVH)."""
+        hooves straying between keys (between whole frames alone where `frames_only`: BVH);
+        first, what the rig's file read says of it (its size: inputs/rig_file.UserRig.notes)."""
+        notes = list(getattr(getattr(self.skeleton, "rig_file", None), "notes", ()))
         if self.played is not None:
-            return self.played.warnings(frames_only)
+            return notes + self.played.warnings(frames_only)
         from .analysis.trouble import bake_trouble
         return bake_trouble(self.clip, self.skeleton, self.unreached, self.between_keys_m,
                             self.frames_per_stride, frames_only)

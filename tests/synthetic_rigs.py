@@ -177,3 +177,9 @@ def _matrix(turn: np.ndarray) -> np.ndarray:
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def renamed(joints, names: dict[str, str]):
+    """`joints` with some renamed (`names`: old to new), their children following."""
+    return [(names.get(name, name), names.get(parent, parent), position)
+            for name, parent, position in joints]

@@ -60,7 +60,7 @@ TAIL_SHARE = 0.1
 @dataclass(frozen=True)
 class Named:
     """What a joint's name says: its part ("fore", "hind", "pelvis", "spine", "neck", "head",
-    "tail" or None), its side ("left", "right" or None) and the word that said it."""
+    "tail", "helper" for a bone that deforms nothing, or None), its side ("left", "right" or None) and the word that said it."""
 
     part: str | None
     side: str | None
@@ -80,7 +80,7 @@ def named(name: str) -> Named:
     """What a joint's name says (module docstring)."""
     tokens = [token.lower() for token in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", name)]
     if any(token in HELPERS for token in tokens):
-        return Named(None, None, "")
+        return Named("helper", None, "")
     sides = [token for token in tokens if token in ("l", "r", "left", "right")]
     words = [token for token in sides if len(token) > 1] or sides
     side = None
@@ -336,6 +336,19 @@ def _named_legs(tree: _Tree, labels: list[Named], reasons: dict) -> tuple[dict, 
                                          for other in legs if other != leg)]
     for leg in shared:  # two legs share a joint: the names do not tell them apart
         missing[leg] = legs.pop(leg)
+    # A leg goes on down its only child where that is named for no other part nor side
+    # (Rigify's `f_toe.L` below `hand.L`: its `f` is no word).
+    taken = {joint for chain in legs.values() for joint in chain}
+    for leg, chain in legs.items():
+        side = leg.split("_")[1]
+        while len(tree.children[chain[-1]]) == 1:
+            child = tree.children[chain[-1]][0]
+            label = labels[child]
+            if child in taken or label.part not in (None, "fore", "hind") or \
+                    label.side not in (None, side):
+                break
+            chain.append(child)
+            taken.add(child)
     return legs, missing
 
 

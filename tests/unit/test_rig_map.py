@@ -75,7 +75,7 @@ def test_names_as_the_issue_spells_them():
              "LeftUpLeg": ("hind", "left"), "RightForeArm": ("fore", "right"),
              "Thigh_L": ("hind", "left"), "l_thigh": ("hind", "left"),
              "r_upperarm": ("fore", "right"), "front_foot.L": ("fore", "left"),
-             "ik_foot_l": (None, None), "ear_l": (None, "left"), "b_Root_00": (None, None)}
+             "ik_foot_l": ("helper", None), "ear_l": (None, "left"), "b_Root_00": (None, None)}
     assert {name: (rig_map.named(name).part, rig_map.named(name).side) for name in cases} == cases
 
 
@@ -157,3 +157,18 @@ def test_two_legs_named_for_one_side_are_told_apart_by_shape(tmp_path):
     assert found(path, joints) == expected(3, 4)
     reasons = rig_file._map(path, None, rig_file._read(path)).reasons
     assert reasons["legs.front_right"].startswith("topology: ")
+
+
+def test_a_rigify_cat_missing_bones_is_mapped_by_names_and_shape(tmp_path):
+    """Named as Rigify's cat metarig (`r_toe.L` marks it) but short of its spine.003 and
+    neck bones (on main: KeyError 'spine'): not taken as Rigify's, but found by its names
+    (`f_toe.L` carried below `hand.L`) and shape (the pelvis `spine`, the head `spine.006`)."""
+    joints = synthetic_rigs.renamed(quadruped("blender", fore=5, hind=4), {
+        "hips": "spine", "spine": "spine.001", "chest": "spine.002", "neck": "spine.004",
+        "head": "spine.006", "front_toe.L": "f_toe.L", "front_toe.R": "f_toe.R",
+        "toe.L": "r_toe.L", "toe.R": "r_toe.R"})
+    path = synthetic_rigs.write(tmp_path / "cat.glb", joints)
+    assert found(path, joints) == expected(5, 4)
+    reasons = rig_file._map(path, None, rig_file._read(path)).reasons
+    assert reasons["pelvis"] == "topology: where the hind legs meet"
+    assert reasons["legs.front_left"] == "name: shoulder.L is a left shoulder"
