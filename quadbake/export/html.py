@@ -34,13 +34,13 @@ def _parts() -> dict[str, str]:
 
 
 def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
-         follow: list[int]) -> str:
+         follow: list[int], start: int = 0) -> str:
     """The page's text: `gltf` the bytes of a .glb (or of a .gltf whose buffers are data URIs);
     contacts: per leg name, (glTF node index, [x, y, z] offset in its frame, file units);
     follow: the glTF node indices the camera may follow, by preference (each clip follows the
-    first that travels in it)."""
+    first that travels in it); start: the animation the page opens on."""
     parts = _parts()
-    data = {"title": title, "follow": list(follow),
+    data = {"title": title, "follow": list(follow), "start": int(start),
             "contacts": {leg: {"node": node, "offset": [float(v) for v in offset]}
                          for leg, (node, offset) in contacts.items()}}
     # In a <script> element only "</" could end it early: JSON may spell it "<\/".
@@ -104,8 +104,11 @@ def write_onto(path: Path, skeleton, clips) -> None:
                              canonical[canonical_leg.joint("hoof")] - positions[last])
         contacts[leg.name] = (user.nodes[last], list(np.asarray(offset) / user.scale))
     title = f"{', '.join(clip.name for clip in clips)} ({user.path.name}), quadbake"
+    # The baked clips follow the rig's own animations (kept in the file): the page opens on
+    # the first baked.
+    start = len(document["animations"]) - len(clips)
     _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
-                           [user.nodes[skeleton.pelvis]]))
+                           [user.nodes[skeleton.pelvis]], start))
 
 
 def write_view(source: Path, path: Path) -> None:
@@ -144,4 +147,11 @@ def write_view(source: Path, path: Path) -> None:
     joints = (skins[0].get("joints") or []) if skins and isinstance(skins[0], dict) else []
     # quadbake's root and pelvis where it has them, else the skin's first joint.
     follow = [nodes.index(name) for name in ("root", "pelvis") if name in nodes] or joints[:1]
-    _write_page(path, page(data, f"{source.name}, quadbake", contacts, follow))
+    # A rig a clip was baked onto keeps its own animations first: open on quadbake's first
+    # (the one whose extras carry footfalls), else the file's first.
+    animations = document.get("animations") or []
+    baked = [number for number, animation in enumerate(animations)
+             if isinstance(animation, dict) and isinstance(animation.get("extras"), dict)
+             and "footfalls" in animation["extras"]]
+    _write_page(path, page(data, f"{source.name}, quadbake", contacts, follow,
+                           baked[0] if baked else 0))

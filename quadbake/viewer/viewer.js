@@ -7,7 +7,8 @@
 //   follow:   glTF node indices the camera may follow, in order of preference (the skeleton's
 //             root, then its pelvis): each clip follows the first that travels in it (the
 //             pelvis carries the motion of `--root-motion pelvis`);
-//   title:    the page's heading.
+//   title:    the page's heading;
+//   start:    the animation the page opens on (a rig's baked clip after its own).
 // Footfalls come from each animation's extras.footfalls: {leg: [[down_s, up_s], ...]}, times
 // from the clip's start; a stance across a looping clip's seam lifts off before it lands.
 // Units are the file's (metres for quadbake's own), +Y up, the animal facing +Z.
@@ -348,10 +349,11 @@
         option.textContent = clip.name || `animation ${index}`;
         ui.clip.appendChild(option);
       });
-      mixer.clipAction(gltf.animations[0]).play();
+      const start = Math.min(Math.max(Number(page.start) || 0, 0), gltf.animations.length - 1);
+      mixer.clipAction(gltf.animations[start]).play();
       pose(0);
       size = Math.max(1e-6, boundsNow().getSize(new T.Vector3()).y);
-      select(0);
+      select(start);
       api.ready = true;
     });
   }

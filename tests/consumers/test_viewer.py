@@ -132,10 +132,27 @@ def test_a_rigs_page_plays_its_own_and_the_new_clips(tmp_path):
         {"name": "rig", "clip": 1, "time": 0.3}, {"name": "empty", "clip": 1, "time": 0.3,
                                                    "body": False}])
     assert seen["clips"] == seen["options"] == ["walk", "trot"]
+    assert seen["opened"] == 1  # on the baked trot, not the rig's own walk
     trot = baked("trot").clip
     assert len(seen["prints"]) == sum(map(len, trot.metadata["footfalls"].values()))
     assert all(abs(y) < 1e-3 for _, _, _, _, y, _ in seen["prints"])  # on its ground
     assert sensible(body_share(seen, "rig", "empty")), body_share(seen, "rig", "empty")
+
+
+def test_view_of_a_rig_baked_onto_opens_on_the_baked_clip(tmp_path):
+    """A rig whose own walk carries no extras (as a user's clips do not), a trot baked onto it:
+    --view of the written file opens on the trot, the first animation with quadbake's
+    footfalls."""
+    import pygltflib as gl
+    rig = tmp_path / "rig.glb"
+    export.write(rig, horse(), [baked("walk").clip])
+    document = gl.GLTF2().load(str(rig))
+    document.animations[0].extras = {}
+    document.save_binary(str(rig))
+    written = tmp_path / "rig_trot.glb"
+    api.bake_batch(["trot"], str(written), skeleton=str(rig))
+    seen = open_page(api.view(written, tmp_path / "view.html"), tmp_path)
+    assert seen["clips"] == ["walk", "trot"] and seen["opened"] == 1
 
 
 def test_view_plays_any_gltf_file(tmp_path):

@@ -12,7 +12,8 @@
 // and saves OUT_FOLDER/<name>.png; with
 // "body": false the file's meshes are hidden (the tests' measure of the body's share).
 // Prints {"console": [...], "page_errors": [...], "requests": [...], "ready", "error",
-//         "clips": [...], "options": [...] (the clip selector's), "played": {"before", "after"},
+//         "clips": [...], "options": [...] (the clip selector's), "opened": the clip it opened
+//         on, "played": {"before", "after"},
 //         "prints": [[leg, down_s, up_s, x, y, z], ...], "shots": {name: path},
 //         "ui": {step: {time, clip, duration, camera, following, button}}}.
 import { chromium } from "playwright-core";
@@ -48,7 +49,7 @@ try {
     (window.quadbakeViewer.ready || window.quadbakeViewer.error), null, { timeout: 60000 });
   const state = await page.evaluate(() => ({
     ready: window.quadbakeViewer.ready, error: window.quadbakeViewer.error,
-    clips: window.quadbakeViewer.clips,
+    clips: window.quadbakeViewer.clips, opened: window.quadbakeViewer.clip,
     options: [...document.querySelectorAll("#clip option")].map((o) => o.textContent),
   }));
   Object.assign(seen, state);
