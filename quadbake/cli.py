@@ -372,8 +372,8 @@ def _bake(gait_names, skeleton_name, rig_map, rig_units, output, formats, fps, c
     elif len(outcomes) > 1:
         _say(f"quadbake: wrote {len(written)} files for {len(outcomes) - len(failed)} of "
              f"{len(outcomes)} gaits into {output}"
-             + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}" if failed else "")
-             + (f" ({hip_height[2:]})" if hip_height else ""))
+             + (f" ({hip_height[2:]})" if hip_height else "")
+             + (f"; failed: {', '.join(o.job.gaits[0].stem for o in failed)}" if failed else ""))
     if failed:
         sys.exit(2)
 
