@@ -399,20 +399,30 @@ def octagon(size):
 def build_mesh(bones, rig, unit, colour):
     """The skinned body: every bone's pieces, each vertex weighted to one bone or, in a ring
     where a bone meets its parent, 0.6 to it and 0.4 to its parent (weights sum to 1)."""
-    built = bmesh.new()
-    weights = []  # per vertex: {bone name: weight}
+    mesh = bpy.data.meshes.new("body")
+    body = bpy.data.objects.new("body", mesh)
+    bpy.context.collection.objects.link(body)
+    body.parent = rig
     parent_of = {spec["name"]: spec["parent"] for spec in bones}
-    deforms = {spec["name"] for spec in bones if spec["deform"]}
+    deforms = [spec["name"] for spec in bones if spec["deform"]]
+    group = {name: body.vertex_groups.new(name=name).index for name in deforms}
+    built = bmesh.new()
+    deform = built.verts.layers.deform.verify()  # each vertex's weights, kept on the vertex
 
     def ring_weight(name, blended):
         parent = parent_of[name]
-        if blended and parent in deforms:
+        if blended and parent in group:
             return {name: 0.6, parent: 0.4}
         return {name: 1.0}
 
+    def weigh(verts, weight):
+        for vert in verts:
+            for name, value in weight.items():
+                vert[deform][group[name]] = value
+
     def add(points, weight):
         verts = [built.verts.new(to_blender(p, unit)) for p in points]
-        weights.extend(dict(weight) for _ in points)
+        weigh(verts, weight)
         return verts
 
     for spec in bones:
@@ -457,13 +467,10 @@ def build_mesh(bones, rig, unit, colour):
                                                  radius=radius * unit)
                 for vert in made["verts"]:
                     vert.co += to_blender(centre, unit)
-                weights.extend({name: 1.0} for _ in made["verts"])
-    mesh = bpy.data.meshes.new("body")
+                weigh(made["verts"], {name: 1.0})
     built.to_mesh(mesh)
     built.free()
-    body = bpy.data.objects.new("body", mesh)
-    bpy.context.collection.objects.link(body)
-    body.parent = rig
+    assert all(len(vertex.groups) for vertex in mesh.vertices)
     coat = bpy.data.materials.new("coat")
     coat.use_nodes = True
     shader = coat.node_tree.nodes["Principled BSDF"]
@@ -474,12 +481,6 @@ def build_mesh(bones, rig, unit, colour):
     mesh.materials.append(coat)
     for polygon in mesh.polygons:
         polygon.use_smooth = False
-    groups = {}
-    for index, weight in enumerate(weights):
-        for name, value in weight.items():
-            if name not in groups:
-                groups[name] = body.vertex_groups.new(name=name)
-            groups[name].add([index], value, "REPLACE")
     body.modifiers.new("armature", "ARMATURE").object = rig
     return body
 
