@@ -174,6 +174,196 @@ def placed(world: np.ndarray, armature: np.ndarray, rig) -> np.ndarray:
     return world @ matrix[:3, :3].T + matrix[:3, 3]
 
 
+# --- glTF skinning at any time, every primitive and influence set ------------------------------
+
+# Normalised integer weights: the largest value of each unsigned type stands for 1.0.
+_NORMALISED = {5121: 255.0, 5123: 65535.0}
+
+
+def _read(document, blob, index: int) -> np.ndarray:
+    """An accessor's values (count, width) as float, its buffer view's byteStride and a
+    normalised integer type honoured (glTF 2.0 §3.6.2); no sparse accessors."""
+    info = document.accessors[index]
+    assert info.sparse is None, f"accessor {index}: sparse accessors are not read here"
+    view = document.bufferViews[info.bufferView]
+    width = _WIDTHS[info.type]
+    dtype = np.dtype(_COMPONENTS[info.componentType])
+    stride = view.byteStride or width * dtype.itemsize
+    start = (view.byteOffset or 0) + (info.byteOffset or 0)
+    rows = np.lib.stride_tricks.as_strided(
+        np.frombuffer(blob, dtype=np.uint8, offset=start,
+                      count=(info.count - 1) * stride + width * dtype.itemsize),
+        shape=(info.count, width * dtype.itemsize), strides=(stride, 1))
+    values = np.ascontiguousarray(rows).view(dtype).reshape(info.count, width).astype(float)
+    if info.normalized and info.componentType in _NORMALISED:
+        values /= _NORMALISED[info.componentType]
+    return values
+
+
+def _slerp_many(a: np.ndarray, b: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Spherical interpolation of unit quaternions (F, 4) a to b by u (F,), the shorter way."""
+    dot = np.sum(a * b, axis=-1)
+    b = np.where(dot[:, None] < 0, -b, b)
+    dot = np.abs(dot)
+    theta = np.arccos(np.clip(dot, -1.0, 1.0))
+    near = dot > 0.9999995  # the same key twice: a normalised lerp, as importers fall back to
+    safe = np.where(near, 1.0, np.sin(theta))
+    wa = np.where(near, 1 - u, np.sin((1 - u) * theta) / safe)
+    wb = np.where(near, u, np.sin(u * theta) / safe)
+    q = wa[:, None] * a + wb[:, None] * b
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def _sample(key_times: np.ndarray, keys: np.ndarray, times: np.ndarray, path: str,
+            interpolation: str) -> np.ndarray:
+    """A channel's value (F, width) at `times` s: held before its first key and after its last,
+    LINEAR: lerp (translation, scale, weights) or slerp (rotation) between the two keys around
+    each time; STEP: the key at or before it."""
+    assert interpolation in ("LINEAR", "STEP"), f"{interpolation} channels are not read here"
+    if len(key_times) == 1:
+        return np.repeat(keys[:1], len(times), axis=0)
+    k = np.clip(np.searchsorted(key_times, times, side="right") - 1, 0, len(key_times) - 2)
+    u = np.clip((times - key_times[k]) / (key_times[k + 1] - key_times[k]), 0.0, 1.0)
+    if interpolation == "STEP":
+        return keys[np.where(u >= 1.0, k + 1, k)]
+    if path == "rotation":
+        return _slerp_many(keys[k], keys[k + 1], u)
+    return keys[k] + u[:, None] * (keys[k + 1] - keys[k])
+
+
+def _quaternion_matrices(q: np.ndarray) -> np.ndarray:
+    """(..., 3, 3) rotation matrices of unit quaternions (..., 4) (x, y, z, w)."""
+    x, y, z, w = np.moveaxis(q, -1, 0)
+    return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w),
+                               2 * (x * z + y * w)], -1),
+                     np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z),
+                               2 * (y * z - x * w)], -1),
+                     np.stack([2 * (x * z - y * w), 2 * (y * z + x * w),
+                               1 - 2 * (x * x + y * y)], -1)], -2)
+
+
+def world_matrices(path: Path, animation_name: str | None, times) -> np.ndarray:
+    """Every node's world matrix (F, N, 4, 4) at `times` s of the animation named (None: at
+    rest), each channel sampled as a LINEAR importer does, nodes without a channel at their own
+    translation, rotation and scale (or matrix), every node above included (glTF 2.0 §3.5)."""
+    document = pygltflib.GLTF2().load(str(path))
+    blob = document.binary_blob()
+    if blob is None:
+        blob = document.decode_data_uri(document.buffers[0].uri)
+    times = np.atleast_1d(np.asarray(times, dtype=float))
+    frames, count = len(times), len(document.nodes)
+    translation = np.zeros((frames, count, 3))
+    rotation = np.zeros((frames, count, 4))
+    scale = np.ones((frames, count, 3))
+    fixed = {}  # nodes given by a matrix, which glTF forbids animating
+    for index, node in enumerate(document.nodes):
+        if node.matrix is not None:
+            fixed[index] = np.array(node.matrix, dtype=float).reshape(4, 4).T
+        translation[:, index] = node.translation or [0.0, 0.0, 0.0]
+        rotation[:, index] = node.rotation or [0.0, 0.0, 0.0, 1.0]
+        scale[:, index] = node.scale or [1.0, 1.0, 1.0]
+    if animation_name is not None:
+        named = [a for a in document.animations if a.name == animation_name]
+        assert len(named) == 1, f"{path}: {len(named)} animations named {animation_name!r}"
+        for channel in named[0].channels:
+            sampler = named[0].samplers[channel.sampler]
+            target = channel.target
+            if target.path not in ("translation", "rotation", "scale"):
+                continue  # morph weights do not move the skin
+            value = _sample(_read(document, blob, sampler.input)[:, 0],
+                            _read(document, blob, sampler.output), times, target.path,
+                            sampler.interpolation or "LINEAR")
+            {"translation": translation, "rotation": rotation,
+             "scale": scale}[target.path][:, target.node] = value
+    local = np.zeros((frames, count, 4, 4))
+    local[..., :3, :3] = _quaternion_matrices(rotation) * scale[..., None, :]
+    local[..., :3, 3] = translation
+    local[..., 3, 3] = 1.0
+    for index, matrix in fixed.items():
+        local[:, index] = matrix
+    world = np.zeros_like(local)
+    done = np.zeros(count, dtype=bool)
+
+    def walk(index: int, above: np.ndarray) -> None:
+        world[:, index] = above @ local[:, index]
+        done[index] = True
+        for child in document.nodes[index].children or []:
+            walk(child, world[:, index])
+    scene = document.scenes[document.scene or 0]
+    for root in scene.nodes:
+        walk(root, np.broadcast_to(np.eye(4), (frames, 4, 4)))
+    # Nodes outside the scene stand on their own (only the scene's are shown by a viewer).
+    for index in np.flatnonzero(~done):
+        walk(int(index), np.broadcast_to(np.eye(4), (frames, 4, 4)))
+    return world
+
+
+def _skinned_primitives(document, blob):
+    """(mesh node, skin, primitive, positions (V, 3), [(joint slots (V, 4), weights (V, 4)),
+    one pair an influence set]) for every skinned primitive of every node showing a mesh."""
+    out = []
+    for index, node in enumerate(document.nodes):
+        if node.mesh is None or node.skin is None:
+            continue
+        skin = document.skins[node.skin]
+        for primitive in document.meshes[node.mesh].primitives:
+            attributes = primitive.attributes
+            sets, n = [], 0
+            while getattr(attributes, f"JOINTS_{n}", None) is not None:
+                sets.append((_read(document, blob, getattr(attributes, f"JOINTS_{n}"))
+                             .astype(int),
+                             _read(document, blob, getattr(attributes, f"WEIGHTS_{n}"))))
+                n += 1
+            assert sets, f"node {index}: a skinned primitive without JOINTS_0"
+            out.append((index, skin, primitive, _read(document, blob, attributes.POSITION),
+                        sets))
+    return out
+
+
+def skinned_vertices(path: Path, animation_name: str | None, times) -> np.ndarray:
+    """Every vertex of every skinned primitive in the file, in file order (nodes, then their
+    primitives), at `times` s of the animation named (None: at rest): (F, V, 3) world positions
+    as glTF 2.0 §3.7.3 skins, sum over every influence set (JOINTS_n, WEIGHTS_n) of weight x
+    (joint's world matrix @ its inverse bind matrix) @ vertex; the mesh node's own transform
+    plays no part, every node above the joints does."""
+    document = pygltflib.GLTF2().load(str(path))
+    blob = document.binary_blob()
+    if blob is None:
+        blob = document.decode_data_uri(document.buffers[0].uri)
+    world = world_matrices(path, animation_name, times)  # (F, N, 4, 4)
+    posed = []
+    for _, skin, _, positions, sets in _skinned_primitives(document, blob):
+        joints = np.array(skin.joints)
+        if skin.inverseBindMatrices is None:
+            inverse_binds = np.broadcast_to(np.eye(4), (len(joints), 4, 4))
+        else:  # stored column-major
+            inverse_binds = np.swapaxes(
+                _read(document, blob, skin.inverseBindMatrices).reshape(-1, 4, 4), 1, 2)
+        skinning = world[:, joints] @ inverse_binds  # (F, S, 4, 4)
+        points = np.c_[positions, np.ones(len(positions))]  # (V, 4)
+        blended = np.zeros((len(world), len(positions), 4, 4))
+        for slots, weights in sets:
+            blended += np.einsum("vk,fvkab->fvab", weights, skinning[:, slots])
+        posed.append(np.einsum("fvab,vb->fva", blended, points)[..., :3])
+    return np.concatenate(posed, axis=1)
+
+
+def vertex_joints(path: Path) -> np.ndarray:
+    """(V,) int: the node index of each vertex's strongest joint over all its influence sets,
+    the vertices in skinned_vertices' order (the first of equal weights)."""
+    document = pygltflib.GLTF2().load(str(path))
+    blob = document.binary_blob()
+    if blob is None:
+        blob = document.decode_data_uri(document.buffers[0].uri)
+    out = []
+    for _, skin, _, _, sets in _skinned_primitives(document, blob):
+        slots = np.concatenate([s for s, _ in sets], axis=1)
+        weights = np.concatenate([w for _, w in sets], axis=1)
+        strongest = slots[np.arange(len(slots)), np.argmax(weights, axis=1)]
+        out.append(np.array(skin.joints)[strongest])
+    return np.concatenate(out)
+
+
 # --- USD --------------------------------------------------------------------------------------
 
 def _skel_query(path: Path):
