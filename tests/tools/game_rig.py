@@ -108,14 +108,14 @@ def fox():
 
     def fore(names, sign):
         x = 0.05 * sign
-        shoulder, elbow, wrist, tip = (x, 0.15, 0.33), (x, 0.12, 0.20), (x, 0.135, 0.055), \
-            (x, 0.18, 0.012)
+        shoulder, elbow, wrist, tip = (x, 0.15, 0.33), (x, 0.09, 0.20), (x, 0.14, 0.055), \
+            (x, 0.185, 0.012)
         return [bone(names[0], "b_Spine02_03", shoulder, elbow,
                      [tube(offset(shoulder, dz=0.03), elbow, (0.03, 0.045), (0.022, 0.025))]),
                 bone(names[1], names[0], elbow, wrist,
                      [tube(elbow, wrist, (0.02, 0.022), (0.015, 0.015))]),
                 bone(names[2], names[1], wrist, tip,
-                     [sole(x, 0.12, 0.195, 0.12, 0.15, 0.018, 0.06)])]
+                     [sole(x, 0.125, 0.20, 0.125, 0.155, 0.018, 0.06)])]
     bones += mirrored((left_arm, right_arm), fore)
     t1, t2, t3 = (0, -0.33, 0.36), (0, -0.44, 0.31), (0, -0.56, 0.27)
     bones += [bone("b_Tail01_012", "b_Hip_01", offset(hip, df=-0.02), t1,
@@ -556,54 +556,61 @@ def walk(rig, bones):
     a clip to measure. The hip bobs 5 mm twice a stride and never travels; the tail sways."""
     new_action(rig, "Walk_InPlace")
     unit = 100.0
-    speed, duty = 0.45, 0.65  # m/s of the treadmill; the stance's share of the stride
+    speed, duty = 0.30, 0.65  # m/s of the treadmill; the stance's share of the stride
     reach = speed * duty / 2  # m: the paw's travel either side of its rest spot
-    # (names root to tip, touchdown phase, lift m, paw fold degrees in swing, the off-keys m)
+    # (names root to tip, touchdown phase, lift m, the paw's fold in swing and its heel's lift
+    # over the toe at lift-off in degrees (clockwise in the side view, seen from the left),
+    # the animator's error at the three stance keys m)
     legs = [(("b_LeftLeg01_015", "b_LeftLeg02_016", "b_LeftFoot01_017", "b_LeftFoot02_018"),
-             0.0, 0.045, -30.0, (0.004, -0.003, 0.005)),
+             0.0, 0.045, -30.0, -15.0, (0.004, -0.003, 0.005)),
             (("b_LeftUpperArm_09", "b_LeftForeArm_010", "b_LeftHand_011"),
-             0.25, 0.05, -40.0, (-0.003, 0.005, -0.004)),
+             0.25, 0.05, -40.0, -25.0, (-0.003, 0.005, -0.004)),
             (("b_RightLeg01_019", "b_RightLeg02_020", "b_RightFoot01_021", "b_RightFoot02_022"),
-             0.5, 0.045, -30.0, (0.002, -0.005, 0.003)),
+             0.5, 0.045, -30.0, -15.0, (0.002, -0.005, 0.003)),
             (("b_RightUpperArm_06", "b_RightForeArm_07", "b_RightHand_08"),
-             0.75, 0.05, -40.0, (-0.005, 0.002, -0.004))]
+             0.75, 0.05, -40.0, -25.0, (-0.005, 0.002, -0.004))]
     spec = {b["name"]: b for b in bones}
 
     def bob(t):  # m: the hip's rise, lowest twice a stride
         return -0.005 * math.cos(4 * math.pi * t)
 
-    def paw(t, touchdown, lift, fold, off):
-        """(forward, up) m of the paw's tip from its rest spot, and its fold in degrees."""
+    def paw(t, touchdown, lift, fold, heel, off):
+        """(forward, up) m of the paw's toe (its sole's front edge) from its rest spot, and the
+        paw's turn about it in degrees: none through most of the stance, the heel lifting over
+        the toe in its last 40 %, folded in swing."""
         u = (t - touchdown) % 1.0
         if u < duty:
             stance = u / duty
             key = min(range(3), key=lambda k: abs(stance - k / 2))
-            return reach - 2 * reach * stance + off[key], 0.0, 0.0
+            return reach - 2 * reach * stance + off[key], 0.0, \
+                heel * max(0.0, (stance - 0.6) / 0.4)
         swing = (u - duty) / (1 - duty)
         ease = swing * swing * (3 - 2 * swing)
         return -reach + 2 * reach * ease, lift * math.sin(math.pi * swing), \
-            fold * math.sin(math.pi * swing)
+            heel * (1 - ease) + fold * math.sin(math.pi * swing)
 
-    for names, touchdown, lift, fold, off in legs:
-        rest = [np.array(spec[n]["head"], float)[1:] for n in names] + \
-            [np.array(spec[names[-1]]["tail"], float)[1:]]  # (f, z) m, root to tip
+    for names, touchdown, lift, fold, heel, off in legs:
+        rest = [np.array(spec[n]["head"], float)[1:] for n in names]  # (f, z) m, root down
+        front = spec[names[-1]]["pieces"][0][3]  # the sole's front edge, f m
+        toe = np.array([front, 0.0])
         lengths = [np.linalg.norm(rest[1] - rest[0]), np.linalg.norm(rest[2] - rest[1])]
         cross = np.cross(rest[2] - rest[0], rest[1] - rest[0])
         bend = 1.0 if cross > 0 else -1.0
-        paw_vector = rest[-1] - rest[2]
+        paw_vector = toe - rest[2]
         fractions = [0.0, touchdown, touchdown + duty / 3, touchdown + 2 * duty / 3,
                      touchdown + duty, touchdown + duty + (1 - duty) / 2, 1.0]
         frames = sorted({round((f % 1.0 if f not in (0.0, 1.0) else f) * FPS)
                          for f in fractions})
         for frame in frames:
             t = frame / FPS
-            forward, up, folded = paw(t, touchdown, lift, fold, off)
+            forward, up, folded = paw(t, touchdown, lift, fold, heel, off)
             root = rest[0] + np.array([0.0, bob(t)])
-            tip = rest[-1] + np.array([forward, up])
+            tip = toe + np.array([forward, up])
             turn = math.radians(folded)
             c, s = math.cos(turn), math.sin(turn)
             wrist = tip - np.array([c * paw_vector[0] - s * paw_vector[1],
                                     s * paw_vector[0] + c * paw_vector[1]])
+            assert np.linalg.norm(wrist - root) < 0.995 * sum(lengths), (names[0], frame)
             knee = two_bone(root, wrist, lengths, bend)
             # World turns in the (f, z) plane, counter-clockwise positive; a turn about
             # Blender's +X is clockwise there, hence the sign.
