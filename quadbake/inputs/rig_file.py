@@ -767,12 +767,38 @@ def guessed_map(path: Path, units: str | None = None) -> str:
                  "an offset (m) in each leg's last joint's frame"))
     rows.append((f"species: {found.species}", reasons["species"]))
     unit = units or "m"
-    rows.append((f"units: {unit}", "given: --rig-units" if units else
-                 "default: the file's lengths in metres (cm or mm if they are not)"))
+    note = _size_notes(path, _rest_hips(read, parts, path) * UNITS[unit], unit, units is not None)
+    rows.append((f"units: {unit}", note[0].split(": ", 1)[1] if note else
+                 "given: --rig-units" if units else "default: metres"))
     width = min(max(len(text) for text, _ in rows), 40) + 2
     lines += [f"{text:<{width}}# {why}" if len(text) < width else f"{text}  # {why}"
               for text, why in rows]
     return "\n".join(lines) + "\n"
+
+
+def _rest_hips(read: _Read, parts: dict, path: Path) -> float:
+    """The hind legs' first joints' height (the scene's units) above the lowest joint or
+    skinned vertex at rest, each vertex placed by its weightiest joint: the hip height as
+    --print-rig-map judges it, before a bake places the rig."""
+    from ..export.gltf import accessor_values
+    world = read.world()
+    hind = [read.names.index(parts["legs"][leg][0]) for leg in LEG_NAMES[2:]]
+    lowest = float(world[:, 1].min())
+    inverse = _inverse_binds(read.document, read.blob, read.skin, path)
+    joint_of = np.array([read.joints.index(node) for node in read.skin.joints])
+    rotations = quat.multiply(read.turn, read.model_rotations)
+    for _, _, primitive in _skinned_primitives(read.document, read.skin):
+        attributes = primitive.attributes
+        points = accessor_values(read.document, read.blob, attributes.POSITION, path)
+        slots = accessor_values(read.document, read.blob, attributes.JOINTS_0, path).astype(int)
+        weights = accessor_values(read.document, read.blob, attributes.WEIGHTS_0, path)
+        slot = slots[np.arange(len(slots)), np.argmax(weights, axis=1)]
+        # The inverse bind matrix takes a vertex into its joint's frame (file units).
+        in_joint = np.einsum("vij,vj->vi", inverse[slot, :3, :3], points) + inverse[slot, :3, 3]
+        joint = joint_of[slot]
+        placed = world[joint] + read.scale * quat.rotate(rotations[joint], in_joint)
+        lowest = min(lowest, float(placed[:, 1].min()))
+    return float(world[hind, 1].mean()) - lowest
 
 
 def _yaml_name(name: str) -> str:

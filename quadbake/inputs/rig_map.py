@@ -184,7 +184,9 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
                                 and all(tree.below(root, j) for root in hind_roots)
                                 and j not in in_legs])
     if pelvis is not None:
-        reasons["pelvis"] = f"name: {names[pelvis]} is a pelvis ({labels[pelvis].word})"
+        word = labels[pelvis].word
+        reasons["pelvis"] = f"name: {names[pelvis]} is a pelvis" + (
+            f" ({word})" if word != "pelvis" else "")
     else:
         pelvis = tree.meet(hind_roots)
         if pelvis < 0:
@@ -330,8 +332,8 @@ def _named_legs(tree: _Tree, labels: list[Named], reasons: dict) -> tuple[dict, 
             continue
         legs[leg] = chain
         word = labels[chain[0]].word
-        reasons[f"legs.{leg}"] = (f"name: {tree.names[chain[0]]} is a {side} "
-                                  f"{SPOKEN.get(word, word)}")
+        spoken = f"{word} leg" if word in FORE_MARKS + HIND_MARKS else SPOKEN.get(word, word)
+        reasons[f"legs.{leg}"] = f"name: {tree.names[chain[0]]} is a {side} {spoken}"
     shared = [leg for leg in legs if any(set(legs[leg]) & set(legs[other])
                                          for other in legs if other != leg)]
     for leg in shared:  # two legs share a joint: the names do not tell them apart
