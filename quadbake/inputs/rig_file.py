@@ -4,7 +4,9 @@ bakes on, and the map of which joint is which.
 Which joint is which: a rig with quadbake's own joint names (a bundled template's, hooves or
 paws), or Blender Rigify's horse, wolf or cat metarig, or the deform bones of the rig Rigify
 generates from one (`DEF-` bones, exported deform bones only), is recognised as it is; any other
-takes a rig map (`--rig-map map.yaml`), read as strictly as a gait spec:
+is mapped by its joints' names, else its shape (inputs/rig_map.py), and `--print-rig-map` prints
+that map (`guessed_map`) with why on every line. A rig map (`--rig-map map.yaml`) says it
+instead, read as strictly as a gait spec:
 
     pelvis: hips
     spine: [spine_01, spine_02, spine_03]     # from the pelvis toward the withers
@@ -18,13 +20,15 @@ takes a rig map (`--rig-map map.yaml`), read as strictly as a gait spec:
                        # default), or
                        # an offset [x, y, z] in metres in the last joint's frame
     species: horse     # whose presets a bare gait name means (default horse)
+    units: cm          # the file's length unit (m, the default, cm or mm), as --rig-units
 
 A leg's chain may hold split bones (Blender's `.001` segments, named as the bone before them): they
 are carried along. What remains is matched to the leg's roles (rig/legs.py) from both ends: fore legs
 of 5 to 7 joints (no carpal block at 6; at 5 the last joint is the digits' or pastern's, its
 contact below it), hind legs of 4 to 6.
 
-The rig is placed in quadbake's frame: metres (the scale of the nodes above its joints), +Y up,
+The rig is placed in quadbake's frame: metres (its unit times the scale of the nodes above its
+joints; a hip outside 2 cm to 5 m so is warned of, UserRig.notes), +Y up,
 facing +Z (turned about Y from where its head points), the ground at its lowest contact
 (the others keep their heights above it, and reach down to it in stance),
 a root joint of its own at the origin carrying the travel; its legs are solved in their sagittal
