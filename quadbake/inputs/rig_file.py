@@ -379,7 +379,7 @@ def _map(path: Path, map_path: Path | None, read: _Read) -> _Found:
     units = None
     if "units" in top:
         units = top["units"].value
-        if units not in UNITS:
+        if not isinstance(units, str) or units not in UNITS:
             raise reader.fail(f"{units!r}; expected the file's length unit: "
                               f"{', '.join(UNITS)}", top["units"], "units")
     return _Found(parts, contact, species, reader, {}, units)

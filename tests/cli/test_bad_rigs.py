@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import yaml
 
 import synthetic_rigs
 from readers import gltf_document
@@ -211,3 +212,46 @@ def test_rig_units_without_a_rig_is_a_usage_error(tmp_path, cli_run):
     out = tmp_path / "out.glb"
     one_error(cli_run("--gait", "walk", "--rig-units", "cm", "-o", out), out,
               "--rig-units is a rig file's unit; expected --rig FILE.glb")
+
+
+# --- a rig map given anything -----------------------------------------------------------------
+
+from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
+
+from quadbake.errors import QuadbakeError  # noqa: E402
+from quadbake.inputs import rig_file  # noqa: E402
+
+JOINTS = [name for name, _, _ in quadruped("biped", 5, 5, clavicles_on_neck=True)]
+values = st.recursive(
+    st.one_of(st.sampled_from(JOINTS), st.none(), st.booleans(), st.integers(-3, 3),
+              st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8),
+              st.sampled_from(["mesh", "cm", "m", "horse", "dog", "[", "{"])),
+    lambda inner: st.lists(inner, max_size=7) | st.dictionaries(
+        st.sampled_from(["front_left", "front_right", "hind_left", "hind_right", "x"]), inner,
+        max_size=5), max_leaves=12)
+KEYS = ["pelvis", "spine", "neck", "head", "tail", "legs", "contact", "species", "units",
+        "other"]
+
+
+@settings(deadline=None, derandomize=True, database=None, max_examples=60,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(changes=st.dictionaries(st.sampled_from(KEYS), values, max_size=3),
+       dropped=st.lists(st.sampled_from(KEYS), max_size=2))
+def test_a_rig_map_given_anything_is_read_or_refused_in_a_line(tmp_path_factory, changes,
+                                                                dropped):
+    """The printed map of the Biped rig, some keys dropped and some given random values: it
+    loads, or it is a QuadbakeError (one line, naming the map), never another exception."""
+    folder = tmp_path_factory.getbasetemp()
+    rig = folder / "rig.glb"
+    if not rig.exists():
+        synthetic_rigs.write(rig, quadruped("biped", 5, 5, clavicles_on_neck=True))
+    document = yaml.safe_load(rig_file.guessed_map(rig))
+    for key in dropped:
+        document.pop(key, None)
+    document.update(changes)
+    path = folder / "map.yaml"
+    path.write_text(yaml.safe_dump(document))
+    try:
+        rig_file.load(rig, path)
+    except QuadbakeError as error:
+        assert "\n" not in str(error)
