@@ -53,8 +53,9 @@ LOW_SHARE = 0.2
 # (a paw's digits meet at the foot; two legs meet at the pelvis or chest).
 FOOT_SHARE = 0.3
 # A chain ending farther behind the pelvis than this share of the body's length (hip to
-# shoulder) is a tail.
-TAIL_SHARE = 0.1
+# shoulder) is a tail: the game-rigs bear's one-bone tail (its joint at the tail's root) stands
+# 9 % of the length behind its pelvis.
+TAIL_SHARE = 0.05
 
 
 @dataclass(frozen=True)

@@ -48,3 +48,36 @@ def test_the_biped_horses_printed_map_bakes_the_same_file(tmp_path, cli_run):
         assert "hip height 1.32 m)" in result.stderr, result.stderr
         baked.append(out.read_bytes())
     assert baked[0] == baked[1]
+
+
+def nameless(source, path):
+    """The rig file with every joint renamed j<node>; and the old name of each new one."""
+    import pygltflib as gl
+    document = gl.GLTF2().load(str(source))
+    old = {}
+    for number in document.skins[0].joints:
+        old[f"j{number}"] = document.nodes[number].name
+        document.nodes[number].name = f"j{number}"
+    document.save_binary(str(path))
+    return old
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_game_rig_stripped_of_its_names_is_mapped_the_same_by_its_shape(tmp_path, kind):
+    """Every joint renamed j<node>: the shape alone (Z-up under a turned armature for the fox,
+    a 0.01 armature scale for the Biped) finds every part the names found, and says so."""
+    from quadbake.inputs import rig_file
+    source = game_rig(kind)
+    path = tmp_path / f"{kind}.glb"
+    old = nameless(source, path)
+    named = rig_file._map(source, None, rig_file._read(source)).parts
+    shaped = rig_file._map(path, None, rig_file._read(path))
+
+    def renamed(value):
+        if isinstance(value, dict):
+            return {key: renamed(item) for key, item in value.items()}
+        if isinstance(value, list):
+            return [old[name] for name in value]
+        return old[value]
+    assert renamed(shaped.parts) == named
+    assert all(shaped.reasons[f"legs.{leg}"].startswith("topology: ") for leg in LEG_NAMES)
