@@ -214,7 +214,13 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
     legs = []
     for leg_name in LEG_NAMES:
         chain = [index[name] for name in parts["legs"][leg_name]]
-        legs.append(_roles(leg_name, chain, placed, names, reader))
+        try:
+            legs.append(_roles(leg_name, chain, placed, names, reader))
+        except QuadbakeError as error:
+            if error.file is not None:
+                raise
+            # A rig read without a map: the error is the rig file's.
+            raise QuadbakeError(error.message, file=str(path), key=error.key) from None
     contacts_placed = np.array([_contact_point(
         leg, contact, placed, placed_rotations, document, blob, skin, joints, path,
         accessor_values, scale) for leg in legs])

@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 import synthetic_rigs
+from conftest import validate_gltf
 from readers import gltf_document
 from synthetic_rigs import quadruped
 
@@ -194,6 +195,8 @@ def test_a_rig_in_centimetres_is_warned_of_and_baked_at_its_true_size(tmp_path, 
     assert cli_run("--gait", "walk", "--rig", centimetres, "--rig-map", path,
                    "-o", mapped).exit_code == 0
     assert mapped.read_bytes() == told.read_bytes()
+    (report,) = validate_gltf(told)
+    assert (report["errors"], report["warnings"]) == (0, 0), report
     expected, got = animation(reference), animation(told)
     assert expected.keys() == got.keys()
     for key, (times, values) in expected.items():
