@@ -258,3 +258,19 @@ def test_a_rig_map_given_anything_is_read_or_refused_in_a_line(tmp_path_factory,
         rig_file.load(rig, path)
     except QuadbakeError as error:
         assert "\n" not in str(error)
+
+
+def test_the_api_and_a_batch_on_two_processes_take_the_rig_units(tmp_path):
+    from quadbake import api
+    rig = synthetic_rigs.write(tmp_path / "cm.glb", quadruped("biped", 5, 5,
+                                                              clavicles_on_neck=True),
+                               unit_m=0.01)
+    warned = api.bake("walk", skeleton=rig).warnings()
+    assert warned[0].startswith(f"{rig}: its hip stands 46 m high")
+    assert api.bake("walk", skeleton=rig, rig_units="cm").warnings() == []
+    with pytest.raises(QuadbakeError, match="is a rig file's unit"):
+        api.bake("walk", rig_units="cm")
+    outcomes = api.bake_batch(["walk", "trot"], f"{tmp_path / 'out'}/", skeleton=str(rig),
+                              rig_units="cm", jobs=2)
+    assert [o.hip_height_m for o in outcomes] == [pytest.approx(0.46)] * 2
+    assert all(not o.warnings and not o.errors for o in outcomes)
