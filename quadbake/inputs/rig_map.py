@@ -82,6 +82,10 @@ def named(name: str) -> Named:
     tokens = [token.lower() for token in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", name)]
     if any(token in HELPERS for token in tokens):
         return Named("helper", None, "")
+    if not any(token in ("l", "r", "left", "right") for token in tokens):
+        # One case all through (LEFTUPPERARM, leftleg): a side at a word's start or end.
+        tokens = [part for token in tokens
+                  for part in re.split(r"^(left|right)|(left|right)$", token) if part]
     sides = [token for token in tokens if token in ("l", "r", "left", "right")]
     words = [token for token in sides if len(token) > 1] or sides
     side = None

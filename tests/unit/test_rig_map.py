@@ -75,7 +75,9 @@ def test_names_as_the_issue_spells_them():
              "LeftUpLeg": ("hind", "left"), "RightForeArm": ("fore", "right"),
              "Thigh_L": ("hind", "left"), "l_thigh": ("hind", "left"),
              "r_upperarm": ("fore", "right"), "front_foot.L": ("fore", "left"),
-             "ik_foot_l": ("helper", None), "ear_l": (None, "left"), "b_Root_00": (None, None)}
+             "ik_foot_l": ("helper", None), "LEFTUPPERARM": ("fore", "left"),
+             "b_rightleg01_019": ("hind", "right"), "THIGH_L": ("hind", "left"),
+             "Spine_Right_Twist": (None, "right"), "ear_l": (None, "left"), "b_Root_00": (None, None)}
     assert {name: (rig_map.named(name).part, rig_map.named(name).side) for name in cases} == cases
 
 
