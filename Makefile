@@ -41,17 +41,19 @@ viewer: $(VALIDATOR)
 bench: $(BIN)/quadbake $(VALIDATOR)
 	$(BIN)/python bench/benchmark.py
 
-# Regenerates the README's preset tables (timing, kinematics) from the presets themselves (a test
-# checks them).
+# Regenerates the preset tables (timing, kinematics, species) from the presets themselves,
+# between their markers in whichever page holds them (docs/gaits.md, docs/kinematics.md,
+# docs/species.md today; a test checks them).
 readme: $(BIN)/quadbake
 	$(BIN)/quadbake --preset-table timing > .preset-table.md
 	$(BIN)/quadbake --preset-table kinematics > .kinematics-table.md
 	$(BIN)/quadbake --preset-table species > .species-table.md
-	$(BIN)/python -c "import re, pathlib; p = pathlib.Path('README.md'); t = p.read_text(); \
+	for page in README.md docs/*.md; do $(BIN)/python -c "import re, sys, pathlib; \
+	  p = pathlib.Path(sys.argv[1]); old = t = p.read_text(); \
 	  t = re.sub(r'(<!-- preset-table -->\n).*?(<!-- /preset-table -->)', lambda m: m.group(1) + pathlib.Path('.preset-table.md').read_text() + m.group(2), t, flags=re.S); \
 	  t = re.sub(r'(<!-- kinematics-table -->\n).*?(<!-- /kinematics-table -->)', lambda m: m.group(1) + pathlib.Path('.kinematics-table.md').read_text() + m.group(2), t, flags=re.S); \
 	  t = re.sub(r'(<!-- species-table -->\n).*?(<!-- /species-table -->)', lambda m: m.group(1) + pathlib.Path('.species-table.md').read_text() + m.group(2), t, flags=re.S); \
-	  p.write_text(t)"
+	  t == old or p.write_text(t)" $$page || exit 1; done
 	rm .preset-table.md .kinematics-table.md .species-table.md
 
 # Regenerates the JSON Schemas shipped in quadbake/schemas/ from the loaders' declarations (a
@@ -60,9 +62,9 @@ schemas: $(BIN)/quadbake
 	$(BIN)/quadbake --print-json-schema gait > quadbake/schemas/gait.schema.json
 	$(BIN)/quadbake --print-json-schema skeleton > quadbake/schemas/skeleton.schema.json
 
-# Draws the README's pictures: a side-view filmstrip of one stride of every steady moving preset
-# and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with '.[dev]'), and
-# the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
+# Draws the documentation's pictures: a side-view filmstrip of one stride of every steady moving
+# preset and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with
+# '.[dev]'), and the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
 figures: $(BIN)/quadbake $(VALIDATOR) chromium
 	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img

@@ -40,6 +40,13 @@ SPECIES_STEADY = [name for name in SPECIES_PRESETS
                   and gait.is_steady and gait.speed > 0]
 
 
+def documentation_pages(root: Path = ROOT) -> list[Path]:
+    """The README, then the documentation site's pages in the order of mkdocs.yml's nav."""
+    nav = yaml.safe_load((root / "mkdocs.yml").read_text())["nav"]
+    return [root / "README.md"] + [root / "docs" / page for item in nav
+                                   for page in item.values()]
+
+
 @cache
 def horse() -> skeleton.Skeleton:
     return skeleton_file.load(resources.find_skeleton("horse"))

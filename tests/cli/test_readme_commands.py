@@ -1,13 +1,14 @@
-"""Every command the README shows runs, in the README's order, on a fresh copy of the checkout.
+"""Every command the README and the documentation pages show runs, in their order, on a fresh
+copy of the checkout: the README first, then docs/ in the order of mkdocs.yml's nav.
 
-The README is parsed when the test runs, so a command added to it is tested without editing
-this file. Commands are the lines of its shell code blocks (fenced ```sh / ```bash / ```shell /
+The pages are parsed when the test runs, so a command added to one is tested without editing
+this file. Commands are the lines of their shell code blocks (fenced ```sh / ```bash / ```shell /
 ```console, and indented four-space blocks such as the one under "Usage") that start with
 `quadbake` or `python -m quadbake`. Each runs through `bash -c` (so `> my_gait.yaml` and the
 trailing `# comments` behave as in a shell) with the copy as its working directory, `quadbake`
 resolved to the console script of the interpreter running the tests and `python` to that
 interpreter, so nothing needs installing; later commands may use earlier outputs
-(`--measure horse.glb`).
+(`--measure horse.glb`). A command shown twice (the README's, again in docs/usage.md) runs once.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from conftest import ROOT, SCRIPT
+from conftest import ROOT, SCRIPT, documentation_pages
 
 # Fenced blocks whose lines are shell commands (```console lines may carry a `$ ` prompt).
 SHELL_FENCES = {"sh", "bash", "shell", "console", "shell-session", "zsh"}
@@ -33,7 +34,10 @@ QUADBAKE = re.compile(r"^(?:quadbake|python(?:3(?:\.\d+)?)? -m quadbake)(?:\s|$)
 # `quadbake --measure horse.glb` may rely on.
 MAKE = re.compile(r"^make(?:\s|$)")
 STAND_INS = {"demo": "quadbake --gait gaits/amble.yaml -o horse.glb"}
-FEWEST_COMMANDS = 10  # the Usage block alone shows 13: finding fewer means the parser broke
+# The README shows ten commands and the pages 23 more (33 in all, each run once): finding
+# fewer means the parser broke.
+FEWEST_README_COMMANDS = 10
+FEWEST_COMMANDS = 30
 
 
 def shell_lines(markdown: str) -> list[tuple[int, str]]:
@@ -142,9 +146,21 @@ def test_every_readme_command_runs_in_a_fresh_copy(tmp_path):
     bash = shutil.which("bash")
     assert bash, "bash is needed to run the README's commands as a shell would"
     copy = fresh_copy(tmp_path / "checkout")
-    commands, skipped = readme_commands((copy / "README.md").read_text())
+    commands, skipped, seen = [], [], set()
+    for page in documentation_pages(copy):
+        name = str(page.relative_to(copy))
+        run_here, skipped_here = readme_commands(page.read_text())
+        if name == "README.md":
+            assert len(run_here) >= FEWEST_README_COMMANDS, \
+                f"found only {len(run_here)} quadbake commands in README.md: {run_here}"
+        for number, command in run_here:
+            bare = command.split(" #")[0].strip()  # the command without its comment
+            if bare not in seen:
+                seen.add(bare)
+                commands.append((f"{name}:{number}", command))
+        skipped += [(f"{name}:{number}", line) for number, line in skipped_here]
     assert len(commands) >= FEWEST_COMMANDS, \
-        f"found only {len(commands)} quadbake commands in README.md: {commands}"
+        f"found only {len(commands)} quadbake commands in the documentation: {commands}"
 
     env = dict(os.environ)
     # The copy's package, not the checkout's editable install, is the one that runs.
@@ -156,17 +172,17 @@ def test_every_readme_command_runs_in_a_fresh_copy(tmp_path):
                               capture_output=True, stdin=subprocess.DEVNULL, timeout=300)
 
     failures = []
-    for number, line in skipped:
+    for where, line in skipped:
         target = line.split()[1] if len(line.split()) > 1 else ""
         if target in STAND_INS:
             done = run(STAND_INS[target])
             assert done.returncode == 0 and "Traceback" not in done.stderr, \
-                f"the stand-in for README.md:{number} `{line}` failed:\n{done.stderr}"
-    for number, command in commands:
+                f"the stand-in for {where} `{line}` failed:\n{done.stderr}"
+    for where, command in commands:
         done = run(command)
         if done.returncode != 0 or "Traceback" in done.stderr:
-            failures.append(f"README.md:{number}: `{command}` exited with status "
+            failures.append(f"{where}: `{command}` exited with status "
                             f"{done.returncode}; stderr:\n{done.stderr.rstrip()}")
     # Later commands use earlier outputs, so the first failure listed is the one to read first.
-    assert not failures, f"{len(failures)} of {len(commands)} README commands failed:\n\n" \
+    assert not failures, f"{len(failures)} of {len(commands)} documented commands failed:\n\n" \
         + "\n\n".join(failures)

@@ -19,7 +19,7 @@ def python_blocks(path) -> list[str]:
     return re.findall(r"```python\n(.*?)```", path.read_text(), re.S)
 
 
-@pytest.mark.parametrize("document", ["README.md", "docs/api.md"])
+@pytest.mark.parametrize("document", ["docs/index.md", "docs/api.md"])
 def test_the_documented_examples_run(tmp_path, document):
     blocks = python_blocks(ROOT / document)
     assert blocks, f"{document} shows no Python example"

@@ -1,4 +1,5 @@
-"""The README's preset table (quadbake/analysis/preset_table.py) is the one the code makes."""
+"""The preset tables of the documentation (quadbake/analysis/preset_table.py) are the ones the
+code makes, wherever their markers stand (docs/gaits.md, docs/kinematics.md, docs/species.md)."""
 
 from __future__ import annotations
 
@@ -6,30 +7,33 @@ import re
 
 from quadbake.analysis import preset_table
 
-from conftest import ROOT
+from conftest import ROOT, documentation_pages
 
 
-def test_the_readme_table_is_the_generated_one():
-    readme = (ROOT / "README.md").read_text()
-    found = re.search(r"<!-- preset-table -->\n(.*?)<!-- /preset-table -->", readme, re.S)
-    assert found, "README.md lacks the preset table markers"
-    assert found.group(1) == preset_table.markdown(), "run `make readme` to regenerate the table"
+def marked_table(marker: str) -> str:
+    """The text between `<!-- marker -->` and `<!-- /marker -->`, in the one page holding them."""
+    pattern = rf"<!-- {marker} -->\n(.*?)<!-- /{marker} -->"
+    found = [(page, match) for page in documentation_pages()
+             if (match := re.search(pattern, page.read_text(), re.S))]
+    assert len(found) == 1, \
+        f"the {marker} markers stand in {[str(p.relative_to(ROOT)) for p, _ in found]}: " \
+        "expected one page"
+    return found[0][1].group(1)
 
 
-def test_the_readmes_kinematics_table_is_the_one_the_code_makes():
-    readme = (ROOT / "README.md").read_text()
-    found = re.search(r"<!-- kinematics-table -->\n(.*?)<!-- /kinematics-table -->", readme,
-                      re.S)
-    assert found, "README.md lacks the kinematics-table markers"
-    assert found.group(1) == preset_table.kinematics_markdown(), \
+def test_the_documented_table_is_the_generated_one():
+    assert marked_table("preset-table") == preset_table.markdown(), \
         "run `make readme` to regenerate the table"
 
 
-def test_the_readmes_species_table_is_the_one_the_code_makes():
-    readme = (ROOT / "README.md").read_text()
-    found = re.search(r"<!-- species-table -->\n(.*?)<!-- /species-table -->", readme, re.S)
-    assert found, "README.md lacks the species table markers"
-    assert found.group(1) == preset_table.markdown(preset_table.species_rows()), \
+def test_the_documented_kinematics_table_is_the_one_the_code_makes():
+    assert marked_table("kinematics-table") == preset_table.kinematics_markdown(), \
+        "run `make readme` to regenerate the table"
+
+
+def test_the_documented_species_table_is_the_one_the_code_makes():
+    assert marked_table("species-table") == \
+        preset_table.markdown(preset_table.species_rows()), \
         "run `make readme` to regenerate the table"
 
 
