@@ -12,7 +12,7 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test bench setup readme schemas figures viewer chromium clean
+.PHONY: demo test bench setup readme docs schemas figures viewer chromium clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
@@ -62,6 +62,11 @@ schemas: $(BIN)/quadbake
 	$(BIN)/quadbake --print-json-schema gait > quadbake/schemas/gait.schema.json
 	$(BIN)/quadbake --print-json-schema skeleton > quadbake/schemas/skeleton.schema.json
 
+# The documentation site (mkdocs.yml, docs/), built into site/ in strict mode: a warning (a broken
+# link, a page left out of the nav, a docstring mkdocstrings cannot read) fails it.
+docs: $(BIN)/quadbake
+	$(BIN)/mkdocs build --strict
+
 # Draws the documentation's pictures: a side-view filmstrip of one stride of every steady moving
 # preset and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with
 # '.[dev]'), and the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
@@ -72,7 +77,7 @@ figures: $(BIN)/quadbake $(VALIDATOR) chromium
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -e '.[dev,docs]'
 	touch $@
 
 $(VALIDATOR): tests/tools/package.json tests/tools/package-lock.json
@@ -85,5 +90,5 @@ $(BPY):
 	touch $@
 
 clean:
-	rm -rf $(VENV) $(BLENDER_VENV) tests/tools/node_modules horse.glb .pytest_cache
+	rm -rf $(VENV) $(BLENDER_VENV) tests/tools/node_modules horse.glb .pytest_cache site
 	find . -name __pycache__ -prune -exec rm -rf {} +
