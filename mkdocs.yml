@@ -9,6 +9,8 @@ theme:
   name: readthedocs
   highlightjs: false
   navigation_depth: 3
+extra_css:
+  - extra.css
 markdown_extensions:
   - tables
   - md_in_html
