@@ -41,3 +41,24 @@ def test_every_page_is_in_the_nav_and_the_readme_links_each_one():
     linked = set(re.findall(r"\]\(docs/([\w-]+\.md)\)", readme))
     assert linked == nav
     assert [page.name for page in documentation_pages()][0] == "README.md"
+
+
+def test_every_list_and_details_block_renders_in_mkdocs():
+    # Python-Markdown, unlike GitHub, starts a list only after a blank line, and reads Markdown
+    # inside <details> only with markdown="1": without them the text renders as one paragraph.
+    problems = []
+    for page in sorted((ROOT / "docs").glob("*.md")):
+        lines = page.read_text().splitlines()
+        fenced = False
+        for number, line in enumerate(lines, start=1):
+            if line.startswith("```"):
+                fenced = not fenced
+            if fenced or number == 1:
+                continue
+            before = lines[number - 2]
+            if re.match(r"(- |\d+\. )", line) and before.strip() \
+                    and not re.match(r"(\s*- |\s+|\d+\. )", before):
+                problems.append(f"{page.name}:{number}: a list with no blank line before it")
+            if line.startswith("<details") and 'markdown="1"' not in line:
+                problems.append(f"{page.name}:{number}: <details> without markdown=\"1\"")
+    assert not problems, "\n".join(problems)
