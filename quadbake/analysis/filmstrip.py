@@ -5,7 +5,7 @@ time of each pose is written under it. matplotlib is an optional extra
 (`pip install 'quadbake[plot]'`), imported only when a strip is drawn.
 
 `python -m quadbake.analysis.filmstrip FOLDER` (`make figures`) draws every steady moving preset
-and the standing horse into FOLDER/<gait>.png, the pictures of the README, and (STEERED) the
+and the standing horse into FOLDER/<gait>.png, the pictures of docs/, and (STEERED) the
 walk and trot up and down a slope, side on, and turning, from above (write_plan).
 """
 
@@ -212,7 +212,7 @@ STEERED = (("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
 
 
 def presets() -> list[str]:
-    """The bundled steady gaits that move, and the standing horse: the README's pictures.
+    """The bundled steady gaits that move, and the standing horse: the pictures of docs/.
     Other species' are named `<species>/<gait>`."""
     import quadbake
     from ..inputs import resources

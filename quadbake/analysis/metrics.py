@@ -250,8 +250,8 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
 
 
 def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
-    """Everything the report says of a clip's gait; see the README for each figure. A clip that
-    does not loop is measured over the stances and strides that lie wholly inside it."""
+    """Everything the report says of a clip's gait; docs/measuring.md gives each figure. A clip
+    that does not loop is measured over the stances and strides that lie wholly inside it."""
     keyed, clip = clip, on_frames(clip)
     positions, rotations = joint_world_transforms(clip, rig)
     events = hoof_events(clip, rig, positions, looping, rotations)

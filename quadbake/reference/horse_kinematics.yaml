@@ -1,4 +1,4 @@
-# Bundled with quadbake: the kinematics table in the README and the tests compare the baked
+# Bundled with quadbake: the kinematics table of docs/kinematics.md and the tests compare the baked
 # gaits with it. Copied from the project's shared/reference/horse_kinematics.yaml.
 # Published horse limb and body kinematics: joint angles, ranges of motion, hoof flight, pitch and
 # vertical motion of trunk, neck and head, and stance times at the gallop. Companion to

@@ -52,7 +52,7 @@ def rigs(tmp_path_factory):
 
 def contacts_in_world(path, rig, name: str):
     """Each leg's contact (F, L, 3) m in the world as a viewer plays the file's animation
-    `name`, and at rest (L, 3): where the README says it is, the front (within 2 mm, along the
+    `name`, and at rest (L, 3): where docs/rigs.md says it is, the front (within 2 mm, along the
     way the rig faces, pelvis to head) of the lowest (within 2 mm) of the mesh's vertices its
     last bone moves (weighted 0.5 or more), found in the file at rest and carried by that
     joint's world transform (the armature's included), read from the file alone."""
@@ -277,7 +277,7 @@ def test_usd_of_a_rigify_rig_holds_its_skinned_mesh_and_blender_plays_it_planted
     assert expected.shape == theirs.shape
     assert np.abs(theirs - expected).max() < 1e-3
 
-    # The contacts, as the README says where they are: the front of the lowest vertices each
+    # The contacts, as docs/rigs.md says where they are: the front of the lowest vertices each
     # leg's last bone moves (weighted 0.5 or more), in Blender's Z-up world.
     indices = np.array(binding.GetJointIndicesPrimvar().Get()).reshape(vertices, -1)
     rest = np.array(mesh.GetPointsAttr().Get())

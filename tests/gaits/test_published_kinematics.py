@@ -1,6 +1,6 @@
 """The walk, trot, canter and gallop measured as gait labs report them (analysis/kinematics.py),
 held inside the published bands of quadbake/reference/horse_kinematics.yaml where the motion
-model meets them today. The README's kinematics table shows every figure, met or not."""
+model meets them today. The table of docs/kinematics.md shows every figure, met or not."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The README's viewer pictures: each preset the filmstrips show (quadbake.analysis.filmstrip's
+"""The viewer pictures of docs/: each preset the filmstrips show (quadbake.analysis.filmstrip's
 presets) baked to a viewer page and photographed in headless chromium by view_page.mjs, paused
 a third of the way through its clip, as docs/img/view_<gait>.png (`make figures`).
 

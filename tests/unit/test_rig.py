@@ -310,7 +310,7 @@ def test_a_pinned_gait_keeps_its_speed_and_stride_frequency_on_a_rig_of_half_the
     travel = np.ptp(accessor(animation.samplers[channel.sampler].output)[:, 2]) * 0.5
     frequency, speed = 1.0 / float(times[-1]), travel / float(times[-1])
     similar = 1.0 if pinned else np.sqrt(0.5)  # speed with sqrt(hip height), frequency 1 / it
-    # A looping clip's stride is a whole number of frames (README): the nearest to the asked.
+    # A looping clip's stride is a whole number of frames (docs/gaits.md): the nearest to the asked.
     asked = written["stride_frequency_hz"] / similar
     assert frequency == pytest.approx(30 / round(30 / asked), rel=1e-6)
     assert speed == pytest.approx(written["speed_m_s"] * similar, rel=1e-4)
