@@ -242,14 +242,25 @@ def _quaternion_matrices(q: np.ndarray) -> np.ndarray:
                                1 - 2 * (x * x + y * y)], -1)], -2)
 
 
-def world_matrices(path: Path, animation_name: str | None, times) -> np.ndarray:
-    """Every node's world matrix (F, N, 4, 4) at `times` s of the animation named (None: at
-    rest), each channel sampled as a LINEAR importer does, nodes without a channel at their own
-    translation, rotation and scale (or matrix), every node above included (glTF 2.0 §3.5)."""
+def _open(path: Path):
+    """(document, its binary buffer) of a .glb, or of a .gltf with an embedded buffer."""
     document = pygltflib.GLTF2().load(str(path))
     blob = document.binary_blob()
     if blob is None:
         blob = document.decode_data_uri(document.buffers[0].uri)
+    return document, blob
+
+
+def world_matrices(path: Path, animation_name: str | None, times) -> np.ndarray:
+    """Every node's world matrix (F, N, 4, 4) at `times` s of the animation named (None: at
+    rest), each channel sampled as a LINEAR importer does, nodes without a channel at their own
+    translation, rotation and scale (or matrix), every node above included (glTF 2.0 §3.5)."""
+    return _world_matrices(*_open(path), animation_name, times)
+
+
+def _world_matrices(document, blob, animation_name, times) -> np.ndarray:
+    assert animation_name is None or any(a.name == animation_name
+                                         for a in document.animations), animation_name
     times = np.atleast_1d(np.asarray(times, dtype=float))
     frames, count = len(times), len(document.nodes)
     translation = np.zeros((frames, count, 3))
@@ -264,7 +275,7 @@ def world_matrices(path: Path, animation_name: str | None, times) -> np.ndarray:
         scale[:, index] = node.scale or [1.0, 1.0, 1.0]
     if animation_name is not None:
         named = [a for a in document.animations if a.name == animation_name]
-        assert len(named) == 1, f"{path}: {len(named)} animations named {animation_name!r}"
+        assert len(named) == 1, f"{len(named)} animations named {animation_name!r}"
         for channel in named[0].channels:
             sampler = named[0].samplers[channel.sampler]
             target = channel.target
@@ -326,11 +337,8 @@ def skinned_vertices(path: Path, animation_name: str | None, times) -> np.ndarra
     as glTF 2.0 §3.7.3 skins, sum over every influence set (JOINTS_n, WEIGHTS_n) of weight x
     (joint's world matrix @ its inverse bind matrix) @ vertex; the mesh node's own transform
     plays no part, every node above the joints does."""
-    document = pygltflib.GLTF2().load(str(path))
-    blob = document.binary_blob()
-    if blob is None:
-        blob = document.decode_data_uri(document.buffers[0].uri)
-    world = world_matrices(path, animation_name, times)  # (F, N, 4, 4)
+    document, blob = _open(path)
+    world = _world_matrices(document, blob, animation_name, times)  # (F, N, 4, 4)
     posed = []
     for _, skin, _, positions, sets in _skinned_primitives(document, blob):
         joints = np.array(skin.joints)
@@ -351,10 +359,7 @@ def skinned_vertices(path: Path, animation_name: str | None, times) -> np.ndarra
 def vertex_joints(path: Path) -> np.ndarray:
     """(V,) int: the node index of each vertex's strongest joint over all its influence sets,
     the vertices in skinned_vertices' order (the first of equal weights)."""
-    document = pygltflib.GLTF2().load(str(path))
-    blob = document.binary_blob()
-    if blob is None:
-        blob = document.decode_data_uri(document.buffers[0].uri)
+    document, blob = _open(path)
     out = []
     for _, skin, _, _, sets in _skinned_primitives(document, blob):
         slots = np.concatenate([s for s, _ in sets], axis=1)

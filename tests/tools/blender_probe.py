@@ -1,7 +1,7 @@
 """Run by Blender's Python (the bpy wheel in .venv-blender): import one file with Blender's own
 importer and print, as JSON, what Blender built.
 
-    python blender_probe.py FILE FPS FRAMES_JSON [--meshes] [--turns]
+    python blender_probe.py FILE FPS FRAMES_JSON [--meshes] [--turns] [--action NAME]
 
 Prints {"armatures": [...], "bones": [...], "actions": [{"name", "frame_range"}],
 "heads": {frame: {bone: [x, y, z]}}, "tails": {frame: {bone: [x, y, z]}}} with bone heads and
@@ -13,7 +13,8 @@ rotation, world space, of the bone from its rest pose}}. Always "shapes": [...] 
 mesh its vertex count, vertex groups, the most groups on one vertex, whether every face is
 shaded smooth, whether its edges all join two faces (closed), whether an armature deforms it,
 and its vertices as the armature deforms them at each frame ("posed": {frame: [[x, y, z], ...]},
-world space).
+world space). With --action NAME, the armature plays that imported action instead of the one
+the importer made active.
 """
 
 import json
@@ -36,6 +37,11 @@ else:
     raise SystemExit(f"unknown file type: {path}")
 
 armatures = [obj for obj in scene.objects if obj.type == "ARMATURE"]
+if "--action" in sys.argv[4:]:
+    chosen = bpy.data.actions[sys.argv[sys.argv.index("--action") + 1]]
+    armatures[0].animation_data.action = chosen
+    if chosen.slots:
+        armatures[0].animation_data.action_slot = chosen.slots[0]
 result = {
     "armatures": [obj.name for obj in armatures],
     "bones": [bone.name for bone in armatures[0].data.bones] if armatures else [],

@@ -175,7 +175,7 @@ def biped():
 
     def fore(side, sign):
         x, name = 0.19 * sign, lambda part: f"Bip01 {side} {part}"
-        top, shoulder, elbow, knee, fetlock, coronet, toe = (0.12 * sign, 0.36, 1.48), \
+        top, shoulder, elbow, knee, fetlock, coronet, toe = (x, 0.36, 1.48), \
             (x, 0.60, 1.10), (x, 0.40, 0.88), (x, 0.38, 0.48), (x, 0.38, 0.17), \
             (x, 0.44, 0.08), (x, 0.50, 0.015)
         return [bone(name("Clavicle"), "Bip01 Spine1", top, shoulder,
