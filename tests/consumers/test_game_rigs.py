@@ -61,13 +61,18 @@ def test_each_rig_builds_with_its_legs_skin_and_own_clips(kind):
         for above, below in zip(chain, chain[1:]):
             assert parent_of[below] == above, (leg, document.nodes[below].name)
     assert [a.name for a in document.animations] == list(ANIMATIONS[kind])
-    # Every vertex weighted to one bone or, where bones meet, two; the weights sum to 1.
+    # Every vertex weighted to one bone or, where bones meet, two (the bear's hind soles to
+    # five, in two influence sets); the weights sum to 1.
     _, accessor = gltf_document(path)
-    weights = np.concatenate([accessor(primitive.attributes.WEIGHTS_0)
-                              for mesh in document.meshes for primitive in mesh.primitives])
+    weights = np.concatenate([
+        np.concatenate([accessor(getattr(primitive.attributes, f"WEIGHTS_{n}"))
+                        for n in range(4)
+                        if getattr(primitive.attributes, f"WEIGHTS_{n}", None) is not None],
+                       axis=1)
+        for mesh in document.meshes for primitive in mesh.primitives])
     assert np.abs(weights.sum(axis=1) - 1).max() < 1e-6
     influences = (weights > 0).sum(axis=1)
-    assert set(influences) == {1, 2}, sorted(set(influences))
+    assert set(influences) == ({1, 2, 5} if kind == "bear" else {1, 2}), set(influences)
     print(kind, "joints", len(skin.joints), "vertices", len(weights))
 
 
@@ -151,25 +156,29 @@ def test_the_units_quirks_are_in_the_files():
     assert in_armature[1, 3] == pytest.approx(132.0, abs=0.1)  # cm, under the 0.01 scale
 
 
-def test_the_skinned_reader_agrees_with_blender_and_the_older_reader():
-    """readers.skinned_vertices, at a key and between keys of the fox's walk, puts every vertex
-    where Blender's importer deforms it (within 0.01 mm at the fox's size: 0.001 file units),
-    and at every key where the older readers.gltf_skinned does."""
-    path = game_rig("fox")
+@pytest.mark.parametrize("kind, clip", [("fox", "Walk_InPlace"), ("bear", "Idle")])
+def test_the_skinned_reader_agrees_with_blender_and_the_older_reader(kind, clip):
+    """readers.skinned_vertices, at a key and between keys (24 a second), puts every vertex
+    where Blender's importer deforms it, within 0.01 mm (the fox in centimetres, its root node
+    turned; the bear's hind soles in two influence sets), and, on the fox (one influence set),
+    at every key where the older readers.gltf_skinned does."""
+    path, unit = game_rig(kind), FILE_UNITS_PER_M[kind]
     frames = [6, 12.5]
     assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
     done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path), "24",
-                           json.dumps(frames), "--action", "Walk_InPlace"],
+                           json.dumps(frames), "--action", clip],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     seen = json.loads(next(line for line in done.stdout.splitlines()
                            if line.startswith("QUADBAKE_PROBE ")).split(" ", 1)[1])
     (body,) = [shape for shape in seen["shapes"] if shape["armature"]]
-    ours = skinned_vertices(path, "Walk_InPlace", np.array(frames) / 24)
+    ours = skinned_vertices(path, clip, np.array(frames) / 24)
     for frame, mine in zip(frames, ours):
         x, y, z = np.array(body["posed"][str(frame)]).T
         theirs = np.stack([x, z, -y], axis=1)  # Blender's Z up -> glTF's Y up
-        assert np.abs(mine - theirs).max() < 1e-3, frame
+        assert np.abs(mine - theirs).max() < 1e-5 * unit, frame
+    if kind != "fox":
+        return
     older, _ = gltf_skinned(path, path, "Walk_InPlace", 24)
     keys = skinned_vertices(path, "Walk_InPlace", np.arange(len(older)) / 24)
     assert np.abs(keys - older).max() < 1e-4  # cm (the older reader holds scales at rest)

@@ -24,7 +24,8 @@ The quirks, one a rig:
   armature node.
 - unreal: Unreal names with a `root` bone on the ground, metres, Y-up as Blender exports.
 - toy: 2-bone legs ending in round feet, Blender's `.L`/`.R` names, metres.
-- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres.
+- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres; its
+  hind soles' bottoms weighted to five bones, so its skin has a second influence set.
 """
 
 import json
@@ -48,11 +49,11 @@ def tube(start, end, size0, size1, blend=True):
     return ("tube", start, end, size0, size1, blend)
 
 
-def sole(x, back, front, top_back, top_front, half_width, top, blend=True):
+def sole(x, back, front, top_back, top_front, half_width, top, blend=True, spread=None):
     """A foot's box: its bottom face flat on the ground (z = 0) from f = back to front, its top
     face at height top from top_back to top_front; with blend the top is weighted to the
-    parent too."""
-    return ("sole", x, back, front, top_back, top_front, half_width, top, blend)
+    parent too; spread: the bottom's weights {bone: weight} if not all on the bone."""
+    return ("sole", x, back, front, top_back, top_front, half_width, top, blend, spread)
 
 
 def ball(centre, radius):
@@ -347,8 +348,12 @@ def bear():
                      [tube(offset(hip, dz=0.08), knee, (0.13, 0.18), (0.1, 0.11))]),
                 bone(f"{side}_Shin", f"{side}_Thigh", knee, ankle,
                      [tube(knee, offset(ankle, dz=0.03), (0.09, 0.1), (0.07, 0.07))]),
+                # The sole's bottom spread over five bones, as automatic weights leave it: the
+                # exporter writes JOINTS_1 and WEIGHTS_1 for it.
                 bone(f"{side}_Foot", f"{side}_Shin", ankle, ball_,
-                     [sole(x, -0.55, -0.27, -0.53, -0.28, 0.08, 0.10)]),
+                     [sole(x, -0.55, -0.27, -0.53, -0.28, 0.08, 0.10,
+                           spread={f"{side}_Foot": 0.6, f"{side}_Shin": 0.15,
+                                   f"{side}_Toe": 0.1, f"{side}_Thigh": 0.1, "Pelvis": 0.05})]),
                 bone(f"{side}_Toe", f"{side}_Foot", ball_, tip,
                      [sole(x, -0.27, -0.16, -0.27, -0.19, 0.085, 0.06)])]
     return bones + mirrored(("l", "r"), fore) + mirrored(("l", "r"), hind)
@@ -449,10 +454,10 @@ def build_mesh(bones, rig, unit, colour):
                 built.faces.new(rings[0][::-1])
                 built.faces.new(rings[-1])
             elif piece[0] == "sole":
-                _, x, back, front, top_back, top_front, half_width, top, blend = piece
+                _, x, back, front, top_back, top_front, half_width, top, blend, spread = piece
                 bottom = add([(x - half_width, back, 0.0), (x + half_width, back, 0.0),
                               (x + half_width, front, 0.0), (x - half_width, front, 0.0)],
-                             {name: 1.0})
+                             spread or {name: 1.0})
                 upper = add([(x - half_width, top_back, top), (x + half_width, top_back, top),
                              (x + half_width, top_front, top), (x - half_width, top_front, top)],
                             ring_weight(name, blend))
@@ -761,7 +766,8 @@ def main():
     bpy.ops.export_scene.gltf(filepath=out, export_format="GLB", export_yup=kind != "fox",
                               export_animations=True, export_animation_mode="ACTIONS",
                               export_force_sampling=True, export_apply=False,
-                              export_def_bones=False, export_optimize_animation_size=False)
+                              export_def_bones=False, export_optimize_animation_size=False,
+                              export_all_influences=True)
     if kind == "fox":
         rewrite_fox(out)
     print("QUADBAKE_GAME_RIG", kind, len(bones), len(body.data.vertices))
