@@ -54,6 +54,27 @@ LEGS = {
     },
 }
 
+# Each rig's map as a rig map file (`--rig-map`) would give it, as designed: what automatic
+# mapping should find. Species: whose presets suit it (no plantigrade species is bundled: the
+# bear is given the lion's, the nearest in size and build).
+MAPS = {
+    "fox": {"pelvis": "b_Hip_01", "spine": ["b_Spine01_02", "b_Spine02_03"],
+            "neck": ["b_Neck_04"], "head": "b_Head_05",
+            "tail": ["b_Tail01_012", "b_Tail02_013", "b_Tail03_014"], "species": "dog"},
+    "biped": {"pelvis": "Bip01 Pelvis", "spine": ["Bip01 Spine", "Bip01 Spine1"],
+              "neck": ["Bip01 Neck"], "head": "Bip01 Head",
+              "tail": ["Bip01 Tail", "Bip01 Tail1", "Bip01 Tail2"], "species": "horse"},
+    "unreal": {"pelvis": "pelvis", "spine": ["spine_01", "spine_02", "spine_03"],
+               "neck": ["neck_01"], "head": "head", "tail": ["tail_01", "tail_02", "tail_03"],
+               "species": "dog"},
+    "toy": {"pelvis": "hips", "spine": ["chest"], "neck": ["neck"], "head": "head",
+            "tail": ["tail"], "species": "dog"},
+    "bear": {"pelvis": "Pelvis", "spine": ["Spine1", "Spine2", "Chest"], "neck": ["Neck"],
+             "head": "Head", "tail": ["Tail"], "species": "lion"},
+}
+for _kind, _map in MAPS.items():
+    _map["legs"] = {leg: list(joints) for leg, joints in LEGS[_kind].items()}
+
 # m: the hind legs' first joint (the hip joint) above the soles at rest, as designed.
 HIP_HEIGHT_M = {"fox": 0.38, "biped": 1.32, "unreal": 0.52, "toy": 0.30, "bear": 0.92}
 

@@ -16,7 +16,7 @@ import pytest
 
 from conftest import TOOLS, validate_gltf
 from game_rigs import (ANIMATIONS, BLENDER_PYTHON, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS,
-                       game_rig)
+                       MAPS, game_rig)
 from readers import (gltf_document, gltf_skinned, skinned_vertices, vertex_joints,
                      world_matrices)
 
@@ -60,6 +60,12 @@ def test_each_rig_builds_with_its_legs_skin_and_own_clips(kind):
         chain = [names[name] for name in joints]  # KeyError: a leg joint missing from the skin
         for above, below in zip(chain, chain[1:]):
             assert parent_of[below] == above, (leg, document.nodes[below].name)
+    # The trunk as its map names it: pelvis, spine, neck and head one chain, the tail from the
+    # pelvis.
+    trunk = [MAPS[kind]["pelvis"], *MAPS[kind]["spine"], *MAPS[kind]["neck"], MAPS[kind]["head"]]
+    for chain in (trunk, [MAPS[kind]["pelvis"], *MAPS[kind]["tail"]]):
+        for above, below in zip(chain, chain[1:]):
+            assert parent_of[names[below]] == names[above], (above, below)
     assert [a.name for a in document.animations] == list(ANIMATIONS[kind])
     # Every vertex weighted to one bone or, where bones meet, two (the bear's hind soles to
     # five, in two influence sets); the weights sum to 1.

@@ -180,7 +180,7 @@ def biped():
             (x, 0.60, 1.10), (x, 0.40, 0.88), (x, 0.38, 0.48), (x, 0.38, 0.17), \
             (x, 0.44, 0.08), (x, 0.50, 0.015)
         return [bone(name("Clavicle"), "Bip01 Spine1", top, shoulder,
-                     [tube(offset(top, dz=-0.08), shoulder, (0.04, 0.1), (0.06, 0.09))]),
+                     [tube(offset(top, dz=-0.08), shoulder, (0.07, 0.14), (0.085, 0.12))]),
                 bone(name("UpperArm"), name("Clavicle"), shoulder, elbow,
                      [tube(shoulder, offset(elbow, df=-0.04), (0.08, 0.1), (0.07, 0.09))]),
                 bone(name("Forearm"), name("UpperArm"), elbow, knee,
