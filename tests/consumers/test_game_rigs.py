@@ -129,6 +129,25 @@ def test_each_rig_stands_at_rest_on_four_level_soles_at_its_hip_height(kind):
     print(kind, f"hip joint {hip / unit:.4f} m up; soles at {ground / unit:+.5f} m")
 
 
+@pytest.mark.parametrize("kind", KINDS)
+def test_each_rigs_idle_keeps_its_paws_where_they_stand(kind):
+    """Through the Idle (the spine breathing, the fore legs riding on it), sampled at 48 Hz:
+    every foot's lowest vertex within 1 mm of the ground at rest, and every flat sole's
+    vertices within 1 mm in plan of their place at rest (the toy's round feet roll a little
+    instead)."""
+    path, unit = game_rig(kind), FILE_UNITS_PER_M[kind]
+    posed = skinned_vertices(path, "Idle", np.arange(97) / 48) / unit  # (F, V, 3) m
+    ground = at_rest(kind)[1][:, 1].min() / unit
+    rest = at_rest(kind)[1] / unit
+    for leg, joints in LEGS[kind].items():
+        owned, sole = soles(kind, joints)
+        lowest = posed[:, owned, 1].min(axis=1)
+        assert np.abs(lowest - ground).max() < 1e-3, (leg, np.abs(lowest - ground).max())
+        if kind != "toy":
+            moved = np.linalg.norm(posed[:, sole][..., [0, 2]] - rest[sole][:, [0, 2]], axis=-1)
+            assert moved.max() < 1e-3, (leg, moved.max())
+
+
 def test_the_units_quirks_are_in_the_files():
     """The fox: no scale node, a root node turned -90 degrees about X, its legs' bones along
     their joints' local +X, 100 file units a metre; the Biped horse: a 0.01 scale on its

@@ -525,15 +525,89 @@ def key_rotation(rig, name, frame, rotation):
 
 def idle(rig, bones):
     """`Idle`, 2 s: the spine's bones and the neck breathe about the side axis, 1.5 degrees
-    each way (keys at 0, 1 and 2 s; the legs keyed at rest)."""
+    each way in turn (keys at 0, 1 and 2 s), the legs keyed at those frames so their paws stay
+    where they stand (each solved as pose_leg does, its root carried by the spine's turns)."""
     new_action(rig, "Idle")
     spine = [spec["name"] for spec in bones
              if any(word in spec["name"].lower() for word in ("spine", "chest", "neck"))]
+    spec = {b["name"]: b for b in bones}
     for frame, sign in ((0, 0.0), (FPS, 1.0), (2 * FPS, 0.0)):
-        for number, name in enumerate(spine):
-            key_rotation(rig, name, frame,
-                         turn_about(rig, name, (1, 0, 0), 1.5 * sign * (-1) ** number))
+        # Turns in the side view's (f, z) plane, counter-clockwise positive: a turn about
+        # Blender's +X is clockwise there.
+        local = {name: -1.5 * sign * (-1) ** number for number, name in enumerate(spine)}
+        angle, head = {}, {}
+        for b in bones:  # parents first: each bone's head carried by the turns above it
+            parent, rest = b["parent"], np.array(b["head"], float)[1:]
+            if parent is None:
+                angle[b["name"]], head[b["name"]] = local.get(b["name"], 0.0), rest
+                continue
+            turn = math.radians(angle[parent])
+            offset = rest - np.array(spec[parent]["head"], float)[1:]
+            head[b["name"]] = head[parent] + np.array(
+                [math.cos(turn) * offset[0] - math.sin(turn) * offset[1],
+                 math.sin(turn) * offset[0] + math.cos(turn) * offset[1]])
+            angle[b["name"]] = angle[parent] + local.get(b["name"], 0.0)
+        for name in spine:
+            key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0), -local[name]))
+        for names in leg_chains(bones):
+            pose_leg(rig, spec, names, head[names[0]], angle[spec[names[0]]["parent"]],
+                     pivot(spec, names), 0.0, frame)
     stash(rig, bpy.data.actions["Idle"])
+
+
+def leg_chains(bones):
+    """Each leg's bones, root to tip: the bones off the midline (x != 0) above each foot, a
+    foot being a bone with a sole or a round foot."""
+    spec = {b["name"]: b for b in bones}
+    chains = []
+    for b in bones:
+        if b["pieces"] and b["pieces"][-1][0] in ("sole", "ball") and not any(
+                other["parent"] == b["name"] for other in bones):
+            chain = [b["name"]]
+            while spec[chain[0]]["parent"] and spec[spec[chain[0]]["parent"]]["head"][0] != 0:
+                chain.insert(0, spec[chain[0]]["parent"])
+            chains.append(chain)
+    return chains
+
+
+def pivot(spec, names):
+    """(f, z) m at rest of the point a paw turns about on the ground: its sole's front edge,
+    or a round foot's centre."""
+    last = spec[names[-1]]
+    piece = last["pieces"][-1]
+    if piece[0] == "sole":
+        return np.array([piece[3], 0.0])
+    return np.array(piece[1], float)[1:]
+
+
+def pose_leg(rig, spec, names, root, parent_angle, tip, turn_degrees, frame):
+    """Key one leg at a frame in its sagittal plane: a shoulder blade (a `Clavicle`) first keeps
+    its rest direction in the world; the paw's bones below the next two turn as one by
+    turn_degrees about its pivot, put at tip (f, z) m; those two bones reach the paw. root: the
+    leg's first joint (f, z) m, parent_angle: the turn in degrees of the bone it hangs from,
+    both as posed (counter-clockwise positive in the side view)."""
+    lead = 1 if "clavicle" in names[0].lower() else 0
+    heads = [np.array(spec[n]["head"], float)[1:] for n in names] + \
+        [np.array(spec[names[-1]]["tail"], float)[1:]]
+    start, middle, end = heads[lead], heads[lead + 1], heads[lead + 2]
+    lengths = [np.linalg.norm(middle - start), np.linalg.norm(end - middle)]
+    bend = 1.0 if np.cross(end - start, middle - start) > 0 else -1.0
+    paw_vector = pivot(spec, names) - end
+    turn = math.radians(turn_degrees)
+    c, s = math.cos(turn), math.sin(turn)
+    wrist = tip - np.array([c * paw_vector[0] - s * paw_vector[1],
+                            s * paw_vector[0] + c * paw_vector[1]])
+    reach_from = root + (start - heads[0])  # the blade keeps its direction: the arm's root moves
+    assert np.linalg.norm(wrist - reach_from) < 0.995 * sum(lengths), (names[0], frame)
+    knee = two_bone(reach_from, wrist, lengths, bend)
+    upper = math.degrees(heading(knee - reach_from) - heading(middle - start))
+    lower = math.degrees(heading(wrist - knee) - heading(end - middle))
+    locals_ = [0.0 - parent_angle] if lead else []
+    locals_ += [upper - (0.0 if lead else parent_angle), lower - upper]
+    if len(names) > lead + 2:
+        locals_ += [turn_degrees - lower] + [0.0] * (len(names) - lead - 3)
+    for name, local in zip(names, locals_):
+        key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0), -local))
 
 
 def two_bone(root, target, lengths, bend):
@@ -595,13 +669,6 @@ def walk(rig, bones):
             heel * (1 - ease) + fold * math.sin(math.pi * swing)
 
     for names, touchdown, lift, fold, heel, off in legs:
-        rest = [np.array(spec[n]["head"], float)[1:] for n in names]  # (f, z) m, root down
-        front = spec[names[-1]]["pieces"][0][3]  # the sole's front edge, f m
-        toe = np.array([front, 0.0])
-        lengths = [np.linalg.norm(rest[1] - rest[0]), np.linalg.norm(rest[2] - rest[1])]
-        cross = np.cross(rest[2] - rest[0], rest[1] - rest[0])
-        bend = 1.0 if cross > 0 else -1.0
-        paw_vector = toe - rest[2]
         fractions = [0.0, touchdown, touchdown + duty / 3, touchdown + 2 * duty / 3,
                      touchdown + duty, touchdown + duty + (1 - duty) / 2, 1.0]
         frames = sorted({round((f % 1.0 if f not in (0.0, 1.0) else f) * FPS)
@@ -609,24 +676,9 @@ def walk(rig, bones):
         for frame in frames:
             t = frame / FPS
             forward, up, folded = paw(t, touchdown, lift, fold, heel, off)
-            root = rest[0] + np.array([0.0, bob(t)])
-            tip = toe + np.array([forward, up])
-            turn = math.radians(folded)
-            c, s = math.cos(turn), math.sin(turn)
-            wrist = tip - np.array([c * paw_vector[0] - s * paw_vector[1],
-                                    s * paw_vector[0] + c * paw_vector[1]])
-            assert np.linalg.norm(wrist - root) < 0.995 * sum(lengths), (names[0], frame)
-            knee = two_bone(root, wrist, lengths, bend)
-            # World turns in the (f, z) plane, counter-clockwise positive; a turn about
-            # Blender's +X is clockwise there, hence the sign.
-            upper = heading(knee - root) - heading(rest[1] - rest[0])
-            lower = heading(wrist - knee) - heading(rest[2] - rest[1])
-            for name, local in ((names[0], upper), (names[1], lower - upper),
-                                (names[2], turn - lower)):
-                key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0),
-                                                          -math.degrees(local)))
-            if len(names) == 4:
-                key_rotation(rig, names[3], frame, Quaternion())
+            root = np.array(spec[names[0]]["head"], float)[1:] + np.array([0.0, bob(t)])
+            pose_leg(rig, spec, names, root, 0.0, pivot(spec, names) + np.array([forward, up]),
+                     folded, frame)
     hip = rig.pose.bones["b_Hip_01"]
     rest_hip = rig.data.bones["b_Hip_01"].matrix_local.to_3x3()
     for frame in range(0, FPS + 1, 3):
