@@ -353,6 +353,7 @@ def skinned_vertices(path: Path, animation_name: str | None, times) -> np.ndarra
         for slots, weights in sets:
             blended += np.einsum("vk,fvkab->fvab", weights, skinning[:, slots])
         posed.append(np.einsum("fvab,vb->fva", blended, points)[..., :3])
+    assert posed, f"{path}: no skinned primitive"
     return np.concatenate(posed, axis=1)
 
 
@@ -366,6 +367,7 @@ def vertex_joints(path: Path) -> np.ndarray:
         weights = np.concatenate([w for _, w in sets], axis=1)
         strongest = slots[np.arange(len(slots)), np.argmax(weights, axis=1)]
         out.append(np.array(skin.joints)[strongest])
+    assert out, f"{path}: no skinned primitive"
     return np.concatenate(out)
 
 

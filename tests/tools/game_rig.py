@@ -7,9 +7,10 @@ its own clips keyed in bpy, and export it with Blender's glTF exporter.
 
 Each rig stands on its four feet at rest, its soles' lowest vertices on the ground, its legs in
 their sagittal planes, head toward +Z and tail toward -Z of the file's world (Blender's -Y
-forward, left side +X). Every rig has an `Idle` (the spine breathing, 2 s); the fox also has a
-hand-keyed treadmill walk `Walk_InPlace` (1 s a stride, 5-7 keys per leg bone, the hip bobbing
-but not travelling, interpolated by Blender's Bezier curves between keys).
+forward, left side +X). Every rig has an `Idle` (the spine breathing, 2 s, the legs keyed so
+the paws stay where they stand); the fox also has a hand-keyed treadmill walk `Walk_InPlace`
+(1 s a stride, 5-7 keys per leg bone, the hip bobbing but not travelling, interpolated by
+Blender's Bezier curves between keys). The exporter samples every clip at 24 fps.
 
 The quirks, one a rig:
 - fox: centimetre values with no scale node (the file says it is about 40 m tall), a Z-up
