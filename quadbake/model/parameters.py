@@ -3,10 +3,11 @@
 Each declaration names the spec type's attribute (code units: m, s, rad, stride fractions), the
 YAML section and key (the file's unit in the key's name), the file's unit, range and default, the
 conversion between the two, and how the timeline treats it: a phase blends the short way round
-the circle, an oscillator counted per stride runs on its own integrated cycle count. The spec
-types (model/spec.py), the YAML loader (inputs/gait_file.py), the timeline's blending
-(model/timeline.py), the commented spec reference and the JSON Schema (inputs/json_schema.py)
-are all made from this list; none of them names a parameter again.
+the circle, an oscillator counted per stride runs on its own integrated cycle count. The YAML
+loader (inputs/gait_file.py), the timeline's blending (model/timeline.py), the commented spec
+reference and the JSON Schema (inputs/json_schema.py) are made from this list. The spec types
+(model/spec.py) are written out, so that editors and mypy see them; a unit test checks their
+fields, defaults and order against this list.
 
 The key names keep the paper's controls recognisable (§V eq. 1, 2, 4 and the GUI of §VI, fig. 6).
 Phases and durations are written in units of the file's `cycle`, so the paper's amble reads

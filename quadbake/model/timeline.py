@@ -18,7 +18,7 @@ import numpy as np
 from .parameters import (GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES,
                          SLOWEST_STRIDE_HZ)
 from .path import Path, integrate, spin
-from .spec import GaitSpec, Keys, LayerEntry, Sequence, numbers
+from .spec import GaitSpec, Keys, LayerEntry, Number, Sequence
 
 # A blend shorter than this (s) is a change at once (shorter ones would divide by next to
 # nothing).
@@ -368,7 +368,7 @@ def track_of(gait: GaitSpec | Sequence, seconds: float | None = None) -> Track:
             segments.append(Segment(item.spec, start, item.seconds, item.blend))
             start += item.seconds
         return Track(gait.name, gait.source, tuple(segments), seconds or start, gait.user_layer)
-    last_key = max((max(value.times) for value in numbers(gait) if isinstance(value, Keys)),
+    last_key = max((max(value.times) for value in gait.numbers() if isinstance(value, Keys)),
                    default=0.0)
     duration = seconds or max(1.0, last_key)
     return Track(gait.name, gait.source, (Segment(gait, 0.0, duration, 0.0),), duration, ())

@@ -4,6 +4,7 @@ it: the spec types, the YAML loader, the timeline's blending, the spec reference
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import math
 
 import numpy as np
@@ -18,14 +19,70 @@ LEGS = "".join(f"  {leg}: {{impact_phase: 0.25, impact_duration: 0.5}}\n"
                for leg in ("front_left", "front_right", "hind_left", "hind_right"))
 
 
-def test_the_spec_types_have_an_attribute_for_each_declared_parameter_and_no_other():
+# The unit each declared number has in code, named as the spec types' docstrings name it.
+CODE_UNITS = {parameters.DEGREES: "rad", CYCLE: "stride fractions",
+              parameters.PAPER_FREQUENCY: "strides/s"}
+
+
+def _code_unit(parameter) -> str:
+    if parameter.attribute == "turn":
+        return "rad/s"
+    unit = CODE_UNITS.get(parameter.conversion, parameter.unit)
+    return unit or ("per stride" if parameter.per_stride else "ratio")
+
+
+def _declared(attributes: tuple[str, ...]) -> list[tuple[str, object]]:
+    """Each attribute with its default in code units, dataclasses.MISSING where a file must
+    give it (required, or one of two alternatives)."""
+    first = {}
+    for parameter in PARAMETERS:
+        first.setdefault(parameter.attribute, parameter)
+    return [(name, dataclasses.MISSING if first[name].default in (None, REQUIRED)
+             else first[name].to_code(first[name].default, cycle=1.0)) for name in attributes]
+
+
+def _written(cls, names: list[str]) -> list[tuple[str, object]]:
+    fields = {field.name: field for field in dataclasses.fields(cls)}
+    return [(name, fields[name].default) for name in names]
+
+
+def test_the_spec_types_fields_are_the_declared_parameters_with_their_defaults_in_order():
     gait_fields = [field.name for field in dataclasses.fields(spec.GaitSpec)]
     assert gait_fields == ["name", "source", *parameters.GAIT_ATTRIBUTES, "legs", "user_layer",
                            "skeleton", "scale_to_size"]
-    assert [field.name for field in dataclasses.fields(spec.LegTiming)] == \
-        list(parameters.LEG_ATTRIBUTES) == ["impact_phase", "duty_factor", "lift"]
-    for attribute in parameters.GAIT_ATTRIBUTES + parameters.LEG_ATTRIBUTES:
-        assert attribute in spec.GaitSpec.__doc__ + spec.LegTiming.__doc__
+    leg_fields = [field.name for field in dataclasses.fields(spec.LegTiming)]
+    assert leg_fields == list(parameters.LEG_ATTRIBUTES) == ["impact_phase", "duty_factor", "lift"]
+    # Names, order and defaults (code units) together: a default written differently fails.
+    assert _written(spec.GaitSpec, gait_fields[2:-4]) == _declared(parameters.GAIT_ATTRIBUTES)
+    assert _written(spec.LegTiming, leg_fields) == _declared(parameters.LEG_ATTRIBUTES)
+    assert _declared(("pitch", "speed"))[0][1] == pytest.approx(math.radians(1.0))
+    assert _declared(("pitch", "speed"))[1][1] is dataclasses.MISSING
+
+
+def test_the_spec_types_docstrings_give_each_number_its_code_unit():
+    declared = {}
+    for parameter in PARAMETERS:
+        declared.setdefault(parameter.attribute, parameter)
+    for cls, attributes in ((spec.GaitSpec, parameters.GAIT_ATTRIBUTES),
+                            (spec.LegTiming, parameters.LEG_ATTRIBUTES)):
+        lines = inspect.getdoc(cls).splitlines()
+        for name in attributes:
+            entry = lines.index(f"{name} : Value")
+            unit = lines[entry + 1].strip().split(". ")[0]
+            assert unit.lower() == _code_unit(declared[name]), name
+        for field in dataclasses.fields(cls):
+            assert any(line.startswith(f"{field.name} : ") for line in lines), field.name
+
+
+def test_a_spec_made_in_code_takes_the_declared_defaults_as_a_loaded_one_does(write_yaml):
+    legs = tuple(spec.LegTiming(impact_phase=phase, duty_factor=0.5)
+                 for phase in (0.25, 0.25, 0.25, 0.25))
+    made = spec.GaitSpec(name="t", source="t.yaml", stride_frequency=1.0, speed=1.0, legs=legs)
+    loaded = gait_file.load(write_yaml("stride_frequency_hz: 1.0\nspeed_m_s: 1.0\nlegs:\n"
+                                       + LEGS, name="t.yaml"))
+    assert dataclasses.replace(made, source=loaded.source, skeleton=loaded.skeleton) == loaded
+    assert made.is_steady and made.stride_length == 1.0
+    assert "stride_frequency: Value" in inspect.getsource(spec.GaitSpec)
 
 
 def _value_in_range(parameter) -> float | int:
