@@ -88,6 +88,7 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
     rig = skeleton if isinstance(skeleton, Skeleton) else (
         None if skeleton is None else load_skeleton(skeleton, rig_map))
     if gait is None:
+        assert speed is not None  # checked above: a gait or a speed
         moving = rig or load_skeleton()
         gait = speeds.gait_for(speed, hip_height(moving), moving.species)
     spec = gait if isinstance(gait, (GaitSpec, Sequence)) else load_gait(

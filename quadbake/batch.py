@@ -388,7 +388,7 @@ def write_output(baked: BakedJob, output: tuple[Path, str],
     return None
 
 
-def run(job: Job, skeleton_name: str, settings: Settings, options: export.Options,
+def run(job: Job, skeleton_name: str | None, settings: Settings, options: export.Options,
         measure: bool = False, tolerance_m: float | None = None,
         strict: bool = False, rig_map: str | None = None) -> Outcome:
     """Bake one job and write each of its outputs; every output is tried whatever became of

@@ -51,7 +51,7 @@ def _remove_stale(folder: Path, path: Path) -> None:
             pass
 
 
-def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
+def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     """Call write(temporary_path) beside `path`, then rename it over `path`, making the folders
     it needs; an earlier run's stale temporaries for `path` are removed first.
 

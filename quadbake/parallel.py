@@ -27,7 +27,7 @@ if TYPE_CHECKING:
 STOP_WAIT_S = 10.0  # for stopped workers to unwind before they are killed
 
 
-def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: Settings,
+def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str | None, settings: Settings,
             options: export.Options, measure: bool = False, tolerance_m: float | None = None,
             strict: bool = False, rig_map: str | None = None):
     """Outcomes of every job, in order, as they finish; on `workers` processes where more than

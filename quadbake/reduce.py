@@ -28,7 +28,7 @@ import numpy as np
 from .rig import quat
 from .rig.clip import Clip, frozen
 from .rig.kinematics import forward_kinematics
-from .rig.skeleton import Rig, rest_model_transforms
+from .rig.skeleton import Rig, Skeleton, rest_model_transforms
 
 # Each channel is selected alone within this many tolerances: the fit brings its error down,
 # and the repair pays where a chain's errors add up. Measured on the 10 s, 60 fps trot at 1 mm:
@@ -54,7 +54,8 @@ def reduce_keys(clip: Clip, rig: Rig, tolerance: float) -> Clip:
     saved and the largest world error (m -> mm) measured by playing it back. A user's rig
     (read from a file: `rig_file`) holds its legs' contacts within the tolerance too: they lie
     off its last joints (its tips), up to 11 cm below a Rigify horse's hoof joint."""
-    if getattr(rig, "rig_file", None) is not None and np.any(rig.tips):
+    if isinstance(rig, Skeleton) and getattr(rig, "rig_file", None) is not None \
+            and np.any(rig.tips):
         return _holding_tips(clip, rig, tolerance)
     translations = np.array(clip.local_translations)
     rotations = np.array(clip.local_rotations)
@@ -94,6 +95,7 @@ def _holding_tips(clip: Clip, rig, tolerance: float) -> Clip:
         [clip.local_rotations, np.broadcast_to(quat.IDENTITY, (frames, len(tipped), 4))],
         axis=1))
     reduced = reduce_keys(with_tips, held, tolerance)
+    assert reduced.kept is not None  # reduce_keys keeps keys for every joint
     kept = reduced.kept[:count]
     metadata = {**reduced.metadata, "key_reduction": {
         **reduced.metadata["key_reduction"], "keys_before": 2 * count * frames,
@@ -366,6 +368,7 @@ def _played_joints(values: np.ndarray, kept: np.ndarray, rotation: bool, times: 
 def played_back(clip: Clip) -> tuple[np.ndarray, np.ndarray]:
     """Local translations (F, J, 3) and rotations (F, J, 4) of a reduced clip at every frame,
     interpolated from its keys as an importer's LINEAR would (slerp for rotations)."""
+    assert clip.kept is not None, "a clip that was not reduced plays back as it is"
     played = []
     for values, path in ((clip.local_translations, 0), (clip.local_rotations, 1)):
         kept = np.zeros(values.shape[:2], dtype=bool)

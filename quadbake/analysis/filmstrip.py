@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..files import write_atomically
 from ..rig import quat
@@ -23,6 +25,9 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.skeleton import Rig, size as rig_size
 from . import metrics
 from .plot import pyplot_for
+
+# A line segment of a picture: its two ends, (x, y) m each (arrays, or pairs of numbers).
+Segment = ArrayLike
 
 PLANTED = 0.001  # m: a toe lower than this is on the ground
 # The lengths below are a horse's; a smaller animal's strip scales them, and the figure's
@@ -108,9 +113,10 @@ def write(path: Path, clip: Clip, skeleton: Rig, frames: int = 8) -> None:
     ceiling = top + 0.22 * size
     figure = pyplot.figure(figsize=(width * SCALE / size, (ceiling - bottom) * SCALE / size))
     axes = figure.add_axes((0, 0, 1, 1))
-    lines = {"far": [], "body": [], "near": []}
-    soles = {"far": [], "near": []}
-    grounds = []  # the ground line under each pose
+    # Line segments ((x, y), (x, y)) m, drawn by side: the far legs, the body, the near legs.
+    lines: dict[str, list[Segment]] = {"far": [], "body": [], "near": []}
+    soles: dict[str, list[Segment]] = {"far": [], "near": []}
+    grounds: list[Segment] = []  # the ground line under each pose
     for pose, frame in enumerate(chosen):
         offset = pose * spacing - low + GAP * size / 2
         at = np.stack([positions[pose, :, 2] + offset, positions[pose, :, 1]], axis=-1)
@@ -178,7 +184,7 @@ def write_plan(path: Path, clip: Clip, skeleton: Rig, every_s: float = 0.5) -> N
     axes = figure.add_axes((0, 0, 1, 1))
     sides = [_side(name) for name in skeleton.joint_names]
     root = int(np.flatnonzero(np.asarray(skeleton.parents) < 0)[0])
-    lines = {"far": [], "body": [], "near": []}
+    lines: dict[str, list[Segment]] = {"far": [], "body": [], "near": []}
     step = max(1, int(round(every_s * clip.fps)))
     for frame in range(0, clip.frame_count, step):
         for joint, parent in enumerate(skeleton.parents):
@@ -204,7 +210,9 @@ def write_plan(path: Path, clip: Clip, skeleton: Rig, every_s: float = 0.5) -> N
 
 
 # Beyond the presets: (picture, gait, its steering, strides, side view or plan).
-STEERED = (("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
+# The steering is keyword arguments of quadbake.bake.
+STEERED: tuple[tuple[str, str, dict[str, Any], int, str], ...] = (
+    ("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
            ("trot_slope_down8", "trot", {"slope": -8.0}, 1, "side"),
            ("walk_turn_l30", "walk", {"turn": 30.0}, 3, "plan"),
            ("trot_turn_r40", "trot", {"turn": -40.0}, 4, "plan"),

@@ -325,7 +325,7 @@ def _footfalls(phases: dict) -> dict:
     relative = {name: 0.0 if value > 1.0 - 1e-9 else value for name, value in relative.items()}
 
     beats: list[list[str]] = []
-    for name in sorted(LEG_NAMES, key=relative.get):
+    for name in sorted(LEG_NAMES, key=relative.__getitem__):
         if beats and relative[name] - relative[beats[-1][-1]] <= BEAT_TOLERANCE:
             beats[-1].append(name)
         else:
@@ -433,8 +433,8 @@ def loop_seam_error(clip: Clip, rig: Rig) -> float:
     while rig.parents[chain[-1]] >= 0:
         chain.append(rig.parents[chain[-1]])
     carried = clip.local_rotations[:, chain[-1]]
-    for below in reversed(chain[:-1]):
-        carried = quat.multiply(carried, clip.local_rotations[:, below])
+    for link in reversed(chain[:-1]):
+        carried = quat.multiply(carried, clip.local_rotations[:, link])
     angle = float(np.diff(heading(carried)[[0, -1]])[0])
     if angle:
         carrier = positions[:, joint]

@@ -40,7 +40,7 @@ def species_gait(species: str, name: str) -> dict:
     block = every.get(species) or every["big_cats_other"].get(species, {})
     gaits = block.get("gaits", block)
     keys = [name] + sorted(key for key in gaits if key.startswith(f"{name}_rotary"))
-    found = next((gaits[key] for key in keys if key in gaits), {})
+    found: object = next((gaits[key] for key in keys if key in gaits), {})
     return found if isinstance(found, dict) else {}
 
 

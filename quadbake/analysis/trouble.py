@@ -35,7 +35,7 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
     frames are measured here instead."""
     looping = frames_per_stride is not None
     whole = clip
-    if looping:
+    if frames_per_stride is not None:
         clip = first_stride(clip, frames_per_stride)
     lines = []
     for leg, name in enumerate(LEG_NAMES):

@@ -95,7 +95,8 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     if len(clips) > 1 and not FORMATS[name].several_clips:
         raise QuadbakeError(f"{name} holds one clip per file; {len(clips)} clips need a file "
                             "each, or glTF", file=str(path))
-    if getattr(skeleton, "rig_file", None) is not None:  # a user's rig
+    rig_file = getattr(skeleton, "rig_file", None)  # inputs/rig_file.UserRig, of a user's rig
+    if rig_file is not None:
         if name in ("glb", "gltf"):  # into the rig's own file
             from .gltf import write_onto
             write_onto(path, skeleton, clips, name)
@@ -104,7 +105,7 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
             import_writer(name).write_onto(path, skeleton, clips)
             return
         if name in ("usda", "usdc", "usdz"):  # with the rig's own meshes, read from its file
-            body = skeleton.rig_file.body(skeleton)
+            body = rig_file.body(skeleton)
             import_writer(name).write(path, skeleton, clips, name, options, body)
             return
     import_writer(name).write(path, skeleton, clips, name, options)

@@ -413,7 +413,7 @@ def build_onto(skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
             return time_accessors[frames.tobytes()]
         samplers, channels = [], []
         for joint in range(1, skeleton.joint_count):
-            frames = kept[joint]
+            frames: tuple[np.ndarray, ...] = kept[joint]
             if skeleton.parents[joint] == 0:  # hangs from quadbake's root: placed, then back
                 frames = tuple(np.union1d(own, root) for own, root in zip(frames, kept[0]))
                 position = t[:, 0] + quat.rotate(r[:, 0], t[:, joint])

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from ..errors import QuadbakeError
 from ..model.parameters import CYCLE, GAIT_ATTRIBUTES, PARAMETERS, SECTIONS, in_section
@@ -172,8 +173,9 @@ def _load_layer(reader: Reader, node: Located | None) -> tuple[LayerEntry, ...]:
     layer = []
     for key, item, _, values in reader.records(node, "user_layer", LAYER_FIELDS,
                                                what="joints to layer"):
-        layer.append(LayerEntry(values["joint"], tuple(math.radians(v) for v in
-                                                       values["rotate_deg"]),
+        x, y, z = values["rotate_deg"]
+        layer.append(LayerEntry(values["joint"], (math.radians(x), math.radians(y),
+                                                  math.radians(z)),
                                 values["translate_m"], values["mode"], values["weight"],
                                 (reader.file, item.line), key))
     return tuple(layer)
@@ -210,10 +212,12 @@ def _load_sequence(path: Path, root: Located) -> Sequence:
             raise reader.fail(f"{values['gait']!r} is a sequence; expected a single gait",
                               fields_["gait"], f"{key}.gait")
         spec = _load_gait(gait_path, gait_root)
-        spec = replace(spec, **{attribute: math.radians(values[key])
-                                for attribute, key in (("turn", "turn_deg_s"),
-                                                       ("slope", "slope_deg"))
-                                if values[key] is not None})
+        # Numbers named at run time: Any, as mypy cannot tell which field each is.
+        steering: dict[str, Any] = {attribute: math.radians(values[key])
+                                    for attribute, key in (("turn", "turn_deg_s"),
+                                                           ("slope", "slope_deg"))
+                                    if values[key] is not None}
+        spec = replace(spec, **steering)
         items.append(SequenceItem(spec, values["seconds"], values["blend"]))
     name = reader.field(entries.get("name"), NAME, "")
     # The sequence's own skeleton, else its first gait's.

@@ -16,7 +16,7 @@ from typing import Any
 from ..model.parameters import PARAMETERS
 from ..rig.legs import FORE_CHAIN, HIND_CHAIN, LEG_NAMES
 from . import gait_file, skeleton_file
-from .yaml_reader import REQUIRED, Field, Section, expectation
+from .yaml_reader import REQUIRED, Field, Scalar, Section, expectation
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 # Where the schemas ship, inside the package.
@@ -26,13 +26,13 @@ KINDS = ("gait", "skeleton")
 _SECONDS = r"^[0-9]+(\.[0-9]*)?([eE][+-]?[0-9]+)?$"
 
 
-def _scalar(field: Field) -> dict[str, Any]:
+def _scalar(field: Scalar) -> dict[str, Any]:
     """The schema of one value of a field, with its meaning, unit, range and default."""
     description = f"{field.meaning}; {expectation(field)}" if field.meaning else \
         expectation(field)
     if field.kind == "string":
         schema: dict[str, Any] = {"type": "string", "minLength": 1}
-        if field.choices:
+        if isinstance(field, Field) and field.choices:
             schema = {"enum": list(field.choices)}
     elif field.kind == "boolean":
         schema = {"type": "boolean"}

@@ -18,7 +18,7 @@ from ..rig import quat
 from ..rig.clip import frozen
 from ..rig.legs import FORE_CHAIN, HIND_CHAIN, LEG_NAMES
 from ..rig.reach import stance_reach
-from ..rig.retarget import Unfit, check_leg, retargeted
+from ..rig.retarget import Retargeted, Unfit, check_leg, retargeted
 from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
 from .yaml_reader import REQUIRED, Field, Located, Reader, read_yaml
 
@@ -92,7 +92,8 @@ def load(path: Path) -> Skeleton:
             raise reader.fail(f"parent {parent_name!r} is not a joint listed before this one; "
                               "expected parents first", parent_node or joint_node, f"{key}.parent")
         names.append(joint_name)
-        parents.append(-1 if index == 0 else names.index(parent_name))
+        # The root alone has no parent (checked above); every other's is listed before it.
+        parents.append(-1 if parent_name is None else names.index(parent_name))
         offsets.append(reader.field(entries.get("offset"), _VECTOR, key, parent=joint_node))
         rotations.append(reader.field(entries.get("rest_rotation_deg"), _ROTATION, key))
         if "tip" in entries:
@@ -239,6 +240,7 @@ def fit(gait, rig: Skeleton):
             hips[named] = hip_height(load(Path(named)))
         return hip_height(rig) / hips[named]
     carried = speed.to_size(gait, ratio_of)
-    if getattr(rig, "rig_file", None) is None:
+    if not isinstance(rig, Retargeted) or rig.rig_file is None:
         return carried
+    assert rig.canonical is not None  # a user's rig is always retargeted
     return speed.within_reach(carried, stance_reach(rig.canonical))

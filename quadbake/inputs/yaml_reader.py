@@ -18,7 +18,7 @@ from typing import Any
 import yaml
 
 from ..errors import QuadbakeError
-from ..model.parameters import REQUIRED
+from ..model.parameters import REQUIRED, Parameter
 from ..model.spec import Keys
 from ..settings import LONGEST_S, finite
 
@@ -151,13 +151,18 @@ class Field:
     choices: tuple[str, ...] = ()  # a string field's only allowed values, where it has them
 
 
+# A scalar key: a Field, or a gait parameter (model/parameters.py), which has the same attributes
+# but choices (it is always a number).
+Scalar = Field | Parameter
+
+
 @dataclass(frozen=True)
 class Section:
     """A mapping key holding fields and further sections."""
 
     key: str
     meaning: str
-    members: tuple["Field | Section", ...]
+    members: tuple[Scalar | Section, ...]
     optional: bool = True
 
 
@@ -201,7 +206,7 @@ class Reader:
                 values[member.key] = self.field(child, member, path, parent=node)
         return values
 
-    def field(self, node: Located | None, field: Field, key: str,
+    def field(self, node: Located | None, field: Scalar, key: str,
               parent: Located | None = None) -> Any:
         path = dotted(key, field.key)
         if node is None:
@@ -213,7 +218,7 @@ class Reader:
             if not isinstance(value, str) or not value:
                 raise self.fail(f"{describe(value)} is not a name; expected {expectation(field)}",
                                 node, path)
-            if field.choices and value not in field.choices:
+            if isinstance(field, Field) and field.choices and value not in field.choices:
                 raise self.fail(f"{value!r} is not a {field.key}; expected "
                                 f"{' or '.join(field.choices)}", node, path)
             return value
@@ -251,11 +256,12 @@ class Reader:
             records.append((path, item, entries, values))
         return records
 
-    def keys(self, node: Located, field: Field, path: str) -> Keys:
+    def keys(self, node: Located, field: Scalar, path: str) -> Keys:
         """{seconds: value, ...} -> Keys, every value checked as the field's number."""
         if not node.value:
             raise self.fail("has no keys; expected {seconds: value, ...}", node, path)
-        times, values = [], []
+        times: list[float] = []
+        values: list[float] = []
         for time_text, value in node.value.items():
             try:
                 time = float(time_text)
@@ -272,7 +278,7 @@ class Reader:
             values.append(self.number(value, field, f"{path}[{time_text}]"))
         return Keys(tuple(times), tuple(values))
 
-    def number(self, node: Located, field: Field, path: str) -> float | int:
+    def number(self, node: Located, field: Scalar, path: str) -> float | int:
         value = node.value
         if isinstance(value, str) and _NUMBER.fullmatch(value.strip()):
             number = float(value)
@@ -287,7 +293,7 @@ class Reader:
         return value if field.kind == "integer" else float(value)
 
 
-def in_range(value: float, field: Field) -> bool:
+def in_range(value: float, field: Scalar) -> bool:
     if field.low is not None and (value <= field.low if field.low_open else value < field.low):
         return False
     if field.high is not None and (value >= field.high if field.high_open else value > field.high):
@@ -295,7 +301,7 @@ def in_range(value: float, field: Field) -> bool:
     return True
 
 
-def expectation(field: Field) -> str:
+def expectation(field: Scalar) -> str:
     """'a number in [0, 0.5] (m)' and the like."""
     text = article(field.kind)
     if field.low is not None or field.high is not None:

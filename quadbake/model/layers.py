@@ -35,15 +35,20 @@ class Alias:
     rides_on: str | None = None
 
 
+# An entry placed on a joint: (joint index, entry, weight (F,), frame, parent frame (4,)).
+Placed = tuple[int, LayerEntry, np.ndarray, np.ndarray, np.ndarray]
+
+
 def split(layer: list[tuple[LayerEntry, np.ndarray]], skeleton: Skeleton,
-          aliases: dict[str, Alias] | None = None) -> tuple[list, list]:
+          aliases: dict[str, Alias] | None = None) -> tuple[list[Placed], list[Placed]]:
     """(before IK, after IK) lists of (joint index, entry, weight (F,), frame, parent frame)
     from (entry, weight) pairs; an unknown joint is an error naming the spec line. With
     `aliases` (a retargeted template's joints), entries name the template's joints; those the
     model does not drive are left out."""
     leg_joints = {joint for leg in skeleton.legs for joint in leg.joints}
     names = list(aliases) if aliases is not None else list(skeleton.joint_names)
-    before, after = [], []
+    before: list[Placed] = []
+    after: list[Placed] = []
     for entry, weight in layer:
         if entry.joint not in names:
             close = difflib.get_close_matches(entry.joint, names, n=1)
@@ -68,7 +73,7 @@ def split(layer: list[tuple[LayerEntry, np.ndarray]], skeleton: Skeleton,
     return before, after
 
 
-def compose(entries: list, skeleton: Skeleton, translations: np.ndarray,
+def compose(entries: list[Placed], skeleton: Skeleton, translations: np.ndarray,
             rotations: np.ndarray) -> None:
     """Compose layer entries, (joint, entry, weight (F,) 0..1, frame, parent frame), into
     local translations (F, J, 3) and rotations (F, J, 4), in place.

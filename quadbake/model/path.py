@@ -85,6 +85,7 @@ class Path:
     def _about_pivot(self, x: np.ndarray, z: np.ndarray,
                      heading: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Plan (x, z) of a body point `(x, z)` m from the pivot, the body turned `heading`."""
+        assert self.pivot is not None  # only a turn on the spot has one
         cos, sin = np.cos(heading), np.sin(heading)
         return (self.pivot[0] + x * cos + z * sin, self.pivot[1] - x * sin + z * cos)
 

@@ -192,7 +192,7 @@ class LegCycle:
 def leg_cycle(events: LegEvents, times: np.ndarray) -> LegCycle:
     """Each leg's cycle at `times` (F,) from its landings, lift-offs and planted spots: a
     planted hoof never moves in world space, whatever the speed does."""
-    columns = {name: [] for name in LegCycle.__dataclass_fields__}
+    columns: dict[str, list[np.ndarray]] = {name: [] for name in LegCycle.__dataclass_fields__}
     for leg, (touchdown, liftoff, planted) in enumerate(zip(events.touchdown, events.liftoff,
                                                             events.planted)):
         stance = np.clip(np.searchsorted(touchdown, times, side="right") - 1, 0,

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ..errors import QuadbakeError
 from ..rig.legs import HORSE_HIP_M  # the horse's published figures are used at it
@@ -272,8 +272,10 @@ def steered(spec, hip_height: float, speed: float | None = None,
         if not isinstance(spec, GaitSpec):
             raise QuadbakeError(f"sets one gait's {declared.key}; this is a sequence, whose "
                                 f"gaits key their own", file=spec.source, argument=attribute)
+        assert declared.low is not None and declared.high is not None  # both are bounded
         if not declared.low <= value <= declared.high:
             raise QuadbakeError(f"{value:g} {declared.unit} is out of range; expected "
                                 f"{declared.low:g} to {declared.high:g}", argument=attribute)
-        spec = replace(spec, **{attribute: math.radians(value)})
+        steering: dict[str, Any] = {attribute: math.radians(value)}  # a field named at run time
+        spec = replace(spec, **steering)
     return spec

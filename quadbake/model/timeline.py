@@ -12,13 +12,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from functools import cached_property
+from typing import Any, cast
 
 import numpy as np
 
 from .parameters import (GAIT_ATTRIBUTES, LEG_ATTRIBUTES, PER_STRIDE, PHASES,
                          SLOWEST_STRIDE_HZ)
 from .path import Path, integrate, spin
-from .spec import GaitSpec, Keys, LayerEntry, Number, Sequence
+from .spec import GaitSpec, Keys, LayerEntry, LegTiming, Number, Sequence
 
 # A blend shorter than this (s) is a change at once (shorter ones would divide by next to
 # nothing).
@@ -41,7 +42,7 @@ def ease_between_keys(keys: Keys, times: np.ndarray) -> np.ndarray:
     return values[left] + (values[right] - values[left]) * x * x * (3.0 - 2.0 * x)
 
 
-def value_at(value, times: np.ndarray) -> np.ndarray:
+def value_at(value: Number, times: np.ndarray) -> np.ndarray:
     if isinstance(value, Keys):
         return ease_between_keys(value, times)
     return np.full(np.shape(times), float(value))
@@ -49,7 +50,7 @@ def value_at(value, times: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Segment:
-    spec: GaitSpec
+    spec: GaitSpec[Number]
     start: float  # s
     seconds: float
     blend: float  # s, from the segment before
@@ -173,7 +174,8 @@ class Track:
         return [(entry, share * np.clip(value_at(entry.weight, times - start), 0.0, 1.0))
                 for entries, share, start in placed for entry in entries]
 
-    def values(self, times: np.ndarray, names: tuple[str, ...] | None = None) -> GaitSpec:
+    def values(self, times: np.ndarray,
+               names: tuple[str, ...] | None = None) -> GaitSpec[np.ndarray]:
         """Every value at `times` (F,): a GaitSpec of arrays (F,), legs' values too; only the
         numbers in `names` (and the legs') where given, the others left as they are."""
         arrivals = self._arrivals(times)
@@ -188,20 +190,23 @@ class Track:
                 result = result + weight * step
             return result
 
-        numbers = {name: blended(lambda segment, n=name: getattr(segment.spec, n),
-                                 name in PHASES) for name in names or GAIT_ATTRIBUTES}
+        numbers: dict[str, Any] = {
+            name: blended(lambda segment, n=name: getattr(segment.spec, n), name in PHASES)
+            for name in names or GAIT_ATTRIBUTES}
         legs = tuple(
-            replace(self.segments[0].spec.legs[leg], **{
+            replace(cast("LegTiming[np.ndarray]", self.segments[0].spec.legs[leg]), **{
                 name: blended(lambda segment, n=name, l=leg: getattr(segment.spec.legs[l], n),
                               name in PHASES) for name in LEG_ATTRIBUTES})
             for leg in range(len(self.segments[0].spec.legs)))
-        return replace(self.segments[0].spec, name=self.name, source=self.source, legs=legs,
-                       **numbers)
+        # The first spec with its numbers at `times`: replace keeps its type, not its numbers'.
+        # (Numbers left out of `names` keep their constants or Keys.)
+        spec = cast("GaitSpec[np.ndarray]", self.segments[0].spec)
+        return replace(spec, name=self.name, source=self.source, legs=legs, **numbers)
 
     # --- the integration grid ---------------------------------------------------------------
 
     @cached_property
-    def _grid(self) -> dict:
+    def _grid(self) -> dict[str, Any]:
         slowest = min(min(every_value(segment.spec.stride_frequency)) for segment in self.segments)
         pad = 2.0 / max(slowest, SLOWEST_STRIDE_HZ) + 1.0
         count = int(np.ceil((self.duration + 2 * pad) * GRID_RATE)) + 1
@@ -214,8 +219,8 @@ class Track:
             return total - np.interp(0.0, times, total)
 
         frequency = values.stride_frequency
-        grid = {"times": times, "stride_phase": integral(frequency),
-                "travel": integral(values.speed)}
+        grid: dict[str, Any] = {"times": times, "stride_phase": integral(frequency),
+                                "travel": integral(values.speed)}
         # The way the body goes, where it turns or climbs (None: straight on the level).
         grid["path"] = None
         if self.pivot is not None:
@@ -225,10 +230,10 @@ class Track:
             grid["path"] = integrate(times, values.speed, values.turn, values.slope,
                                      grid["travel"], integral)
             grid["turning_still"] = times[(values.turn != 0.0) & (values.speed <= 0.0)]
-            moving = values.speed > 0.0
-            radii = values.speed[moving] / np.maximum(np.abs(values.turn[moving]), 1e-12)
-            grid["tightest_turn"] = (float(radii.min()), float(times[moving][np.argmin(radii)])) \
-                if moving.any() else (np.inf, 0.0)
+            going = values.speed > 0.0
+            radii = values.speed[going] / np.maximum(np.abs(values.turn[going]), 1e-12)
+            grid["tightest_turn"] = (float(radii.min()), float(times[going][np.argmin(radii)])) \
+                if going.any() else (np.inf, 0.0)
         for name in PER_STRIDE:
             count = getattr(values, name)
             grid[name] = self._in_step(times, integral(count * frequency), count,

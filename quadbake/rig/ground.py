@@ -35,6 +35,7 @@ class Ground:
         """The ground's height (...) m under world points (..., 3)."""
         if self.distance is None:
             return 0.0
+        assert self.height is not None  # a profile has both its distances and its heights
         along = points[..., 0] * np.sin(self.heading) + points[..., 2] * np.cos(self.heading)
         first, last = self.distance[0], self.distance[-1]
         return (np.interp(along, self.distance, self.height)
