@@ -170,10 +170,16 @@ def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
                      triangles.astype(np.int64))
 
 
+def _between(first: tuple[float, float], second: tuple[float, float],
+             share: float) -> tuple[float, float]:
+    """Radii (across, sagittal) `share` of the way from `first` to `second`."""
+    return (first[0] + share * (second[0] - first[0]), first[1] + share * (second[1] - first[1]))
+
+
 def _along(first: _Station, second: _Station, share: float, weights: dict) -> _Station:
     """A station `share` of the way from `first` to `second`, with `weights`."""
     return _Station(first.at + share * (second.at - first.at), weights,
-                    tuple(a + share * (b - a) for a, b in zip(first.radii, second.radii)),
+                    _between(first.radii, second.radii, share),
                     first.drop + share * (second.drop - first.drop))
 
 
@@ -264,9 +270,9 @@ def _neck_and_head(skeleton: Skeleton, positions, shape: Shape, scale: float):
     # muzzle (stations: the poll, the jowl, the rigid middle's end, the muzzle).
     jowl_at, middle, muzzle_at = stations[-3], stations[-2], stations[-1]
     jowl_at.radii, jowl_at.drop = (jowl[1] * scale, jowl[2] * scale), jowl[0] * scale
-    share = (np.linalg.norm(middle.at - jowl_at.at)
-             / max(np.linalg.norm(muzzle_at.at - jowl_at.at), 1e-9))
-    middle.radii = tuple(a + share * (b - a) for a, b in zip(jowl_at.radii, muzzle_at.radii))
+    share = float(np.linalg.norm(middle.at - jowl_at.at)
+                  / max(float(np.linalg.norm(muzzle_at.at - jowl_at.at)), 1e-9))
+    middle.radii = _between(jowl_at.radii, muzzle_at.radii, share)
     middle.drop = jowl_at.drop + share * (muzzle_at.drop - jowl_at.drop)
     return stations, None
 
@@ -295,7 +301,7 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     sole = sole + np.array([0.0, 0.6 * radii[-1][1], 0.0])
     girdle = shape.girdle[0 if leg.is_fore else 1]
     top = positions[joints[0]] + girdle * (positions[joints[1]] - positions[joints[0]])
-    radii[0] = tuple(a + girdle * (b - a) for a, b in zip(radii[0], radii[1]))
+    radii[0] = _between(radii[0], radii[1], girdle)
     points = [top, *[positions[j] for j in joints[1:-1]], sole]
     parent = int(skeleton.parents[joints[0]])
     stations = _bones(points, joints[:-1], radii, [0.0] * len(points),
@@ -306,18 +312,21 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     return stations, float(positions[hoof, 1])
 
 
-def _catmull_rom(points: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _catmull_rom(points: np.ndarray,
+                 count: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centripetal Catmull-Rom through points (N, 3): `count` (N - 1,) samples per span, from
     its start (the last point added at the end); returns samples (S, 3), the span of each (S,)
     and its share of the span (S,)."""
     padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
-    samples, spans, shares = [], [], []
+    samples: list[np.ndarray] = []
+    spans: list[np.ndarray | list[int]] = []
+    shares: list[np.ndarray | list[float]] = []
     for span in range(len(points) - 1):
         p0, p1, p2, p3 = padded[span:span + 4]
         t0 = 0.0
-        t1 = t0 + max(np.linalg.norm(p1 - p0), 1e-9) ** 0.5
-        t2 = t1 + max(np.linalg.norm(p2 - p1), 1e-9) ** 0.5
-        t3 = t2 + max(np.linalg.norm(p3 - p2), 1e-9) ** 0.5
+        t1 = t0 + max(float(np.linalg.norm(p1 - p0)), 1e-9) ** 0.5
+        t2 = t1 + max(float(np.linalg.norm(p2 - p1)), 1e-9) ** 0.5
+        t3 = t2 + max(float(np.linalg.norm(p3 - p2)), 1e-9) ** 0.5
         u = np.arange(count[span]) / count[span]
         t = (t1 + u * (t2 - t1))[:, None]
         a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
@@ -393,10 +402,10 @@ def _sweep(stations: list[_Station], around: int, joint_count: int,
                             np.stack([a_next, b_next, b], -1).reshape(-1, 3)])
     start_pole, end_pole = rings * around, rings * around + 1
     first, last = index[0], index[-1]
-    caps = np.concatenate([
+    cap_triangles = np.concatenate([
         np.stack([np.full(around, start_pole), np.roll(first, -1), first], -1),
         np.stack([last, np.roll(last, -1), np.full(around, end_pole)], -1)])
-    return points, vertex_weights, np.concatenate([sides, caps])
+    return points, vertex_weights, np.concatenate([sides, cap_triangles])
 
 
 def _frames(line: np.ndarray, section: np.ndarray) -> tuple[np.ndarray, ...]:
