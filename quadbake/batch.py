@@ -145,7 +145,8 @@ def family(speeds: list[float] | None, turns: list[float] | None,
            slopes: list[float] | None) -> tuple[Variant, ...]:
     """Every combination of the values given, each named for the values of the lists that
     have several (`speed_3p5_turn_l30`); one unnamed Variant where none has."""
-    lists = {"speed": speeds or [None], "turn": turns or [None], "slope": slopes or [None]}
+    lists: dict[str, list[float] | list[None]] = {
+        "speed": speeds or [None], "turn": turns or [None], "slope": slopes or [None]}
     for name, values in lists.items():
         if len(set(values)) != len(values):
             raise QuadbakeError(f"names a value twice: {','.join(f'{v:g}' for v in values)}",
@@ -156,9 +157,10 @@ def family(speeds: list[float] | None, turns: list[float] | None,
                  for values in (dict(zip(lists, chosen)) for chosen in product(*lists.values())))
 
 
-def _value_name(what: str, value: float) -> str:
+def _value_name(what: str, value: float | None) -> str:
     """A family member's name part: turn_l30 (left) or turn_r30, slope_up8 or slope_down8,
     speed_3p5; `p` for the point, which engines' asset names do not take."""
+    assert value is not None  # only a list of several values names its members
     number = f"{abs(value):g}".replace(".", "p")
     if what == "turn":
         return f"turn_{'l' if value > 0 else 'r' if value < 0 else ''}{number}"
@@ -381,6 +383,7 @@ def write_output(baked: BakedJob, output: tuple[Path, str],
     path, name = output
     clips = baked.reduced if baked.reduced is not None and export.FORMATS[name].several_clips \
         else baked.clips
+    assert baked.skeleton is not None  # written only once baked
     try:
         export.write(path, baked.skeleton, list(clips), name, options)
     except QuadbakeError as error:

@@ -321,7 +321,7 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
         raise click.UsageError("missing -o/--output (a file such as horse.glb, or a folder/)")
     _check_report(report)
     with ExitStack() as stack:
-        bars = []  # a batch's progress bar on stderr, made when its first gait is done
+        bars: list = []  # a batch's progress bar on stderr, made when its first gait is done
 
         def show(outcome, finished: int, total: int) -> None:
             if total > 1:

@@ -13,13 +13,14 @@ import os
 import signal
 import sys
 import threading
+from collections.abc import Iterator
 from contextlib import contextmanager
 
 STOPPING = {signal.SIGINT, signal.SIGTERM}
 
 
 @contextmanager
-def held():
+def held() -> Iterator[None]:
     """Within: Ctrl-C and SIGTERM wait, and arrive as the block ends.
 
     They are blocked in this thread, so that a process forked within starts with one pending
@@ -40,7 +41,7 @@ def held():
     finally:
         for number, handler in handlers.items():
             signal.signal(number, signal.SIG_DFL if handler is None else handler)
-        if can_block:
+        if mask is not None:  # it could block
             signal.pthread_sigmask(signal.SIG_SETMASK, mask)  # a pending one arrives now
         for number in noted:
             signal.raise_signal(number)

@@ -18,7 +18,7 @@ import numpy as np
 
 from .errors import QuadbakeError
 from .model import layers, procedural
-from .model.spec import GaitSpec, Sequence
+from .model.spec import GaitSpec, Keys, Sequence
 from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
@@ -415,7 +415,8 @@ class _Keys:
 
     def __init__(self, joints: int):
         self.count = 0
-        self.arrays = (np.empty(0), np.empty((0, joints, 3)), np.empty((0, joints, 4)))
+        self.arrays: tuple[np.ndarray, ...] = (np.empty(0), np.empty((0, joints, 3)),
+                                               np.empty((0, joints, 4)))
 
     def append(self, *parts: np.ndarray, expected: int) -> None:
         needed = self.count + len(parts[0])
@@ -482,6 +483,7 @@ def bake(gait: GaitSpec | Sequence, skeleton: Skeleton, settings: Settings) -> B
     hoof needs it; its report measures what came out. A retargeted skeleton is baked on its
     canonical one and the clips carried onto its own joints."""
     if isinstance(skeleton, Retargeted):
+        assert skeleton.canonical is not None
         played = bake(gait, skeleton.canonical, settings)
         base = None if played.base is None else to_rig(skeleton, played.base)
         clip = to_rig(skeleton, played.clip, played.track.layer(played.clip.times))
@@ -587,6 +589,7 @@ def _clip(track: Track, skeleton: Skeleton, times: np.ndarray, result: Pose,
         if track.pivot:  # its speed is its hooves' round the pivot: it stands
             metadata.update(speed_m_s=0.0, stride_length_m=0.0)
         if track.path is not None:
+            assert not isinstance(spec.turn, Keys) and not isinstance(spec.slope, Keys)  # steady
             metadata.update(turn_deg_s=float(np.degrees(spec.turn)),
                             slope_deg=float(np.degrees(spec.slope)))
     else:

@@ -80,8 +80,8 @@ def _bench(block: dict, key: str):
 def _from(order: list, published: list | None) -> list:
     """A measured footfall order (groups of legs), told from the leg the published one starts
     at, where it has one: the same cycle reads the same."""
-    first = published[0] if published else None
-    first = first if isinstance(first, list) else [first]
+    head = published[0] if published else None
+    first: list = head if isinstance(head, list) else [head]
     groups = [group if len(group) > 1 else group[0] for group in order]
     starts = [i for i, group in enumerate(order) if sorted(group) == sorted(first)]
     return groups[starts[0]:] + groups[:starts[0]] if starts else groups

@@ -260,6 +260,7 @@ def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None =
             raise reader.fail(f"missing; expected all four legs: {', '.join(LEG_NAMES)}",
                               top["legs"], f"legs.{leg}")
         parts["legs"][leg] = chain(f"legs.{leg}", legs[leg])
+    assert parents_of is not None  # load passes the rig's own
     _check_map(reader, top, parts, names, parents_of)
     contact = "mesh"
     if "contact" in top and top["contact"].value != "mesh":
@@ -479,6 +480,7 @@ def body(skeleton: Retargeted) -> Body:
     joint's placed rest transform where the file's rest pose is its bind pose)."""
     from ..export.gltf import accessor_values, open_document
     user = skeleton.rig_file
+    assert isinstance(user, UserRig)
     path = user.path
     document, blob = open_document(path)
     skin = document.skins[0]

@@ -72,7 +72,7 @@ def in_plane(vectors: np.ndarray) -> np.ndarray:
     return vectors[..., 1] + 1j * vectors[..., 2]
 
 
-def wrap(angle: np.ndarray) -> np.ndarray:
+def wrap(angle: np.ndarray | float) -> np.ndarray:
     """Angles into (-pi, pi]."""
     return np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
 
@@ -273,8 +273,9 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     return local, ~reached
 
 
-def _blade_swing(reach: np.ndarray, blade: complex, working: np.ndarray, longest: np.ndarray,
-                 rest_reach: complex, size: float = 1.0) -> np.ndarray:
+def _blade_swing(reach: np.ndarray, blade: complex | np.ndarray, working: np.ndarray,
+                 longest: np.ndarray, rest_reach: complex | np.ndarray,
+                 size: float = 1.0) -> np.ndarray:
     """The shoulder blade's swing (F,) rad about its top that puts a virtual leg below it, from
     the point of shoulder, on `reach` (complex (F,), from the blade's top in its parent's leg
     plane): a two-segment solve of the blade and a virtual segment, pointing the way the leg

@@ -64,7 +64,7 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
     landing = np.flatnonzero(np.any(first_down != last_down, axis=1))
-    plays = [(slice(None), along) for along in played_at]
+    plays: list[tuple[slice | np.ndarray, float]] = [(slice(None), along) for along in played_at]
     if len(landing):
         plays += [(landing, along) for along in also_where_landing]
     for which, along in plays:

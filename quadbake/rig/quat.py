@@ -41,21 +41,21 @@ def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
                      vz + w * tz + x * ty - y * tx], axis=-1)
 
 
-def about_axis(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+def about_axis(axis: np.ndarray, angle: np.ndarray | float) -> np.ndarray:
     """Rotation by `angle` radians (...) about the unit `axis` (3,) or axes (..., 3)."""
     half = 0.5 * np.asarray(angle, dtype=float)[..., None]
     return np.concatenate([np.sin(half) * np.asarray(axis, dtype=float), np.cos(half)], axis=-1)
 
 
-def about_x(angle: np.ndarray) -> np.ndarray:
+def about_x(angle: np.ndarray | float) -> np.ndarray:
     return about_axis(np.array([1.0, 0.0, 0.0]), angle)
 
 
-def about_y(angle: np.ndarray) -> np.ndarray:
+def about_y(angle: np.ndarray | float) -> np.ndarray:
     return about_axis(np.array([0.0, 1.0, 0.0]), angle)
 
 
-def about_z(angle: np.ndarray) -> np.ndarray:
+def about_z(angle: np.ndarray | float) -> np.ndarray:
     return about_axis(np.array([0.0, 0.0, 1.0]), angle)
 
 

@@ -17,7 +17,9 @@ canonical one), so the clip plays between keys exactly as the canonical one does
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -191,9 +193,10 @@ def check_leg(points: np.ndarray, leg: LegChain, names: tuple[str, ...],
 
 
 def to_rig(skeleton: Retargeted, clip: Clip,
-           layer: list[tuple[object, np.ndarray]] = ()) -> Clip:
+           layer: Sequence[tuple[Any, np.ndarray]] = ()) -> Clip:
     """A clip of the canonical skeleton carried onto the template's own joints; then the
     animator's layer entries (entry, weight (K,)) on joints the model does not drive."""
+    assert skeleton.canonical is not None and skeleton.canonical.layer_aliases is not None
     canonical = skeleton.canonical
     world_positions, world_rotations = forward_kinematics(
         canonical.parents, clip.local_translations, clip.local_rotations)
