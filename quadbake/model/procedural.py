@@ -51,7 +51,7 @@ def _column(values: np.ndarray) -> np.ndarray:
     return np.asarray(values)[:, None]
 
 
-def spine_swing(values: GaitSpec, cycles: np.ndarray, joints: int) -> np.ndarray:
+def spine_swing(values: GaitSpec[np.ndarray], cycles: np.ndarray, joints: int) -> np.ndarray:
     """Eq. (1) per spine joint: S_sw = sin(tf * M_freq * C_error) * M_osc, as yaw (F, joints) rad.
 
     cycles: (F,) the swing's cycles (C_error per stride). Joint k lags k * wave_lag strides behind
@@ -61,21 +61,21 @@ def spine_swing(values: GaitSpec, cycles: np.ndarray, joints: int) -> np.ndarray
     return _column(values.spine_swing) * np.sin(TAU * (_column(cycles) - lag))
 
 
-def spine_flex(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
+def spine_flex(values: GaitSpec[np.ndarray], cycles: np.ndarray) -> np.ndarray:
     """Eq. (1) in the sagittal plane: flexion (F,) rad of every spine joint, back rounded
     positive, most rounded at flex_phase."""
     shift = values.spine_flexes_per_stride * values.spine_flex_phase
     return values.spine_flex * np.cos(TAU * (cycles - shift))
 
 
-def spine_stretch(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
+def spine_stretch(values: GaitSpec[np.ndarray], cycles: np.ndarray) -> np.ndarray:
     """The chest's travel (F,) m along the body with the back's flexion: stretch_m forward as
     the back is most extended, as far back as it is most rounded (spine_flex's phase)."""
     shift = values.spine_flexes_per_stride * values.spine_flex_phase
     return -values.spine_stretch * np.cos(TAU * (cycles - shift))
 
 
-def head_nod(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
+def head_nod(values: GaitSpec[np.ndarray], cycles: np.ndarray) -> np.ndarray:
     """Eq. (2) for the head and neck: nod (F,) rad, head down positive.
 
     sin(tf * M_freq * J_error) shifted a quarter period so that nod_phase is the lowest point.
@@ -84,31 +84,31 @@ def head_nod(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
     return values.nod * np.sin(TAU * (cycles - shift) + 0.5 * np.pi)
 
 
-def tail_swing(values: GaitSpec, cycles: np.ndarray, joints: int) -> np.ndarray:
+def tail_swing(values: GaitSpec[np.ndarray], cycles: np.ndarray, joints: int) -> np.ndarray:
     """Eq. (2) for the tail, per tail joint: yaw (F, joints) rad, a wave travelling to the tip."""
     lag = _column(values.tail_wave_lag) * np.arange(joints)
     return _column(values.tail_swing_amplitude) * np.sin(TAU * (_column(cycles) - lag))
 
 
-def sternum_offset(values: GaitSpec, stride_phase: np.ndarray) -> np.ndarray:
+def sternum_offset(values: GaitSpec[np.ndarray], stride_phase: np.ndarray) -> np.ndarray:
     """Eq. (4): LegSternum.tZ = cos(tf * M_freq - pi/4) * L_osc * C_error + J_error, (F,) m."""
     return (np.cos(TAU * stride_phase - 0.25 * np.pi) * values.sternum_l_osc
             * values.sternum_c_error + values.sternum_j_error)
 
 
-def trunk_bounce(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
+def trunk_bounce(values: GaitSpec[np.ndarray], cycles: np.ndarray) -> np.ndarray:
     """Bounce: the trunk's height change (F,) m, lowest at bounce_phase."""
     shift = values.bounces_per_stride * values.bounce_phase
     return -values.bounce * np.cos(TAU * (cycles - shift))
 
 
-def trunk_pitch(values: GaitSpec, cycles: np.ndarray) -> np.ndarray:
+def trunk_pitch(values: GaitSpec[np.ndarray], cycles: np.ndarray) -> np.ndarray:
     """Trunk pitch (F,) rad, nose down positive, furthest down at pitch_phase."""
     shift = values.pitches_per_stride * values.pitch_phase
     return values.pitch * np.cos(TAU * (cycles - shift))
 
 
-def body_curvature(values: GaitSpec, trunk_length: float) -> np.ndarray:
+def body_curvature(values: GaitSpec[np.ndarray], trunk_length: float) -> np.ndarray:
     """The curvature (F,) 1/m (left +) of the arc the body bends along: its path's, turn /
     speed, rounded off below MOST_TRUNK_BEND over `trunk_length` m."""
     path = values.turn / np.maximum(values.speed, 1e-9)
@@ -116,7 +116,7 @@ def body_curvature(values: GaitSpec, trunk_length: float) -> np.ndarray:
     return most * np.tanh(path / most)
 
 
-def turn_lean(values: GaitSpec) -> np.ndarray:
+def turn_lean(values: GaitSpec[np.ndarray]) -> np.ndarray:
     """How far (F,) rad the body leans into its turn, left +: lean_share of the angle whose
     tangent is the turn's centripetal acceleration, speed x rate, over g, which keeps the
     body's weight and its pull round the turn in line with the legs."""
@@ -130,13 +130,13 @@ def turn_lean(values: GaitSpec) -> np.ndarray:
 STANCE_REACH_SHARE = 0.75
 
 
-def stance_reach(values: GaitSpec) -> np.ndarray:
+def stance_reach(values: GaitSpec[np.ndarray]) -> np.ndarray:
     """(F,) m: STANCE_REACH_SHARE of the longest stance's travel, speed x duty / frequency."""
     duty = np.max(np.stack([leg.duty_factor for leg in values.legs]), axis=0)
     return STANCE_REACH_SHARE * (values.speed * duty / np.maximum(values.stride_frequency, 1e-9))
 
 
-def slope_crouch(values: GaitSpec, slope: np.ndarray) -> np.ndarray:
+def slope_crouch(values: GaitSpec[np.ndarray], slope: np.ndarray) -> np.ndarray:
     """How far (F,) m the trunk is carried lower on ground of `slope` (F,) rad: by as much as
     the ground falls over a leg's stance_reach, so the leg that reaches down the slope (a fore
     hoof landing ahead downhill, a hind hoof leaving behind uphill) still reaches it."""
@@ -266,7 +266,7 @@ def swing_bump(progress: np.ndarray) -> np.ndarray:
     return lift_arc(progress) ** 2
 
 
-def toe_targets(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.ndarray:
+def toe_targets(values: GaitSpec[np.ndarray], cycle: LegCycle, rest_toes: np.ndarray) -> np.ndarray:
     """World toe positions (F, L, 3) m: planted where they landed, a smooth arc between.
 
     rest_toes (L, 3): the toes' model-space rest positions.
@@ -279,12 +279,12 @@ def toe_targets(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray) -> np.
     return np.stack([lateral, height, forward], axis=-1)
 
 
-def _hoof_flex(values: GaitSpec, is_fore: np.ndarray) -> np.ndarray:
+def _hoof_flex(values: GaitSpec[np.ndarray], is_fore: np.ndarray) -> np.ndarray:
     """(F, L) rad: each leg's swing flexion of pastern and hoof, fore or hind."""
     return np.where(is_fore, _column(values.hoof_flex), _column(values.hind_hoof_flex))
 
 
-def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: np.ndarray,
+def blade_aim(values: GaitSpec[np.ndarray], cycle: LegCycle, rest_toes: np.ndarray, travel: np.ndarray,
               toes: np.ndarray, pitch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Where each fore leg's shoulder blade aims the leg below it: (toe (F, L, 3) world m, hoof
     pitch (F, L) rad). In stance, the hoof itself. In swing, a point on the ground that moves
@@ -313,7 +313,7 @@ def blade_aim(values: GaitSpec, cycle: LegCycle, rest_toes: np.ndarray, travel: 
             np.where(in_stance, pitch, swinging_pitch))
 
 
-def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+def hoof_pitch(values: GaitSpec[np.ndarray], cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Pastern and hoof pitch (F, L) rad: flat in stance, breaking over the toe before lift-off,
     flexed toe-back in swing, flat again at landing."""
     share = np.where(is_fore, _column(values.breakover_share),
@@ -327,7 +327,7 @@ def hoof_pitch(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nda
     return np.where(cycle.in_stance, stance, swing)
 
 
-def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+def carpus_flex(values: GaitSpec[np.ndarray], cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """Fore knee flexion (F, L) rad: straight in stance until the hoof breaks over, then
     folding (it has begun as the hoof lifts), most folded at SWING_PEAK of the swing, straight
     again at landing; 0 for hind legs."""
@@ -342,13 +342,13 @@ def carpus_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.nd
     return np.where(is_fore, _column(values.carpus_flex) * cycle.lifting * fold, 0.0)
 
 
-def coffin_flex(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+def coffin_flex(values: GaitSpec[np.ndarray], cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """The hoof's own flexion on the pastern (F, L) rad: a third of the swing flexion."""
     return (_hoof_flex(values, is_fore) / 3.0 * cycle.lifting
             * swing_bump(cycle.swing_progress))
 
 
-def hock_extension(values: GaitSpec, cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
+def hock_extension(values: GaitSpec[np.ndarray], cycle: LegCycle, is_fore: np.ndarray) -> np.ndarray:
     """The hock's own extension (F, L) rad, beyond its coupling to the stifle: hock_drive
     flexed at landing, extending through the stance (a half cosine, so it starts and ends at
     rest) to hock_drive extended at lift-off, and back over the swing; 0 for fore legs and for
