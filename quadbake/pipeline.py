@@ -22,8 +22,8 @@ from .model.spec import GaitSpec, Sequence
 from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
-from .rig.kinematics import forward_kinematics, solve_legs, wrap
-from .rig.legs import LEG_NAMES
+from .rig.kinematics import forward_kinematics, sole_lift, solve_legs, wrap
+from .rig.legs import LEG_NAMES, foot_carrier
 from .rig.ground import LEVEL
 from .rig.playback import hoof_strays
 from .rig.retarget import Retargeted, to_rig
@@ -118,6 +118,10 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     rest_toes = rest_positions[skeleton.hoof_joints]
     toes = procedural.toe_targets(values, cycle, rest_toes)
     hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
+    coffin_flex = procedural.coffin_flex(values, cycle, is_fore)
+    if skeleton.soles is not None:  # a rig's feet turn on their soles, not about a point
+        toes = _on_soles(skeleton, toes, quat.multiply(quat.about_x(hoof_pitch),
+                                                       quat.about_x(coffin_flex)), pitched=True)
     aimed_toes, aimed_pitch = procedural.blade_aim(
         values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
     hoof_yaw = aimed_yaw = twist = None
@@ -133,16 +137,60 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
         twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
-    leg_rotations, unreached = solve_legs(
-        skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
-        blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
-        carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
-        coffin_flex=procedural.coffin_flex(values, cycle, is_fore), hoof_yaw=hoof_yaw,
-        leg_twist=twist, hock_extension=procedural.hock_extension(values, cycle, is_fore))
+    def solved(toes: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
+        return solve_legs(
+            skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
+            blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
+            carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
+            coffin_flex=coffin_flex, hoof_yaw=hoof_yaw, leg_twist=twist,
+            hock_extension=procedural.hock_extension(values, cycle, is_fore))
+
+    leg_rotations, unreached = solved(toes)
+    if skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs):
+        # A 2-bone leg's foot turns with its lower bone, which the solve sets: lifted by what
+        # it sank, the bone turns a few thousandths of a radian less, and is solved again.
+        turns = np.stack([_world_turn(skeleton, body_rotations, leg_rotations,
+                                      leg.joint(foot_carrier(leg))) for leg in skeleton.legs],
+                         axis=1)
+        if path is not None:  # relative to the ground under the foot
+            turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
+                quat.conjugate(quat.about_y(hoof_yaw)), turns))
+        toes = _on_soles(skeleton, toes, turns, pitched=False)
+        leg_rotations, unreached = solved(toes)
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
+
+
+def _on_soles(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray,
+              pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) raised so that no point of a foot's sole (Skeleton.soles) goes
+    below the ground, with the feet turned by `turns` (F, L, 4) from their rest, relative to
+    the ground: of the feet that turn with the contact's joint (`pitched`), or of the 2-bone
+    legs' feet. The height above the ground is the targets' own y (before a path places
+    them; after, on slopes of some degrees, the ground's normal is within a per cent of it)."""
+    raised = toes.copy()
+    for index, leg in enumerate(skeleton.legs):
+        if leg.two_bone == pitched:
+            continue
+        raised[:, index, 1] += sole_lift(skeleton.soles[index], turns[:, index],
+                                         toes[:, index, 1])
+    return raised
+
+
+def _world_turn(skeleton: Skeleton, body_rotations: np.ndarray,
+                leg_rotations: dict[int, np.ndarray], joint: int) -> np.ndarray:
+    """(F, 4) the world rotation of a leg joint of a canonical skeleton (no rest rotations):
+    the body's above the leg, then each solved joint's down to it."""
+    chain = []
+    while joint in leg_rotations:
+        chain.append(joint)
+        joint = int(skeleton.parents[joint])
+    world = body_rotations[:, joint]
+    for below in reversed(chain):
+        world = quat.multiply(world, leg_rotations[below])
+    return world
 
 
 def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray, height: np.ndarray,
@@ -245,7 +293,8 @@ class BakeResult:
         slip, toes below the ground, duty factors off the published ones, an open loop,
         hooves straying between keys (between whole frames alone where `frames_only`: BVH)."""
         if self.played is not None:
-            return self.played.warnings(frames_only)
+            return self.played.warnings(frames_only) + [
+                f"{self.clip.name}: {line}" for line in self._soles[1]]
         from .analysis.trouble import bake_trouble
         return bake_trouble(self.clip, self.skeleton, self.unreached, self.between_keys_m,
                             self.frames_per_stride, frames_only)
@@ -255,10 +304,26 @@ class BakeResult:
         """The `--report` entry of this clip: asked beside measured (analysis/report.py).
         Measured when first read: measuring costs more than baking."""
         if self.played is not None:
-            return {**self.played.report, "skeleton": self.skeleton.name}
+            report = {**self.played.report, "skeleton": self.skeleton.name}
+            lowest, _ = self._soles
+            if lowest:  # a rig file's feet: how low their mesh goes, not their contacts
+                report["legs"] = {name: {**leg, "lowest_toe_height_m": lowest[name]}
+                                  for name, leg in report["legs"].items()}
+                report["lowest_hoof_height_m"] = min(lowest.values())
+            return report
         from .analysis.report import bake_report
         return bake_report(self.track, self.skeleton, self.clip, self.frames_per_stride,
                            self.unreached)
+
+    @cached_property
+    def _soles(self) -> tuple[dict[str, float], list[str]]:
+        """Of a bake onto a rig file: per leg the lowest its foot's skinned mesh goes, and a
+        line per foot that sinks (analysis/soles.py); nothing for quadbake's own skeletons."""
+        feet = getattr(self.skeleton, "feet", None)
+        if feet is None:
+            return {}, []
+        from .analysis.soles import sinking
+        return sinking(self.skeleton, feet, self.clip)
 
     @property
     def clips(self) -> list[Clip]:

@@ -46,9 +46,10 @@ import numpy as np
 
 from ..errors import QuadbakeError
 from ..rig import quat
-from ..rig.body import Body, Material, SkinnedMesh
+from ..rig.body import Body, FootMesh, Material, SkinnedMesh
 from ..rig.clip import frozen
-from ..rig.legs import FORE_CHAIN, HIND_CHAIN, LEG_NAMES
+from ..rig.legs import (FEWEST_JOINTS, FORE_CHAIN, HIND_CHAIN, LEG_NAMES, MOST_JOINTS,
+                        role_joints)
 from ..rig.retarget import Retargeted, Unfit, retargeted
 from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
 from .yaml_reader import Field, Reader, read_yaml
@@ -163,9 +164,10 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
     for leg_name in LEG_NAMES:
         chain = [index[name] for name in parts["legs"][leg_name]]
         legs.append(_roles(leg_name, chain, placed, names, reader))
+    vertices = _rest_vertices(document, blob, skin, joints, placed, placed_rotations, scale,
+                              path, accessor_values)
     contacts_placed = np.array([_contact_point(
-        leg, contact, placed, placed_rotations, document, blob, skin, joints, path,
-        accessor_values, scale) for leg in legs])
+        leg, contact, placed, placed_rotations, vertices, skin, joints, path) for leg in legs])
     # The ground at the lowest contact: the others keep their heights above it (Rigify's hind
     # soles stand 3 mm above the fore ones at rest), and the legs reach down to it in stance.
     ground = float(contacts_placed[:, 1].min())
@@ -193,7 +195,7 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         else:
             offsets[joint + 1] = scale * local[joint][0]
             rests[joint + 1] = local[joint][1]
-    shifted = [LegChain(leg.name, leg.is_fore, tuple(j + 1 for j in leg.joints)) for leg in legs]
+    shifted = [replace(leg, joints=tuple(j + 1 for j in leg.joints)) for leg in legs]
     contacts = np.array([quat.rotate(quat.conjugate(placed_rotations[leg.joints[-1]]),
                                      point - placed[leg.joints[-1]])
                          for leg, point in zip(legs, contacts_placed)])
@@ -209,11 +211,18 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         spine=tuple(index[name] + 1 for name in parts["spine"]),
         neck=tuple(index[name] + 1 for name in parts["neck"]), head=head + 1,
         tail=tuple(index[name] + 1 for name in parts.get("tail") or ()), legs=tuple(shifted))
+    feet = tuple(_foot(leg, vertices, skin, joints, parents) for leg in legs)
+    soles = None if not isinstance(contact, str) else tuple(
+        _sole(foot, point + origin, hips) for foot, point in zip(feet, contacts_placed))
+    # The feet in the placed skeleton's model space, where its clips put them.
+    feet = tuple(replace(foot, rest=frozen(foot.rest - origin)) for foot in feet)
     try:
-        skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1])
+        skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1],
+                              soles=soles)
     except Unfit as unfit:
         raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
-    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift))
+    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift),
+                   feet=feet)
 
 
 def _map(path: Path, map_path: Path | None, names: list[str], hint: str | None = None,
@@ -374,28 +383,59 @@ def _recognised(path: Path, names: list[str], hint: str | None = None):
 
 def _roles(leg_name: str, chain: list[int], placed: np.ndarray, names: list[str],
            reader: Reader | None) -> LegChain:
-    """A leg's chain matched to its roles: split bones dropped, then from both ends."""
+    """A leg's chain matched to its roles: split bones dropped, then by how many joints remain
+    and whether a fore leg has a shoulder blade (rig/legs.role_joints)."""
     is_fore = leg_name.startswith("front")
     kept = [chain[0]]
     for joint in chain[1:]:
         if not _splits(names[joint], names[kept[-1]]):
             kept.append(joint)
-    roles = FORE_CHAIN if is_fore else HIND_CHAIN
-    fewest = len(roles) - 2
-    if not fewest <= len(kept) <= len(roles):
+    has_blade = is_fore and _has_blade(kept, placed, names)
+    below = kept[1:] if has_blade else kept
+    heights = placed[below, 1] - placed[below[-1], 1]
+    # The wrist or ankle of a leg of 4 below its girdle, on the ground: a sole, not a cannon.
+    plantigrade = len(below) == 4 and heights[2] < PLANTIGRADE_SHARE * heights[0]
+    try:
+        return LegChain(leg_name, is_fore, role_joints(kept, is_fore, has_blade, plantigrade),
+                        two_bone=len(below) == 2)
+    except ValueError:
+        roles = FORE_CHAIN if is_fore else HIND_CHAIN
+        most = MOST_JOINTS if is_fore else MOST_JOINTS - 1
         raise QuadbakeError(
-            f"legs.{leg_name} has {len(kept)} joints once its split bones are set aside; "
-            f"expected {fewest} to {len(roles)} from the {roles[0]} down: {', '.join(roles)}",
-            file=reader.file if reader else None, key=f"legs.{leg_name}")
-    if len(kept) == len(roles):
-        joints = kept
-    elif len(kept) == len(roles) - 1:  # no carpal or tarsal block
-        block = roles.index("cannon")
-        joints = kept[:block] + [kept[block - 1]] + kept[block:]
-    else:  # and the last joint is the digits' (or pastern's), its contact on its bone
-        block = roles.index("cannon")
-        joints = kept[:block] + [kept[block - 1]] + kept[block:] + [kept[-1]]
-    return LegChain(leg_name, is_fore, tuple(joints))
+            f"legs.{leg_name} has {len(kept)} joints once its split bones are set aside"
+            + (", counting its shoulder blade" if has_blade else "")
+            + f"; expected {FEWEST_JOINTS + has_blade} to {most} from the "
+            f"{'shoulder blade or upper arm' if is_fore else 'thigh'} down "
+            f"(roles: {', '.join(roles)})",
+            file=reader.file if reader else None, key=f"legs.{leg_name}") from None
+
+
+# A fore chain's first joint is a shoulder blade when it is named as one (a Biped's clavicle
+# plays the blade's part) or, unnamed, when its bone runs down and forward to the point of
+# shoulder: a blade slopes forward, an upper arm back to the elbow.
+_BLADE_NAME = re.compile(r"scapula|shoulder|clavicle|collar|blade", re.IGNORECASE)
+_UPPER_ARM_NAME = re.compile(r"upper_?arm|humerus|arm_?upper|front_?thigh", re.IGNORECASE)
+BLADE_FORWARD_SHARE = 0.3  # of the bone's length, forward of its top
+# A wrist or ankle lower than this share of its leg's root over the leg's last joint stands on
+# the ground (a bear's heel stands at 2-5 %); a digitigrade hock or carpus stands at 20-30 %.
+PLANTIGRADE_SHARE = 0.12
+
+
+def _has_blade(kept: list[int], placed: np.ndarray, names: list[str]) -> bool:
+    """Does a fore leg's chain (split bones set aside) start with a shoulder blade? Always at
+    five joints or more (Rigify's and quadbake's own legs), else by its name, else by the way its
+    first bone runs in the placed rig (facing +Z)."""
+    if len(kept) >= 5:
+        return True
+    if len(kept) < 3:
+        return False
+    name = names[kept[0]]
+    if _BLADE_NAME.search(name):
+        return True
+    if _UPPER_ARM_NAME.search(name):
+        return False
+    bone = placed[kept[1]] - placed[kept[0]]
+    return bool(bone[2] > BLADE_FORWARD_SHARE * np.linalg.norm(bone) and bone[1] < 0.0)
 
 
 def _splits(name: str, above: str) -> bool:
@@ -405,37 +445,114 @@ def _splits(name: str, above: str) -> bool:
     return numbered != name and numbered == above
 
 
-def _contact_point(leg: LegChain, contact, placed, placed_rotations, document, blob, skin,
-                   joints, path, accessor_values, scale) -> np.ndarray:
+@dataclass(frozen=True)
+class _Vertices:
+    """Every skinned vertex of a rig file at rest, placed: points (V, 3) m where the rest pose
+    puts it (every influence set, JOINTS_n and WEIGHTS_n, as glTF skins); weights (V, S) its
+    share of each skin slot (rows sum to 1, or 0 for a vertex no joint moves); offsets
+    (S, V, 3) m, where it stands in each slot's joint frame (its inverse bind matrix, scaled)."""
+
+    points: np.ndarray
+    weights: np.ndarray
+    offsets: np.ndarray
+
+
+def _rest_vertices(document, blob, skin, joints: list[int], placed: np.ndarray,
+                   placed_rotations: np.ndarray, scale: float, path: Path,
+                   accessor_values) -> _Vertices:
+    """The file's skinned vertices where the rig's rest pose puts them (_Vertices)."""
+    inverse = _inverse_binds(document, blob, skin, path)  # (S, 4, 4), file units
+    slots = np.array([joints.index(node) for node in skin.joints])
+    positions = []
+    shares = []
+    for _, _, primitive in _skinned_primitives(document, skin):
+        attributes = primitive.attributes
+        points = accessor_values(document, blob, attributes.POSITION, path)
+        weight = np.zeros((len(points), len(skin.joints)))
+        for number in range(8):
+            influences = getattr(attributes, f"JOINTS_{number}", None)
+            weights = getattr(attributes, f"WEIGHTS_{number}", None)
+            if influences is None or weights is None:
+                break
+            slot = accessor_values(document, blob, influences, path).astype(int)
+            if slot.max(initial=0) >= len(skin.joints):
+                raise QuadbakeError(f"a mesh names joint {int(slot.max())} of a skin of "
+                                    f"{len(skin.joints)}; expected JOINTS_{number} within the "
+                                    "skin", file=str(path))
+            np.add.at(weight, (np.arange(len(slot))[:, None], slot),
+                      accessor_values(document, blob, weights, path))
+        total = weight.sum(axis=1, keepdims=True)
+        positions.append(points)
+        shares.append(np.divide(weight, total, out=np.zeros_like(weight), where=total > 0.0))
+    if not positions:
+        empty = np.zeros((0, 3))
+        return _Vertices(empty, np.zeros((0, len(skin.joints))), np.zeros((len(slots), 0, 3)))
+    points, weights = np.concatenate(positions), np.concatenate(shares)
+    # Each influence: the inverse bind matrix takes the vertex into its joint's frame (file
+    # units); the joint's rest transform, placed, carries it on into quadbake's frame (m).
+    offsets = scale * (np.einsum("sab,vb->sva", inverse[:, :3, :3], points)
+                       + inverse[:, None, :3, 3])
+    moved = placed[slots][:, None] + quat.rotate(placed_rotations[slots][:, None], offsets)
+    return _Vertices(np.einsum("vs,sva->va", weights, moved), weights, offsets)
+
+
+def _foot(leg: LegChain, vertices: _Vertices, skin, joints: list[int],
+          parents: list[int]) -> FootMesh:
+    """The mesh of a leg's foot: the vertices whose strongest joint is its wrist or hock role,
+    one below it in the chain, or one hanging from those (a claw), each with the influences it
+    has; joints numbered as the placed skeleton's (quadbake's own root first)."""
+    roles = FORE_CHAIN if leg.is_fore else HIND_CHAIN
+    lower = set(leg.joints[roles.index("carpus" if leg.is_fore else "hock"):])
+    for joint, parent in enumerate(parents):
+        if parent in lower:
+            lower.add(joint)
+    slots = [skin.joints.index(joints[joint]) for joint in sorted(lower)]
+    mine = np.flatnonzero(np.isin(np.argmax(vertices.weights, axis=1), slots))
+    weights = vertices.weights[mine]
+    widest = max(1, int((weights > 0.0).sum(axis=1).max(initial=1)))
+    strongest = np.argsort(-weights, axis=1, kind="stable")[:, :widest]  # (V, K) slots
+    kept = np.take_along_axis(weights, strongest, axis=1)
+    skeleton_joints = np.array([joints.index(node) + 1 for node in skin.joints])
+    return FootMesh(
+        offsets=frozen(vertices.offsets[strongest, mine[:, None]]),
+        joints=frozen(np.where(kept > 0.0, skeleton_joints[strongest], 0)),
+        weights=frozen(kept / np.maximum(kept.sum(axis=1, keepdims=True), 1e-12)),
+        rest=frozen(vertices.points[mine]))
+
+
+# A foot's points that may meet the ground as it turns: those of its mesh up to this share of
+# the hip height above its contact at rest.
+SOLE_SHARE = 0.25
+
+
+def _sole(foot: FootMesh, contact: np.ndarray, hips: float) -> np.ndarray:
+    """(P, 3) m: the points of a foot's mesh near the ground at rest, from its contact (placed,
+    m), each once (a box's corners are shared by its faces)."""
+    near = foot.rest[:, 1] < contact[1] + SOLE_SHARE * hips
+    return frozen(np.unique(np.round(foot.rest[near] - contact, 6), axis=0))
+
+
+def _contact_point(leg: LegChain, contact, placed, placed_rotations, vertices, skin, joints,
+                   path) -> np.ndarray:
     """Where a leg meets the ground, placed (m): an offset on its last joint, or the front of
-    the lowest of the skinned vertices its last joint moves."""
+    the lowest of the skinned vertices its last joint moves most (vertices: _rest_vertices)."""
     last = leg.joints[-1]
     if not isinstance(contact, str):
         return placed[last] + quat.rotate(placed_rotations[last], contact)
-    lowest = None
-    slot = skin.joints.index(joints[last])
-    inverse = _inverse_binds(document, blob, skin, path)[slot]
-    for _, _, primitive in _skinned_primitives(document, skin):
-        attributes = primitive.attributes
-        positions = accessor_values(document, blob, attributes.POSITION, path)
-        influences = accessor_values(document, blob, attributes.JOINTS_0, path).astype(int)
-        weights = accessor_values(document, blob, attributes.WEIGHTS_0, path)
-        weight = np.where(influences == slot, weights, 0.0).sum(axis=1)
-        moved = weight >= 0.5
-        if not moved.any():
-            continue
-        # The skin's inverse bind matrix takes a vertex into its joint's frame (file
-        # units); the joint's rest transform, placed, takes it on into quadbake's frame.
-        in_joint = (inverse[:3, :3] @ positions[moved].T).T + inverse[:3, 3]
-        points = placed[last] + scale * quat.rotate(placed_rotations[last], in_joint)
-        # The sole's front: a hoof breaks over, and a paw rolls, about its toe.
-        low = points[points[:, 1] <= points[:, 1].min() + 0.002]
-        candidate = low[low[:, 2] >= low[:, 2].max() - 0.002].mean(axis=0)
-        if lowest is None or candidate[1] < lowest[1]:
-            lowest = candidate
-    if lowest is None:
-        return placed[last]  # no mesh moves it: the joint itself
-    return lowest
+    points, weights = vertices.points, vertices.weights
+    mine = weights[:, skin.joints.index(joints[last])] >= 0.5
+    if not mine.any():
+        raise QuadbakeError(f"no skinned mesh moves {leg.name.replace('_', ' ')}'s last joint "
+                            f"(its foot); expected the mesh skinned to it, or a rig map's "
+                            "`contact: [x, y, z]` offset", file=str(path),
+                            key=f"legs.{leg.name}")
+    points = points[mine]
+    # The sole's front: a hoof breaks over, and a paw rolls, about its toe. It stands as low as
+    # the lowest vertex, so that none is below the ground while the foot stands flat.
+    lowest = points[:, 1].min()
+    low = points[points[:, 1] <= lowest + 0.002]
+    front = low[low[:, 2] >= low[:, 2].max() - 0.002].mean(axis=0)
+    return np.array([front[0], lowest, front[2]])
 
 
 def _skinned_primitives(document, skin):

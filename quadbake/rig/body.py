@@ -58,3 +58,20 @@ class Body:
     meshes: tuple[SkinnedMesh, ...]
     materials: tuple[Material, ...]
     bind_transforms: np.ndarray
+
+
+@dataclass(frozen=True)
+class FootMesh:
+    """The mesh of one foot of a rig (its vertices below the wrist or hock), as its joints
+    carry it: vertex v follows joint joints[v, k] with weight weights[v, k], standing at
+    offsets[v, k] (m) in that joint's frame, so a pose puts it at the weighted sum of each
+    joint's model transform applied to its offset (linear blend skinning, as glTF defines it).
+
+    offsets (V, K, 3) m; joints (V, K) the skeleton's joint indices; weights (V, K), summing to
+    1 a vertex (unused slots: joint 0, weight 0); rest (V, 3) m: where the rest pose puts each
+    vertex, model space."""
+
+    offsets: np.ndarray
+    joints: np.ndarray
+    weights: np.ndarray
+    rest: np.ndarray

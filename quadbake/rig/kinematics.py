@@ -50,6 +50,9 @@ BLADE_SOFT = 0.05
 # shoulder, the blade turns toward the hoof itself (fully as far beyond), so the hoof stays
 # within reach: at the gallop's top speeds, just after lift-off and before landing.
 BLADE_REACH_MARGIN = 0.01
+# A fore leg whose shoulder blade is shorter than this (m, the horse's) has none: its scapula
+# role stands on its humerus (rig/legs.role_joints), and the solve swings no blade.
+NO_BLADE = 1e-6
 
 
 def smoothstep(x: np.ndarray) -> np.ndarray:
@@ -205,6 +208,10 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         frame = body_rotations[:, skeleton.parents[scapula]]
         top = body_positions[:, scapula]
         blade = in_plane(offsets[leg.joint("humerus")])
+        if abs(blade) <= NO_BLADE * size:  # a game rig's upper arm hangs from the chest
+            local[scapula] = np.broadcast_to(quat.IDENTITY, (frames, 4))
+            parent_rotations[:, leg_index], root_positions[:, leg_index] = frame, top
+            continue
         humerus, below = (np.abs(straight_upper[:, leg_index]),
                           np.abs(straight_lower[:, leg_index]))
         working = np.abs(straight_upper[:, leg_index] + straight_lower[:, leg_index])
@@ -306,6 +313,8 @@ def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
     humerus = np.linalg.norm(offsets[leg.joint("radius")])
     radius = in_plane(offsets[leg.joint("carpus")])
     below = in_plane(offsets[leg.joint("cannon")] + offsets[leg.joint("pastern")])
+    if abs(below) == 0.0 or abs(radius) == 0.0:  # one foot bone below the wrist: no knee
+        return carpus_flex
     # Longest elbow-to-fetlock span that still lets the shoulder-elbow pair reach `needed`, with
     # a margin of 1 %: |upper + e^{i MIN_BEND} lower| >= needed.
     a = humerus
@@ -317,3 +326,14 @@ def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
     rest_bend = wrap(np.angle(below) - np.angle(radius))
     most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - rest_bend
     return np.clip(soft_min(carpus_flex, most, SOFT_ANGLE), 0.0, None)
+
+
+def sole_lift(sole: np.ndarray, rotations: np.ndarray, heights: np.ndarray) -> np.ndarray:
+    """(F,) m: how far to raise a contact so that no point of its foot's sole goes below the
+    ground. sole (P, 3) m: points from the contact, model axes at rest (Skeleton.soles);
+    rotations (F, 4): the foot's turn from its rest, relative to the ground under it;
+    heights (F,) m: the contact's own height above the ground, as targeted."""
+    if not len(sole):
+        return np.zeros(len(heights))
+    lowest = quat.rotate(rotations[:, None], sole[None])[..., 1].min(axis=1)
+    return np.maximum(0.0, -(lowest + heights))

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import quat
+from .body import FootMesh
 from .clip import Clip, frozen
 from .kinematics import forward_kinematics
 from .legs import FORE_CHAIN, HIND_CHAIN
@@ -47,6 +48,9 @@ class Retargeted(Skeleton):
     # A user's rig read from a glTF file (inputs/rig_file.UserRig): its clips are written back
     # into that file (export/gltf.write_onto), not into a file of their own.
     rig_file: object | None = None
+    # Of a user's rig: the mesh of each foot (LEG_NAMES order), which the bake's report and
+    # warnings read for how low it goes (analysis/soles.py).
+    feet: tuple[FootMesh, ...] | None = None
 
 
 class Unfit(ValueError):
@@ -58,7 +62,8 @@ class Unfit(ValueError):
 
 
 def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
-               heights: np.ndarray | None = None) -> Retargeted:
+               heights: np.ndarray | None = None,
+               soles: tuple[np.ndarray, ...] | None = None) -> Retargeted:
     """The canonical skeleton of a template `rig` (its legs' roles tagged, possibly with one
     joint for two roles where a carpal or tarsal block is missing), with contacts (L, 3) m: each
     leg's ground contact in its last joint's frame. Raises Unfit where the rest pose cannot be
@@ -68,7 +73,8 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
     rest offsets, carried on the canonical joints' frames. heights (L,) m, for a rig whose soles
     do not all stand level at rest: each contact's height above the ground (the lowest at 0),
     where its canonical contact stands (the model plants it on the ground in stance, so the
-    leg reaches down by that much); None: every contact on the ground."""
+    leg reaches down by that much); None: every contact on the ground. soles: per leg the
+    points of its foot's mesh near the ground (Skeleton.soles), for the canonical skeleton."""
     positions, rotations = rest_model_transforms(rig)
     names, parents, offsets = ["root"], [-1], [positions[0] - positions[0]]
     own = np.full(rig.joint_count, -1)
@@ -108,19 +114,23 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         previous = spine[-1] if leg.is_fore else pelvis
         chain = []
         plane = positions[leg.joints[1 if leg.is_fore else 0], 0]
+        # A 2-bone leg's roles below its knee stand at its contact: the lower bone is solved.
+        at_contact = roles.index("carpus" if leg.is_fore else "hock") if leg.two_bone \
+            else roles.index("hoof")
         for position, (role, joint) in enumerate(zip(roles, leg.joints)):
-            if role == "hoof":  # the contact, on the last joint
+            on_ground = position >= at_contact
+            if on_ground:  # the contact, on the last joint
                 point = positions[joint] + quat.rotate(rotations[joint], np.asarray(contact))
             else:
                 point = positions[joint].copy()
             if not in_plane and position > (1 if leg.is_fore else 0):
                 point[0] = plane
-            if role == "hoof" and heights is not None:  # a file's float32 leaves it off by 1e-7
+            if on_ground and heights is not None:  # a file's float32 leaves it off by 1e-7
                 point[1] = ground
             previous = add(f"{prefix}_{role}_{side}", previous, point,
-                           None if role == "hoof" or not in_plane else joint)
+                           None if on_ground or not in_plane else joint)
             chain.append(previous)
-        legs.append(LegChain(leg.name, leg.is_fore, tuple(chain)))
+        legs.append(LegChain(leg.name, leg.is_fore, tuple(chain), leg.two_bone))
         check_leg(np.array(at)[list(chain)], leg, rig.joint_names, contact, ground)
 
     rotation_from = np.zeros(rig.joint_count, dtype=np.int64)
@@ -130,8 +140,13 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         if not in_plane:
             canonical_of.update({joint: canonical for joint, canonical
                                  in zip(leg.joints, chain.joints)})
-        canonical_of[leg.joint("hoof")] = chain.joint("hoof")  # turns with the contact's joint
-    riding = {leg.joint("hoof"): chain.joint("pastern") for leg, chain in zip(rig.legs, legs)}
+        # The last joint turns with the contact's joint, and rides on the pastern (or, ending
+        # in the knee's lower bone, turns with and stands on the bone's own joint).
+        last = "radius" if leg.is_fore else "tibia"
+        canonical_of[leg.joint("hoof")] = chain.joint(last if leg.two_bone else "hoof")
+    riding = {leg.joint("hoof"): chain.joint(("radius" if leg.is_fore else "tibia")
+                                             if leg.two_bone else "pastern")
+              for leg, chain in zip(rig.legs, legs)}
     for joint, parent in enumerate(rig.parents):
         carried = int(rotation_from[parent]) if parent >= 0 else 0
         rotation_from[joint] = canonical_of.get(joint, carried)
@@ -161,7 +176,7 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         rest_translations=frozen(np.array(offsets, dtype=float)),
         rest_rotations=frozen(np.tile(quat.IDENTITY, (len(names), 1))), tips=frozen(tips),
         pelvis=pelvis, spine=tuple(spine), neck=tuple(neck), head=head, tail=tuple(tail),
-        legs=tuple(legs), layer_aliases=aliases)
+        legs=tuple(legs), layer_aliases=aliases, soles=soles)
     return Retargeted(**{field: getattr(rig, field) for field in rig.__dataclass_fields__},
                       canonical=canonical, rotation_from=frozen(rotation_from),
                       position_from=frozen(position_from))

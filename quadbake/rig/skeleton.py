@@ -14,11 +14,14 @@ from .legs import FORE_CHAIN, HIND_CHAIN, HIP_JOINTS, HOOF_JOINTS, HORSE_HIP_M, 
 
 @dataclass(frozen=True)
 class LegChain:
-    """One leg's joint indices, proximal to distal, and whether it is a fore leg."""
+    """One leg's joint indices, proximal to distal, and whether it is a fore leg. two_bone: a
+    leg of two bones below its girdle, whose lower bone ends at its contact: its roles from the
+    carpus or hock down stand there (rig/legs.role_joints)."""
 
     name: str
     is_fore: bool
     joints: tuple[int, ...]
+    two_bone: bool = False
 
     def joint(self, role: str) -> int:
         roles = FORE_CHAIN if self.is_fore else HIND_CHAIN
@@ -93,6 +96,11 @@ class Skeleton(Rig):
     # Of the canonical skeleton of a retargeted template (rig/retarget.py): the template's joints
     # by name, as the animator's layer names them (model/layers.py's Alias); else None.
     layer_aliases: dict | None = None
+    # Of a rig file's canonical skeleton: per leg (LEG_NAMES order) the points of its foot's
+    # mesh near the ground, (P, 3) m from its contact, model axes at rest. They turn with the
+    # joint that carries the foot (rig/legs.foot_carrier), and the solve lifts a foot so that
+    # none of them goes below the ground (kinematics.sole_lift). None: the contact alone.
+    soles: tuple[np.ndarray, ...] | None = None
 
     def hip_joints(self) -> list[int]:
         return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
