@@ -22,12 +22,13 @@ from .model.spec import GaitSpec, Sequence
 from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
-from .rig.kinematics import forward_kinematics, sole_lift, solve_legs, wrap
+from .rig.kinematics import forward_kinematics, solve_legs, wrap
 from .rig.legs import LEG_NAMES, foot_carrier
 from .rig.ground import LEVEL
 from .rig.playback import hoof_strays
 from .rig.retarget import Retargeted, to_rig
 from .rig.skeleton import Skeleton, hip_height, rest_model_transforms
+from .rig.soles import pitch_of, rolled
 from .settings import Settings
 
 
@@ -119,9 +120,8 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     toes = procedural.toe_targets(values, cycle, rest_toes)
     hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
     coffin_flex = procedural.coffin_flex(values, cycle, is_fore)
-    if skeleton.soles is not None:  # a rig's feet turn on their soles, not about a point
-        toes = _on_soles(skeleton, toes, quat.multiply(quat.about_x(hoof_pitch),
-                                                       quat.about_x(coffin_flex)), pitched=True)
+    if skeleton.soles is not None:  # a rig's feet roll on their soles, not about a point
+        toes = _on_soles(skeleton, toes, hoof_pitch + coffin_flex, None, pitched=True)
     aimed_toes, aimed_pitch = procedural.blade_aim(
         values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
     hoof_yaw = aimed_yaw = twist = None
@@ -134,6 +134,10 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         rest_along = np.broadcast_to(rest_toes[:, 2] - rest_positions[0, 2], toes.shape[:2])
         toes, aimed_toes = path.place(toes, rest_along), path.place(aimed_toes, rest_along)
         hoof_pitch, aimed_pitch = hoof_pitch - toe_slope, aimed_pitch - aimed_slope
+        if skeleton.soles is not None:  # over a crest or a hollow, a sole's far end too
+            toes = _above_ground(skeleton, toes, quat.multiply(
+                quat.about_y(hoof_yaw), quat.about_x(hoof_pitch + coffin_flex)), path.ground(),
+                pitched=True)
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
         twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
@@ -146,36 +150,64 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
             hock_extension=procedural.hock_extension(values, cycle, is_fore))
 
     leg_rotations, unreached = solved(toes)
-    if skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs):
-        # A 2-bone leg's foot turns with its lower bone, which the solve sets: lifted by what
-        # it sank, the bone turns a few thousandths of a radian less, and is solved again.
-        turns = np.stack([_world_turn(skeleton, body_rotations, leg_rotations,
-                                      leg.joint(foot_carrier(leg))) for leg in skeleton.legs],
-                         axis=1)
+    rolling = skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs)
+    for _ in range(ROLL_SOLVES if rolling else 0):
+        # A 2-bone leg's foot turns with its lower bone, which the solve sets: rolled as far as
+        # it turned, the bone turns a little less (its target moves by millimetres against a
+        # bone of decimetres), and is solved again, the roll taken from the planted targets.
+        turns = world_turns = np.stack([
+            _world_turn(skeleton, body_rotations, leg_rotations, leg.joint(foot_carrier(leg)))
+            for leg in skeleton.legs], axis=1)
         if path is not None:  # relative to the ground under the foot
             turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
                 quat.conjugate(quat.about_y(hoof_yaw)), turns))
-        toes = _on_soles(skeleton, toes, turns, pitched=False)
-        leg_rotations, unreached = solved(toes)
+        rolled_toes = _on_soles(skeleton, toes, pitch_of(turns), hoof_yaw, pitched=False)
+        if path is not None:
+            rolled_toes = _above_ground(skeleton, rolled_toes, world_turns, path.ground(),
+                                        pitched=False)
+        leg_rotations, unreached = solved(rolled_toes)
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
 
 
-def _on_soles(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray,
-              pitched: bool) -> np.ndarray:
-    """Toe targets (F, L, 3) raised so that no point of a foot's sole (Skeleton.soles) goes
-    below the ground, with the feet turned by `turns` (F, L, 4) from their rest, relative to
-    the ground: of the feet that turn with the contact's joint (`pitched`), or of the 2-bone
-    legs' feet. The height above the ground is the targets' own y (before a path places
-    them; after, on slopes of some degrees, the ground's normal is within a per cent of it)."""
-    raised = toes.copy()
+# Solves of a rig with 2-bone legs after its first, each rolling the feet as the last turned
+# them: on the test toy (hip 0.3 m, round feet) the third leaves 0.1 mm of sink at the keys.
+ROLL_SOLVES = 3
+
+
+def _on_soles(skeleton: Skeleton, toes: np.ndarray, pitch: np.ndarray,
+              heading: np.ndarray | None, pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) m moved so that each foot rolls on its sole (Skeleton.soles,
+    rig/soles.py) at `pitch` (F, L) rad relative to the ground: of the feet that turn with the
+    contact's joint (`pitched`), or of the 2-bone legs' feet. Raised above the ground, and
+    carried ahead along each hoof's heading (F, L) rad, left of +Z, or +Z (None). The height
+    above the ground is the targets' own y (before a path places them; after, on slopes of
+    some degrees, the ground's normal is within a per cent of it)."""
+    moved = toes.copy()
     for index, leg in enumerate(skeleton.legs):
         if leg.two_bone == pitched:
             continue
-        raised[:, index, 1] += sole_lift(skeleton.soles[index], turns[:, index],
-                                         toes[:, index, 1])
+        lift, roll = rolled(skeleton.soles[index], pitch[:, index])
+        yaw = 0.0 if heading is None else heading[:, index]
+        moved[:, index] += np.stack([roll * np.sin(yaw), lift, roll * np.cos(yaw)], axis=-1)
+    return moved
+
+
+def _above_ground(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray, ground,
+                  pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) world m raised where a point of a foot's sole, the foot turned by
+    `turns` (F, L, 4) world, would be below `ground` (a Ground or WindingGround): a sole
+    straddling a crest, which its pitch over the slope under the contact does not see. Of the
+    feet that turn with the contact's joint (`pitched`), or of the 2-bone legs' feet."""
+    raised = toes.copy()
+    for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
+        if leg.two_bone == pitched or not len(sole.support):
+            continue
+        points = toes[:, index, None] + quat.rotate(turns[:, index, None], sole.support[None])
+        below = np.reshape(ground.under(points), points.shape[:-1]) - points[..., 1]
+        raised[:, index, 1] += np.maximum(below.max(axis=1), 0.0)
     return raised
 
 
@@ -501,6 +533,32 @@ class _Keys:
         return self.arrays[1][:self.count], self.arrays[2][:self.count]
 
 
+def _with_soles(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The parents, the points to watch, and the keys' local translations and rotations of a
+    skeleton for hoof_strays: its contacts, and where its feet roll on their soles
+    (Skeleton.soles) each support point of a sole too, as a joint of its own fixed on the joint
+    that carries the foot, so a sole that dips between keys gets the keys it needs."""
+    if skeleton.soles is None:
+        return skeleton.parents, skeleton.hoof_joints, translations, rotations
+    parents, offsets = [skeleton.parents], []
+    for leg, sole in zip(skeleton.legs, skeleton.soles):
+        carrier = leg.joint(foot_carrier(leg))
+        parents.append(np.full(len(sole.support), carrier))
+        # From the carrier to the contact (its rest offset, where they differ), then the point.
+        contact = rest_model_transforms(skeleton)[0]
+        offsets.append(sole.support + contact[leg.joint("hoof")] - contact[carrier])
+    points = np.concatenate(offsets)
+    count = skeleton.joint_count
+    keys = len(translations)
+    return (np.concatenate(parents), np.concatenate([skeleton.hoof_joints,
+                                                     count + np.arange(len(points))]),
+            np.concatenate([translations, np.broadcast_to(points, (keys,) + points.shape)],
+                           axis=1),
+            np.concatenate([rotations, np.broadcast_to(quat.IDENTITY,
+                                                       (keys, len(points), 4))], axis=1))
+
+
 def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
                               with_layer: bool
                               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
@@ -513,9 +571,8 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     worst = 0.0  # of the spans that are kept
     for round_ in range(SPLITS + 1):
-        drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
-                                  rotations, check, played_at=CHECKED_AT,
-                                  also_where_landing=CHECKED_NEAR_LANDING,
+        drift, sink = hoof_strays(*_with_soles(skeleton, translations, rotations), check,
+                                  played_at=CHECKED_AT, also_where_landing=CHECKED_NEAR_LANDING,
                                   ground=ground)
         stray = np.max(np.maximum(drift, sink), axis=1)
         bad = stray > BETWEEN_KEYS_M

@@ -181,6 +181,34 @@ def ground_of(clip: Clip) -> Ground | WindingGround:
     return LEVEL
 
 
+def planted_spots(rig: Rig, positions: np.ndarray, rotations: np.ndarray,
+                  ground: Ground | WindingGround) -> np.ndarray:
+    """(F, L, 3) world m: where each hoof stands, from joint world positions (F, J, 3) and
+    rotations (F, J, 4). A foot that rolls on its sole (a rig's canonical skeleton, Skeleton.
+    soles) is where its contact would stand turned flat: its contact less the lift and the roll
+    of its pitch over the ground under it, so a foot rolling without slip stands still on the
+    ground, as its mesh does."""
+    hooves = positions[:, rig.hoof_joints]
+    soles = getattr(rig, "soles", None)
+    if soles is None:
+        return hooves
+    from ..rig.legs import foot_carrier
+    from ..rig.soles import pitch_of, rolled
+    for index, (leg, sole) in enumerate(zip(rig.legs, soles)):
+        turn = rotations[:, leg.joint(foot_carrier(leg))]
+        forward = quat.rotate(turn, np.array([0.0, 0.0, 1.0]))
+        heading = np.arctan2(forward[:, 0], forward[:, 2])
+        ahead = np.stack([np.sin(heading), np.zeros(len(heading)), np.cos(heading)], axis=-1)
+        # The ground's slope along the heading, a centimetre either side of the contact.
+        step = 0.01 * ahead
+        rise = (ground.under(hooves[:, index] + step) - ground.under(hooves[:, index] - step))
+        slope = np.arctan2(rise, 0.02)
+        lift, roll = rolled(sole, pitch_of(turn) + slope)
+        hooves[:, index] -= roll[:, None] * ahead
+        hooves[:, index, 1] -= lift
+    return hooves
+
+
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
                 looping: bool = True, rotations: np.ndarray | None = None) -> HoofEvents:
     """When each hoof is down. A looping clip is read as one period, stances found across its
@@ -192,8 +220,8 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     samples = clip.frame_count - 1
     period = float(clip.times[-1] - clip.times[0])
     step = period / samples
-    hooves = positions[:, rig.hoof_joints]
     ground = ground_of(clip)
+    hooves = planted_spots(rig, positions, rotations, ground)
     heights = ground.heights(hooves)
 
     # Speed: the body's travel (the pelvis's, which carries it in every root motion mode; the

@@ -52,6 +52,7 @@ from ..rig.legs import (FEWEST_JOINTS, FORE_CHAIN, HIND_CHAIN, LEG_NAMES, MOST_J
                         role_joints)
 from ..rig.retarget import Retargeted, Unfit, retargeted
 from ..rig.skeleton import LegChain, Skeleton, rest_model_transforms
+from ..rig.soles import sole_of
 from .yaml_reader import Field, Reader, read_yaml
 
 # Contacts may stand this far (a share of the hip height) above the lowest: farther, the rig is
@@ -213,7 +214,7 @@ def load(path: Path, map_path: Path | None = None) -> Retargeted:
         tail=tuple(index[name] + 1 for name in parts.get("tail") or ()), legs=tuple(shifted))
     feet = tuple(_foot(leg, vertices, skin, joints, parents) for leg in legs)
     soles = None if not isinstance(contact, str) else tuple(
-        _sole(foot, point + origin, hips) for foot, point in zip(feet, contacts_placed))
+        sole_of(_sole(foot, point + origin, hips)) for foot, point in zip(feet, contacts_placed))
     # The feet in the placed skeleton's model space, where its clips put them.
     feet = tuple(replace(foot, rest=frozen(foot.rest - origin)) for foot in feet)
     try:

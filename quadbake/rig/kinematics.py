@@ -327,13 +327,3 @@ def _knee_within_reach(skeleton: Skeleton, leg, carpus_flex: np.ndarray,
     most = np.arccos(np.clip(cos_knee, -1.0, 1.0)) - rest_bend
     return np.clip(soft_min(carpus_flex, most, SOFT_ANGLE), 0.0, None)
 
-
-def sole_lift(sole: np.ndarray, rotations: np.ndarray, heights: np.ndarray) -> np.ndarray:
-    """(F,) m: how far to raise a contact so that no point of its foot's sole goes below the
-    ground. sole (P, 3) m: points from the contact, model axes at rest (Skeleton.soles);
-    rotations (F, 4): the foot's turn from its rest, relative to the ground under it;
-    heights (F,) m: the contact's own height above the ground, as targeted."""
-    if not len(sole):
-        return np.zeros(len(heights))
-    lowest = quat.rotate(rotations[:, None], sole[None])[..., 1].min(axis=1)
-    return np.maximum(0.0, -(lowest + heights))

@@ -9,6 +9,7 @@ from functools import cached_property
 import numpy as np
 
 from . import quat
+from .soles import Sole
 from .legs import FORE_CHAIN, HIND_CHAIN, HIP_JOINTS, HOOF_JOINTS, HORSE_HIP_M, PAW_JOINTS
 
 
@@ -96,11 +97,10 @@ class Skeleton(Rig):
     # Of the canonical skeleton of a retargeted template (rig/retarget.py): the template's joints
     # by name, as the animator's layer names them (model/layers.py's Alias); else None.
     layer_aliases: dict | None = None
-    # Of a rig file's canonical skeleton: per leg (LEG_NAMES order) the points of its foot's
-    # mesh near the ground, (P, 3) m from its contact, model axes at rest. They turn with the
-    # joint that carries the foot (rig/legs.foot_carrier), and the solve lifts a foot so that
-    # none of them goes below the ground (kinematics.sole_lift). None: the contact alone.
-    soles: tuple[np.ndarray, ...] | None = None
+    # Of a rig file's canonical skeleton: per leg (LEG_NAMES order) how its foot's mesh rolls
+    # on the ground as it turns with the joint that carries it (rig/soles.py, rig/legs.
+    # foot_carrier). None: each foot turns about its contact point.
+    soles: tuple[Sole, ...] | None = None
 
     def hip_joints(self) -> list[int]:
         return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
