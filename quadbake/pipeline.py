@@ -466,6 +466,9 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
 # to SPLITS rounds. The limit promised is 1 mm; the check plays each span at CHECKED_AT, so it
 # keeps a margin (the tests play 19 points of every span).
 BETWEEN_KEYS_M = 0.5e-3
+# A sole's points are held within this share of the hip height between keys, where that is
+# closer than BETWEEN_KEYS_M: half the sink a foot's mesh is allowed (analysis/soles.py).
+SOLE_STRAY_SHARE = 0.001
 SPLITS = 4
 MOST_PARTS = 8  # a span cut at once into at most this many
 # Where a span is played to check it: a chord strays furthest near its middle, where these two
@@ -534,13 +537,17 @@ class _Keys:
 
 
 def _with_soles(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndarray
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The parents, the points to watch, and the keys' local translations and rotations of a
-    skeleton for hoof_strays: its contacts, and where its feet roll on their soles
-    (Skeleton.soles) each support point of a sole too, as a joint of its own fixed on the joint
-    that carries the foot, so a sole that dips between keys gets the keys it needs."""
+    skeleton for hoof_strays, and how far (m) each point may stray: its contacts,
+    BETWEEN_KEYS_M; where its feet roll on their soles (Skeleton.soles), each support point of
+    a sole too, as a joint of its own fixed on the joint that carries the foot, held within
+    SOLE_STRAY_SHARE of the hip height where that is closer, so that a sole that dips between
+    keys gets the keys it needs."""
+    hooves = skeleton.hoof_joints
     if skeleton.soles is None:
-        return skeleton.parents, skeleton.hoof_joints, translations, rotations
+        return (skeleton.parents, hooves, translations, rotations,
+                np.full(len(hooves), BETWEEN_KEYS_M))
     parents, offsets = [skeleton.parents], []
     for leg, sole in zip(skeleton.legs, skeleton.soles):
         carrier = leg.joint(foot_carrier(leg))
@@ -551,12 +558,14 @@ def _with_soles(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndar
     points = np.concatenate(offsets)
     count = skeleton.joint_count
     keys = len(translations)
-    return (np.concatenate(parents), np.concatenate([skeleton.hoof_joints,
-                                                     count + np.arange(len(points))]),
+    sole_tolerance = min(BETWEEN_KEYS_M, SOLE_STRAY_SHARE * hip_height(skeleton))
+    return (np.concatenate(parents), np.concatenate([hooves, count + np.arange(len(points))]),
             np.concatenate([translations, np.broadcast_to(points, (keys,) + points.shape)],
                            axis=1),
             np.concatenate([rotations, np.broadcast_to(quat.IDENTITY,
-                                                       (keys, len(points), 4))], axis=1))
+                                                       (keys, len(points), 4))], axis=1),
+            np.concatenate([np.full(len(hooves), BETWEEN_KEYS_M),
+                            np.full(len(points), sole_tolerance)]))
 
 
 def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
@@ -571,15 +580,19 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     worst = 0.0  # of the spans that are kept
     for round_ in range(SPLITS + 1):
-        drift, sink = hoof_strays(*_with_soles(skeleton, translations, rotations), check,
-                                  played_at=CHECKED_AT, also_where_landing=CHECKED_NEAR_LANDING,
-                                  ground=ground)
-        stray = np.max(np.maximum(drift, sink), axis=1)
+        *watched, tolerance = _with_soles(skeleton, translations, rotations)
+        drift, sink = hoof_strays(*watched, check, played_at=CHECKED_AT,
+                                  also_where_landing=CHECKED_NEAR_LANDING, ground=ground)
+        # Each watched point's stray in BETWEEN_KEYS_M, so that a small rig's soles are held
+        # closer (the spans' cuts follow it); the worst is kept in metres.
+        worse = np.maximum(drift, sink)
+        metres = np.max(worse, axis=1)
+        stray = np.max(worse * (BETWEEN_KEYS_M / tolerance), axis=1)
         bad = stray > BETWEEN_KEYS_M
         if round_ == SPLITS or not bad.any():  # the spans of the last cuts, checked, are kept
-            worst = max(worst, float(stray.max(initial=0.0)))
+            worst = max(worst, float(metres.max(initial=0.0)))
             break
-        worst = max(worst, float(stray[~bad].max(initial=0.0)))
+        worst = max(worst, float(metres[~bad].max(initial=0.0)))
         check, parts = check[bad], np.minimum(np.ceil(np.sqrt(stray[bad] / BETWEEN_KEYS_M)),
                                               MOST_PARTS).astype(int)
         span_of = np.repeat(np.arange(len(check)), parts - 1)
