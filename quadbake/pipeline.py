@@ -206,7 +206,7 @@ def _above_ground(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray, groun
         if leg.two_bone == pitched or not len(sole.support):
             continue
         points = toes[:, index, None] + quat.rotate(turns[:, index, None], sole.support[None])
-        below = np.reshape(ground.under(points), points.shape[:-1]) - points[..., 1]
+        below = np.broadcast_to(ground.under(points), points.shape[:-1]) - points[..., 1]
         raised[:, index, 1] += np.maximum(below.max(axis=1), 0.0)
     return raised
 
