@@ -23,11 +23,12 @@ from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
 from .rig.kinematics import forward_kinematics, solve_legs, wrap
-from .rig.legs import LEG_NAMES
+from .rig.legs import LEG_NAMES, foot_carrier
 from .rig.ground import LEVEL
 from .rig.playback import hoof_strays
 from .rig.retarget import Retargeted, to_rig
 from .rig.skeleton import Skeleton, hip_height, rest_model_transforms
+from .rig.soles import pitch_of, rolled
 from .settings import Settings
 
 
@@ -118,6 +119,9 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     rest_toes = rest_positions[skeleton.hoof_joints]
     toes = procedural.toe_targets(values, cycle, rest_toes)
     hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
+    coffin_flex = procedural.coffin_flex(values, cycle, is_fore)
+    if skeleton.soles is not None:  # a rig's feet roll on their soles, not about a point
+        toes = _on_soles(skeleton, toes, hoof_pitch + coffin_flex, None, pitched=True)
     aimed_toes, aimed_pitch = procedural.blade_aim(
         values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
     hoof_yaw = aimed_yaw = twist = None
@@ -130,19 +134,95 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         rest_along = np.broadcast_to(rest_toes[:, 2] - rest_positions[0, 2], toes.shape[:2])
         toes, aimed_toes = path.place(toes, rest_along), path.place(aimed_toes, rest_along)
         hoof_pitch, aimed_pitch = hoof_pitch - toe_slope, aimed_pitch - aimed_slope
+        if skeleton.soles is not None:  # over a crest or a hollow, a sole's far end too
+            toes = _above_ground(skeleton, toes, quat.multiply(
+                quat.about_y(hoof_yaw), quat.about_x(hoof_pitch + coffin_flex)), path.ground(),
+                pitched=True)
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
         twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
-    leg_rotations, unreached = solve_legs(
-        skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
-        blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
-        carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
-        coffin_flex=procedural.coffin_flex(values, cycle, is_fore), hoof_yaw=hoof_yaw,
-        leg_twist=twist, hock_extension=procedural.hock_extension(values, cycle, is_fore))
+    def solved(toes: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
+        return solve_legs(
+            skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
+            blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
+            carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
+            coffin_flex=coffin_flex, hoof_yaw=hoof_yaw, leg_twist=twist,
+            hock_extension=procedural.hock_extension(values, cycle, is_fore))
+
+    leg_rotations, unreached = solved(toes)
+    rolling = skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs)
+    for _ in range(ROLL_SOLVES if rolling else 0):
+        # A 2-bone leg's foot turns with its lower bone, which the solve sets: rolled as far as
+        # it turned, the bone turns a little less (its target moves by millimetres against a
+        # bone of decimetres), and is solved again, the roll taken from the planted targets.
+        turns = world_turns = np.stack([
+            _world_turn(skeleton, body_rotations, leg_rotations, leg.joint(foot_carrier(leg)))
+            for leg in skeleton.legs], axis=1)
+        if path is not None:  # relative to the ground under the foot
+            turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
+                quat.conjugate(quat.about_y(hoof_yaw)), turns))
+        rolled_toes = _on_soles(skeleton, toes, pitch_of(turns), hoof_yaw, pitched=False)
+        if path is not None:
+            rolled_toes = _above_ground(skeleton, rolled_toes, world_turns, path.ground(),
+                                        pitched=False)
+        leg_rotations, unreached = solved(rolled_toes)
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
+
+
+# Solves of a rig with 2-bone legs after its first, each rolling the feet as the last turned
+# them: on the test toy (hip 0.3 m, round feet) the third leaves 0.1 mm of sink at the keys.
+ROLL_SOLVES = 3
+
+
+def _on_soles(skeleton: Skeleton, toes: np.ndarray, pitch: np.ndarray,
+              heading: np.ndarray | None, pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) m moved so that each foot rolls on its sole (Skeleton.soles,
+    rig/soles.py) at `pitch` (F, L) rad relative to the ground: of the feet that turn with the
+    contact's joint (`pitched`), or of the 2-bone legs' feet. Raised above the ground, and
+    carried ahead along each hoof's heading (F, L) rad, left of +Z, or +Z (None). The height
+    above the ground is the targets' own y (before a path places them; after, on slopes of
+    some degrees, the ground's normal is within a per cent of it)."""
+    moved = toes.copy()
+    for index, leg in enumerate(skeleton.legs):
+        if leg.two_bone == pitched:
+            continue
+        lift, roll = rolled(skeleton.soles[index], pitch[:, index])
+        yaw = 0.0 if heading is None else heading[:, index]
+        moved[:, index] += np.stack([roll * np.sin(yaw), lift, roll * np.cos(yaw)], axis=-1)
+    return moved
+
+
+def _above_ground(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray, ground,
+                  pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) world m raised where a point of a foot's sole, the foot turned by
+    `turns` (F, L, 4) world, would be below `ground` (a Ground or WindingGround): a sole
+    straddling a crest, which its pitch over the slope under the contact does not see. Of the
+    feet that turn with the contact's joint (`pitched`), or of the 2-bone legs' feet."""
+    raised = toes.copy()
+    for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
+        if leg.two_bone == pitched or not len(sole.support):
+            continue
+        points = toes[:, index, None] + quat.rotate(turns[:, index, None], sole.support[None])
+        below = np.broadcast_to(ground.under(points), points.shape[:-1]) - points[..., 1]
+        raised[:, index, 1] += np.maximum(below.max(axis=1), 0.0)
+    return raised
+
+
+def _world_turn(skeleton: Skeleton, body_rotations: np.ndarray,
+                leg_rotations: dict[int, np.ndarray], joint: int) -> np.ndarray:
+    """(F, 4) the world rotation of a leg joint of a canonical skeleton (no rest rotations):
+    the body's above the leg, then each solved joint's down to it."""
+    chain = []
+    while joint in leg_rotations:
+        chain.append(joint)
+        joint = int(skeleton.parents[joint])
+    world = body_rotations[:, joint]
+    for below in reversed(chain):
+        world = quat.multiply(world, leg_rotations[below])
+    return world
 
 
 def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray, height: np.ndarray,
@@ -245,7 +325,8 @@ class BakeResult:
         slip, toes below the ground, duty factors off the published ones, an open loop,
         hooves straying between keys (between whole frames alone where `frames_only`: BVH)."""
         if self.played is not None:
-            return self.played.warnings(frames_only)
+            return self.played.warnings(frames_only) + [
+                f"{self.clip.name}: {line}" for line in self._soles[1]]
         from .analysis.trouble import bake_trouble
         return bake_trouble(self.clip, self.skeleton, self.unreached, self.between_keys_m,
                             self.frames_per_stride, frames_only)
@@ -255,10 +336,26 @@ class BakeResult:
         """The `--report` entry of this clip: asked beside measured (analysis/report.py).
         Measured when first read: measuring costs more than baking."""
         if self.played is not None:
-            return {**self.played.report, "skeleton": self.skeleton.name}
+            report = {**self.played.report, "skeleton": self.skeleton.name}
+            lowest, _ = self._soles
+            if lowest:  # a rig file's feet: how low their mesh goes, not their contacts
+                report["legs"] = {name: {**leg, "lowest_toe_height_m": lowest[name]}
+                                  for name, leg in report["legs"].items()}
+                report["lowest_hoof_height_m"] = min(lowest.values())
+            return report
         from .analysis.report import bake_report
         return bake_report(self.track, self.skeleton, self.clip, self.frames_per_stride,
                            self.unreached)
+
+    @cached_property
+    def _soles(self) -> tuple[dict[str, float], list[str]]:
+        """Of a bake onto a rig file: per leg the lowest its foot's skinned mesh goes, and a
+        line per foot that sinks (analysis/soles.py); nothing for quadbake's own skeletons."""
+        feet = getattr(self.skeleton, "feet", None)
+        if feet is None:
+            return {}, []
+        from .analysis.soles import sinking
+        return sinking(self.skeleton, feet, self.clip)
 
     @property
     def clips(self) -> list[Clip]:
@@ -369,6 +466,9 @@ def pose_in_chunks(track: Track, skeleton: Skeleton, times: np.ndarray,
 # to SPLITS rounds. The limit promised is 1 mm; the check plays each span at CHECKED_AT, so it
 # keeps a margin (the tests play 19 points of every span).
 BETWEEN_KEYS_M = 0.5e-3
+# A sole's points are held within this share of the hip height between keys, where that is
+# closer than BETWEEN_KEYS_M: half the sink a foot's mesh is allowed (analysis/soles.py).
+SOLE_STRAY_SHARE = 0.001
 SPLITS = 4
 MOST_PARTS = 8  # a span cut at once into at most this many
 # Where a span is played to check it: a chord strays furthest near its middle, where these two
@@ -437,6 +537,38 @@ class _Keys:
         return self.arrays[1][:self.count], self.arrays[2][:self.count]
 
 
+def _with_soles(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The parents, the points to watch, and the keys' local translations and rotations of a
+    skeleton for hoof_strays, and how far (m) each point may stray: its contacts,
+    BETWEEN_KEYS_M; where its feet roll on their soles (Skeleton.soles), each support point of
+    a sole too, as a joint of its own fixed on the joint that carries the foot, held within
+    SOLE_STRAY_SHARE of the hip height where that is closer, so that a sole that dips between
+    keys gets the keys it needs."""
+    hooves = skeleton.hoof_joints
+    if skeleton.soles is None:
+        return (skeleton.parents, hooves, translations, rotations,
+                np.full(len(hooves), BETWEEN_KEYS_M))
+    parents, offsets = [skeleton.parents], []
+    for leg, sole in zip(skeleton.legs, skeleton.soles):
+        carrier = leg.joint(foot_carrier(leg))
+        parents.append(np.full(len(sole.support), carrier))
+        # From the carrier to the contact (its rest offset, where they differ), then the point.
+        contact = rest_model_transforms(skeleton)[0]
+        offsets.append(sole.support + contact[leg.joint("hoof")] - contact[carrier])
+    points = np.concatenate(offsets)
+    count = skeleton.joint_count
+    keys = len(translations)
+    sole_tolerance = min(BETWEEN_KEYS_M, SOLE_STRAY_SHARE * hip_height(skeleton))
+    return (np.concatenate(parents), np.concatenate([hooves, count + np.arange(len(points))]),
+            np.concatenate([translations, np.broadcast_to(points, (keys,) + points.shape)],
+                           axis=1),
+            np.concatenate([rotations, np.broadcast_to(quat.IDENTITY,
+                                                       (keys, len(points), 4))], axis=1),
+            np.concatenate([np.full(len(hooves), BETWEEN_KEYS_M),
+                            np.full(len(points), sole_tolerance)]))
+
+
 def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
                               with_layer: bool
                               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
@@ -449,16 +581,19 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     worst = 0.0  # of the spans that are kept
     for round_ in range(SPLITS + 1):
-        drift, sink = hoof_strays(skeleton.parents, skeleton.hoof_joints, translations,
-                                  rotations, check, played_at=CHECKED_AT,
-                                  also_where_landing=CHECKED_NEAR_LANDING,
-                                  ground=ground)
-        stray = np.max(np.maximum(drift, sink), axis=1)
+        *watched, tolerance = _with_soles(skeleton, translations, rotations)
+        drift, sink = hoof_strays(*watched, check, played_at=CHECKED_AT,
+                                  also_where_landing=CHECKED_NEAR_LANDING, ground=ground)
+        # Each watched point's stray in BETWEEN_KEYS_M, so that a small rig's soles are held
+        # closer (the spans' cuts follow it); the worst is kept in metres.
+        worse = np.maximum(drift, sink)
+        metres = np.max(worse, axis=1)
+        stray = np.max(worse * (BETWEEN_KEYS_M / tolerance), axis=1)
         bad = stray > BETWEEN_KEYS_M
         if round_ == SPLITS or not bad.any():  # the spans of the last cuts, checked, are kept
-            worst = max(worst, float(stray.max(initial=0.0)))
+            worst = max(worst, float(metres.max(initial=0.0)))
             break
-        worst = max(worst, float(stray[~bad].max(initial=0.0)))
+        worst = max(worst, float(metres[~bad].max(initial=0.0)))
         check, parts = check[bad], np.minimum(np.ceil(np.sqrt(stray[bad] / BETWEEN_KEYS_M)),
                                               MOST_PARTS).astype(int)
         span_of = np.repeat(np.arange(len(check)), parts - 1)

@@ -9,16 +9,20 @@ from functools import cached_property
 import numpy as np
 
 from . import quat
+from .soles import Sole
 from .legs import FORE_CHAIN, HIND_CHAIN, HIP_JOINTS, HOOF_JOINTS, HORSE_HIP_M, PAW_JOINTS
 
 
 @dataclass(frozen=True)
 class LegChain:
-    """One leg's joint indices, proximal to distal, and whether it is a fore leg."""
+    """One leg's joint indices, proximal to distal, and whether it is a fore leg. two_bone: a
+    leg of two bones below its girdle, whose lower bone ends at its contact: its roles from the
+    carpus or hock down stand there (rig/legs.role_joints)."""
 
     name: str
     is_fore: bool
     joints: tuple[int, ...]
+    two_bone: bool = False
 
     def joint(self, role: str) -> int:
         roles = FORE_CHAIN if self.is_fore else HIND_CHAIN
@@ -93,6 +97,10 @@ class Skeleton(Rig):
     # Of the canonical skeleton of a retargeted template (rig/retarget.py): the template's joints
     # by name, as the animator's layer names them (model/layers.py's Alias); else None.
     layer_aliases: dict | None = None
+    # Of a rig file's canonical skeleton: per leg (LEG_NAMES order) how its foot's mesh rolls
+    # on the ground as it turns with the joint that carries it (rig/soles.py, rig/legs.
+    # foot_carrier). None: each foot turns about its contact point.
+    soles: tuple[Sole, ...] | None = None
 
     def hip_joints(self) -> list[int]:
         return [leg.joint("femur") for leg in self.legs if not leg.is_fore]
