@@ -158,7 +158,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         turns = world_turns = np.stack([
             _world_turn(skeleton, body_rotations, leg_rotations, leg.joint(foot_carrier(leg)))
             for leg in skeleton.legs], axis=1)
-        if path is not None:  # relative to the ground under the foot
+        if path is not None and hoof_yaw is not None:  # relative to the ground under the foot
             turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
                 quat.conjugate(quat.about_y(hoof_yaw)), turns))
         rolled_toes = _on_soles(skeleton, toes, pitch_of(turns), hoof_yaw, pitched=False)
@@ -185,11 +185,12 @@ def _on_soles(skeleton: Skeleton, toes: np.ndarray, pitch: np.ndarray,
     carried ahead along each hoof's heading (F, L) rad, left of +Z, or +Z (None). The height
     above the ground is the targets' own y (before a path places them; after, on slopes of
     some degrees, the ground's normal is within a per cent of it)."""
+    assert skeleton.soles is not None
     moved = toes.copy()
-    for index, leg in enumerate(skeleton.legs):
+    for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
         if leg.two_bone == pitched:
             continue
-        lift, roll = rolled(skeleton.soles[index], pitch[:, index])
+        lift, roll = rolled(sole, pitch[:, index])
         yaw = 0.0 if heading is None else heading[:, index]
         moved[:, index] += np.stack([roll * np.sin(yaw), lift, roll * np.cos(yaw)], axis=-1)
     return moved
@@ -201,6 +202,7 @@ def _above_ground(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray, groun
     `turns` (F, L, 4) world, would be below `ground` (a Ground or WindingGround): a sole
     straddling a crest, which its pitch over the slope under the contact does not see. Of the
     feet that turn with the contact's joint (`pitched`), or of the 2-bone legs' feet."""
+    assert skeleton.soles is not None
     raised = toes.copy()
     for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
         if leg.two_bone == pitched or not len(sole.support):
@@ -581,9 +583,11 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
     check = np.arange(len(times) - 1)
     worst = 0.0  # of the spans that are kept
     for round_ in range(SPLITS + 1):
-        *watched, tolerance = _with_soles(skeleton, translations, rotations)
-        drift, sink = hoof_strays(*watched, check, played_at=CHECKED_AT,
-                                  also_where_landing=CHECKED_NEAR_LANDING, ground=ground)
+        parents, watched, keyed_translations, keyed_rotations, tolerance = _with_soles(
+            skeleton, translations, rotations)
+        drift, sink = hoof_strays(parents, watched, keyed_translations, keyed_rotations, check,
+                                  played_at=CHECKED_AT, also_where_landing=CHECKED_NEAR_LANDING,
+                                  ground=ground)
         # Each watched point's stray in BETWEEN_KEYS_M, so that a small rig's soles are held
         # closer (the spans' cuts follow it); the worst is kept in metres.
         worse = np.maximum(drift, sink)

@@ -22,7 +22,7 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
 from ..rig.ground import LEVEL, Ground, WindingGround, along_way, along_winding_way
 from ..rig.playback import hoof_strays
-from ..rig.skeleton import Rig, hip_height
+from ..rig.skeleton import Rig, Skeleton, hip_height
 from . import kinematics
 
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
@@ -190,7 +190,7 @@ def planted_spots(rig: Rig, positions: np.ndarray, rotations: np.ndarray,
     ground, as its mesh does."""
     hooves = positions[:, rig.hoof_joints]
     soles = getattr(rig, "soles", None)
-    if soles is None:
+    if soles is None or not isinstance(rig, Skeleton):
         return hooves
     from ..rig.legs import foot_carrier
     from ..rig.soles import pitch_of, rolled

@@ -29,6 +29,7 @@ from .clip import Clip, frozen
 from .kinematics import forward_kinematics
 from .legs import FORE_CHAIN, HIND_CHAIN
 from .skeleton import LegChain, Skeleton, rest_model_transforms
+from .soles import Sole
 
 # A joint below a leg's IK root (humerus or femur) may sit this far (m) off the root's
 # sagittal plane in the rest pose and still be solved in it.
@@ -65,7 +66,7 @@ class Unfit(ValueError):
 
 def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
                heights: np.ndarray | None = None,
-               soles: tuple[np.ndarray, ...] | None = None) -> Retargeted:
+               soles: tuple[Sole, ...] | None = None) -> Retargeted:
     """The canonical skeleton of a template `rig` (its legs' roles tagged, possibly with one
     joint for two roles where a carpal or tarsal block is missing), with contacts (L, 3) m: each
     leg's ground contact in its last joint's frame. Raises Unfit where the rest pose cannot be
