@@ -22,7 +22,7 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
 from ..rig.ground import LEVEL, Ground, WindingGround, along_way, along_winding_way
 from ..rig.playback import hoof_strays
-from ..rig.skeleton import Rig, hip_height
+from ..rig.skeleton import Rig, Skeleton, hip_height
 from . import kinematics
 
 # A hoof whose toe is lower than this is on the ground (m). Swing arcs rise well above it within
@@ -181,6 +181,34 @@ def ground_of(clip: Clip) -> Ground | WindingGround:
     return LEVEL
 
 
+def planted_spots(rig: Rig, positions: np.ndarray, rotations: np.ndarray,
+                  ground: Ground | WindingGround) -> np.ndarray:
+    """(F, L, 3) world m: where each hoof stands, from joint world positions (F, J, 3) and
+    rotations (F, J, 4). A foot that rolls on its sole (a rig's canonical skeleton, Skeleton.
+    soles) is where its contact would stand turned flat: its contact less the lift and the roll
+    of its pitch over the ground under it, so a foot rolling without slip stands still on the
+    ground, as its mesh does."""
+    hooves = positions[:, rig.hoof_joints]
+    soles = getattr(rig, "soles", None)
+    if soles is None or not isinstance(rig, Skeleton):
+        return hooves
+    from ..rig.legs import foot_carrier
+    from ..rig.soles import pitch_of, rolled
+    for index, (leg, sole) in enumerate(zip(rig.legs, soles)):
+        turn = rotations[:, leg.joint(foot_carrier(leg))]
+        forward = quat.rotate(turn, np.array([0.0, 0.0, 1.0]))
+        heading = np.arctan2(forward[:, 0], forward[:, 2])
+        ahead = np.stack([np.sin(heading), np.zeros(len(heading)), np.cos(heading)], axis=-1)
+        # The ground's slope along the heading, a centimetre either side of the contact.
+        step = 0.01 * ahead
+        rise = (ground.under(hooves[:, index] + step) - ground.under(hooves[:, index] - step))
+        slope = np.arctan2(rise, 0.02)
+        lift, roll = rolled(sole, pitch_of(turn) + slope)
+        hooves[:, index] -= roll[:, None] * ahead
+        hooves[:, index, 1] -= lift
+    return hooves
+
+
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
                 looping: bool = True, rotations: np.ndarray | None = None) -> HoofEvents:
     """When each hoof is down. A looping clip is read as one period, stances found across its
@@ -192,8 +220,8 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     samples = clip.frame_count - 1
     period = float(clip.times[-1] - clip.times[0])
     step = period / samples
-    hooves = positions[:, rig.hoof_joints]
     ground = ground_of(clip)
+    hooves = planted_spots(rig, positions, rotations, ground)
     heights = ground.heights(hooves)
 
     # Speed: the body's travel (the pelvis's, which carries it in every root motion mode; the
@@ -250,8 +278,8 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
 
 
 def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
-    """Everything the report says of a clip's gait; see the README for each figure. A clip that
-    does not loop is measured over the stances and strides that lie wholly inside it."""
+    """Everything the report says of a clip's gait; docs/measuring.md gives each figure. A clip
+    that does not loop is measured over the stances and strides that lie wholly inside it."""
     keyed, clip = clip, on_frames(clip)
     positions, rotations = joint_world_transforms(clip, rig)
     events = hoof_events(clip, rig, positions, looping, rotations)
@@ -325,7 +353,7 @@ def _footfalls(phases: dict) -> dict:
     relative = {name: 0.0 if value > 1.0 - 1e-9 else value for name, value in relative.items()}
 
     beats: list[list[str]] = []
-    for name in sorted(LEG_NAMES, key=relative.get):
+    for name in sorted(LEG_NAMES, key=relative.__getitem__):
         if beats and relative[name] - relative[beats[-1][-1]] <= BEAT_TOLERANCE:
             beats[-1].append(name)
         else:
@@ -433,8 +461,8 @@ def loop_seam_error(clip: Clip, rig: Rig) -> float:
     while rig.parents[chain[-1]] >= 0:
         chain.append(rig.parents[chain[-1]])
     carried = clip.local_rotations[:, chain[-1]]
-    for below in reversed(chain[:-1]):
-        carried = quat.multiply(carried, clip.local_rotations[:, below])
+    for link in reversed(chain[:-1]):
+        carried = quat.multiply(carried, clip.local_rotations[:, link])
     angle = float(np.diff(heading(carried)[[0, -1]])[0])
     if angle:
         carrier = positions[:, joint]

@@ -93,8 +93,8 @@ def named(name: str) -> Named:
         side = "left" if words[-1] in ("l", "left") else "right"
     joined = "".join(token for token in tokens if token not in sides and not token.isdigit())
 
-    def first(options) -> str | None:
-        return next((word for word in options if word in joined), None)
+    def first(options) -> str:
+        return next((word for word in options if word in joined), "")
     for part, options in (("tail", ("tail",)), ("head", ("head", "skull")),
                           ("neck", ("neck",))):
         if first(options):
@@ -124,7 +124,7 @@ class _Tree:
 
     def __init__(self, names: list[str], parents: list[int], positions: np.ndarray):
         self.names, self.parents, self.positions = names, parents, np.asarray(positions)
-        self.children = [[] for _ in names]
+        self.children: list[list[int]] = [[] for _ in names]
         for joint, parent in enumerate(parents):
             if parent >= 0:
                 self.children[parent].append(joint)
@@ -306,7 +306,8 @@ def _reach(tree: _Tree, start: int, direction: np.ndarray, taken: set, leg_roots
 
     def reach(joint: int) -> float:
         return max(float(np.dot(tree.positions[j], direction)) for j in tree.subtree(joint))
-    chain, at = [], start
+    chain: list[int] = []
+    at = start
     while True:
         options = [child for child in tree.children[at] if free(child)]
         if not options or (stop_at_branch and chain and len(tree.children[at]) > 1):
@@ -391,7 +392,7 @@ def _shaped_legs(tree: _Tree, labels: list[Named], reasons: dict, where: str,
     lasts = [foot[0] for foot in feet]  # the lowest leaf of each foot
 
     # A leg's root: the highest joint above its foot that carries no other foot.
-    def root_of(foot: int) -> int:
+    def root_of(foot: list[int]) -> int:
         others = [leaf for other in feet if other is not foot for leaf in other]
         path = tree.up(foot[0])
         root = path[0]

@@ -130,9 +130,9 @@ def test_a_foot_with_no_mesh_is_one_line_where_the_contact_is_the_mesh(tmp_path,
                                unskinned=("Bip01 L Finger0",))
     out = tmp_path / "out.glb"
     one_error(cli_run("--gait", "walk", "--rig", rig, "-o", out), out,
-              f"{rig}: legs.front_left: contact: mesh, and no skinned vertex follows "
-              "'Bip01 L Finger0'", "expected the foot's mesh skinned to it, or contact: "
-              "[x, y, z]")
+              f"{rig}: legs.front_left: no skinned mesh moves front left's last joint (its "
+              "foot); expected the mesh skinned to it, or a rig map's `contact: [x, y, z]` "
+              "offset")
     # With the contact an offset in the map, the mesh is not needed.
     path, text = printed_map(cli_run, rig, tmp_path)
     path.write_text(text.replace("contact: mesh ", "contact: [0, 0, 0] "))

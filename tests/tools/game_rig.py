@@ -7,9 +7,10 @@ its own clips keyed in bpy, and export it with Blender's glTF exporter.
 
 Each rig stands on its four feet at rest, its soles' lowest vertices on the ground, its legs in
 their sagittal planes, head toward +Z and tail toward -Z of the file's world (Blender's -Y
-forward, left side +X). Every rig has an `Idle` (the spine breathing, 2 s); the fox also has a
-hand-keyed treadmill walk `Walk_InPlace` (1 s a stride, 5-7 keys per leg bone, the hip bobbing
-but not travelling, interpolated by Blender's Bezier curves between keys).
+forward, left side +X). Every rig has an `Idle` (the spine breathing, 2 s, the legs keyed so
+the paws stay where they stand); the fox also has a hand-keyed treadmill walk `Walk_InPlace`
+(1 s a stride, 5-7 keys per leg bone, the hip bobbing but not travelling, interpolated by
+Blender's Bezier curves between keys). The exporter samples every clip at 24 fps.
 
 The quirks, one a rig:
 - fox: centimetre values with no scale node (the file says it is about 40 m tall), a Z-up
@@ -24,7 +25,8 @@ The quirks, one a rig:
   armature node.
 - unreal: Unreal names with a `root` bone on the ground, metres, Y-up as Blender exports.
 - toy: 2-bone legs ending in round feet, Blender's `.L`/`.R` names, metres.
-- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres.
+- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres; its
+  hind soles' bottoms weighted to five bones, so its skin has a second influence set.
 """
 
 import json
@@ -48,11 +50,11 @@ def tube(start, end, size0, size1, blend=True):
     return ("tube", start, end, size0, size1, blend)
 
 
-def sole(x, back, front, top_back, top_front, half_width, top, blend=True):
+def sole(x, back, front, top_back, top_front, half_width, top, blend=True, spread=None):
     """A foot's box: its bottom face flat on the ground (z = 0) from f = back to front, its top
     face at height top from top_back to top_front; with blend the top is weighted to the
-    parent too."""
-    return ("sole", x, back, front, top_back, top_front, half_width, top, blend)
+    parent too; spread: the bottom's weights {bone: weight} if not all on the bone."""
+    return ("sole", x, back, front, top_back, top_front, half_width, top, blend, spread)
 
 
 def ball(centre, radius):
@@ -175,11 +177,11 @@ def biped():
 
     def fore(side, sign):
         x, name = 0.19 * sign, lambda part: f"Bip01 {side} {part}"
-        top, shoulder, elbow, knee, fetlock, coronet, toe = (0.12 * sign, 0.36, 1.48), \
+        top, shoulder, elbow, knee, fetlock, coronet, toe = (x, 0.36, 1.48), \
             (x, 0.60, 1.10), (x, 0.40, 0.88), (x, 0.38, 0.48), (x, 0.38, 0.17), \
             (x, 0.44, 0.08), (x, 0.50, 0.015)
         return [bone(name("Clavicle"), "Bip01 Spine1", top, shoulder,
-                     [tube(offset(top, dz=-0.08), shoulder, (0.04, 0.1), (0.06, 0.09))]),
+                     [tube(offset(top, dz=-0.08), shoulder, (0.07, 0.14), (0.085, 0.12))]),
                 bone(name("UpperArm"), name("Clavicle"), shoulder, elbow,
                      [tube(shoulder, offset(elbow, df=-0.04), (0.08, 0.1), (0.07, 0.09))]),
                 bone(name("Forearm"), name("UpperArm"), elbow, knee,
@@ -347,8 +349,12 @@ def bear():
                      [tube(offset(hip, dz=0.08), knee, (0.13, 0.18), (0.1, 0.11))]),
                 bone(f"{side}_Shin", f"{side}_Thigh", knee, ankle,
                      [tube(knee, offset(ankle, dz=0.03), (0.09, 0.1), (0.07, 0.07))]),
+                # The sole's bottom spread over five bones, as automatic weights leave it: the
+                # exporter writes JOINTS_1 and WEIGHTS_1 for it.
                 bone(f"{side}_Foot", f"{side}_Shin", ankle, ball_,
-                     [sole(x, -0.55, -0.27, -0.53, -0.28, 0.08, 0.10)]),
+                     [sole(x, -0.55, -0.27, -0.53, -0.28, 0.08, 0.10,
+                           spread={f"{side}_Foot": 0.6, f"{side}_Shin": 0.15,
+                                   f"{side}_Toe": 0.1, f"{side}_Thigh": 0.1, "Pelvis": 0.05})]),
                 bone(f"{side}_Toe", f"{side}_Foot", ball_, tip,
                      [sole(x, -0.27, -0.16, -0.27, -0.19, 0.085, 0.06)])]
     return bones + mirrored(("l", "r"), fore) + mirrored(("l", "r"), hind)
@@ -449,10 +455,10 @@ def build_mesh(bones, rig, unit, colour):
                 built.faces.new(rings[0][::-1])
                 built.faces.new(rings[-1])
             elif piece[0] == "sole":
-                _, x, back, front, top_back, top_front, half_width, top, blend = piece
+                _, x, back, front, top_back, top_front, half_width, top, blend, spread = piece
                 bottom = add([(x - half_width, back, 0.0), (x + half_width, back, 0.0),
                               (x + half_width, front, 0.0), (x - half_width, front, 0.0)],
-                             {name: 1.0})
+                             spread or {name: 1.0})
                 upper = add([(x - half_width, top_back, top), (x + half_width, top_back, top),
                              (x + half_width, top_front, top), (x - half_width, top_front, top)],
                             ring_weight(name, blend))
@@ -520,15 +526,89 @@ def key_rotation(rig, name, frame, rotation):
 
 def idle(rig, bones):
     """`Idle`, 2 s: the spine's bones and the neck breathe about the side axis, 1.5 degrees
-    each way (keys at 0, 1 and 2 s; the legs keyed at rest)."""
+    each way in turn (keys at 0, 1 and 2 s), the legs keyed at those frames so their paws stay
+    where they stand (each solved as pose_leg does, its root carried by the spine's turns)."""
     new_action(rig, "Idle")
     spine = [spec["name"] for spec in bones
              if any(word in spec["name"].lower() for word in ("spine", "chest", "neck"))]
+    spec = {b["name"]: b for b in bones}
     for frame, sign in ((0, 0.0), (FPS, 1.0), (2 * FPS, 0.0)):
-        for number, name in enumerate(spine):
-            key_rotation(rig, name, frame,
-                         turn_about(rig, name, (1, 0, 0), 1.5 * sign * (-1) ** number))
+        # Turns in the side view's (f, z) plane, counter-clockwise positive: a turn about
+        # Blender's +X is clockwise there.
+        local = {name: -1.5 * sign * (-1) ** number for number, name in enumerate(spine)}
+        angle, head = {}, {}
+        for b in bones:  # parents first: each bone's head carried by the turns above it
+            parent, rest = b["parent"], np.array(b["head"], float)[1:]
+            if parent is None:
+                angle[b["name"]], head[b["name"]] = local.get(b["name"], 0.0), rest
+                continue
+            turn = math.radians(angle[parent])
+            offset = rest - np.array(spec[parent]["head"], float)[1:]
+            head[b["name"]] = head[parent] + np.array(
+                [math.cos(turn) * offset[0] - math.sin(turn) * offset[1],
+                 math.sin(turn) * offset[0] + math.cos(turn) * offset[1]])
+            angle[b["name"]] = angle[parent] + local.get(b["name"], 0.0)
+        for name in spine:
+            key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0), -local[name]))
+        for names in leg_chains(bones):
+            pose_leg(rig, spec, names, head[names[0]], angle[spec[names[0]]["parent"]],
+                     pivot(spec, names), 0.0, frame)
     stash(rig, bpy.data.actions["Idle"])
+
+
+def leg_chains(bones):
+    """Each leg's bones, root to tip: the bones off the midline (x != 0) above each foot, a
+    foot being a bone with a sole or a round foot."""
+    spec = {b["name"]: b for b in bones}
+    chains = []
+    for b in bones:
+        if b["pieces"] and b["pieces"][-1][0] in ("sole", "ball") and not any(
+                other["parent"] == b["name"] for other in bones):
+            chain = [b["name"]]
+            while spec[chain[0]]["parent"] and spec[spec[chain[0]]["parent"]]["head"][0] != 0:
+                chain.insert(0, spec[chain[0]]["parent"])
+            chains.append(chain)
+    return chains
+
+
+def pivot(spec, names):
+    """(f, z) m at rest of the point a paw turns about on the ground: its sole's front edge,
+    or a round foot's centre."""
+    last = spec[names[-1]]
+    piece = last["pieces"][-1]
+    if piece[0] == "sole":
+        return np.array([piece[3], 0.0])
+    return np.array(piece[1], float)[1:]
+
+
+def pose_leg(rig, spec, names, root, parent_angle, tip, turn_degrees, frame):
+    """Key one leg at a frame in its sagittal plane: a shoulder blade (a `Clavicle`) first keeps
+    its rest direction in the world; the paw's bones below the next two turn as one by
+    turn_degrees about its pivot, put at tip (f, z) m; those two bones reach the paw. root: the
+    leg's first joint (f, z) m, parent_angle: the turn in degrees of the bone it hangs from,
+    both as posed (counter-clockwise positive in the side view)."""
+    lead = 1 if "clavicle" in names[0].lower() else 0
+    heads = [np.array(spec[n]["head"], float)[1:] for n in names] + \
+        [np.array(spec[names[-1]]["tail"], float)[1:]]
+    start, middle, end = heads[lead], heads[lead + 1], heads[lead + 2]
+    lengths = [np.linalg.norm(middle - start), np.linalg.norm(end - middle)]
+    bend = 1.0 if np.cross(end - start, middle - start) > 0 else -1.0
+    paw_vector = pivot(spec, names) - end
+    turn = math.radians(turn_degrees)
+    c, s = math.cos(turn), math.sin(turn)
+    wrist = tip - np.array([c * paw_vector[0] - s * paw_vector[1],
+                            s * paw_vector[0] + c * paw_vector[1]])
+    reach_from = root + (start - heads[0])  # the blade keeps its direction: the arm's root moves
+    assert np.linalg.norm(wrist - reach_from) < 0.995 * sum(lengths), (names[0], frame)
+    knee = two_bone(reach_from, wrist, lengths, bend)
+    upper = math.degrees(heading(knee - reach_from) - heading(middle - start))
+    lower = math.degrees(heading(wrist - knee) - heading(end - middle))
+    locals_ = [0.0 - parent_angle] if lead else []
+    locals_ += [upper - (0.0 if lead else parent_angle), lower - upper]
+    if len(names) > lead + 2:
+        locals_ += [turn_degrees - lower] + [0.0] * (len(names) - lead - 3)
+    for name, local in zip(names, locals_):
+        key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0), -local))
 
 
 def two_bone(root, target, lengths, bend):
@@ -590,13 +670,6 @@ def walk(rig, bones):
             heel * (1 - ease) + fold * math.sin(math.pi * swing)
 
     for names, touchdown, lift, fold, heel, off in legs:
-        rest = [np.array(spec[n]["head"], float)[1:] for n in names]  # (f, z) m, root down
-        front = spec[names[-1]]["pieces"][0][3]  # the sole's front edge, f m
-        toe = np.array([front, 0.0])
-        lengths = [np.linalg.norm(rest[1] - rest[0]), np.linalg.norm(rest[2] - rest[1])]
-        cross = np.cross(rest[2] - rest[0], rest[1] - rest[0])
-        bend = 1.0 if cross > 0 else -1.0
-        paw_vector = toe - rest[2]
         fractions = [0.0, touchdown, touchdown + duty / 3, touchdown + 2 * duty / 3,
                      touchdown + duty, touchdown + duty + (1 - duty) / 2, 1.0]
         frames = sorted({round((f % 1.0 if f not in (0.0, 1.0) else f) * FPS)
@@ -604,24 +677,9 @@ def walk(rig, bones):
         for frame in frames:
             t = frame / FPS
             forward, up, folded = paw(t, touchdown, lift, fold, heel, off)
-            root = rest[0] + np.array([0.0, bob(t)])
-            tip = toe + np.array([forward, up])
-            turn = math.radians(folded)
-            c, s = math.cos(turn), math.sin(turn)
-            wrist = tip - np.array([c * paw_vector[0] - s * paw_vector[1],
-                                    s * paw_vector[0] + c * paw_vector[1]])
-            assert np.linalg.norm(wrist - root) < 0.995 * sum(lengths), (names[0], frame)
-            knee = two_bone(root, wrist, lengths, bend)
-            # World turns in the (f, z) plane, counter-clockwise positive; a turn about
-            # Blender's +X is clockwise there, hence the sign.
-            upper = heading(knee - root) - heading(rest[1] - rest[0])
-            lower = heading(wrist - knee) - heading(rest[2] - rest[1])
-            for name, local in ((names[0], upper), (names[1], lower - upper),
-                                (names[2], turn - lower)):
-                key_rotation(rig, name, frame, turn_about(rig, name, (1, 0, 0),
-                                                          -math.degrees(local)))
-            if len(names) == 4:
-                key_rotation(rig, names[3], frame, Quaternion())
+            root = np.array(spec[names[0]]["head"], float)[1:] + np.array([0.0, bob(t)])
+            pose_leg(rig, spec, names, root, 0.0, pivot(spec, names) + np.array([forward, up]),
+                     folded, frame)
     hip = rig.pose.bones["b_Hip_01"]
     rest_hip = rig.data.bones["b_Hip_01"].matrix_local.to_3x3()
     for frame in range(0, FPS + 1, 3):
@@ -761,7 +819,8 @@ def main():
     bpy.ops.export_scene.gltf(filepath=out, export_format="GLB", export_yup=kind != "fox",
                               export_animations=True, export_animation_mode="ACTIONS",
                               export_force_sampling=True, export_apply=False,
-                              export_def_bones=False, export_optimize_animation_size=False)
+                              export_def_bones=False, export_optimize_animation_size=False,
+                              export_all_influences=True)
     if kind == "fox":
         rewrite_fox(out)
     print("QUADBAKE_GAME_RIG", kind, len(bones), len(body.data.vertices))
