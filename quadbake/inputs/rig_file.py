@@ -202,8 +202,9 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
     model_positions, model_rotations = read.model_positions, read.model_rotations
     turn, move = read.turn, read.move
     found = _map(path, map_path, read)
-    parts, contact, species, reader = found.parts, found.contact, found.species, found.reader
     unit = _unit(units, found)
+    found = _with_species(found, read, path, unit)
+    parts, contact, species, reader = found.parts, found.contact, found.species, found.reader
     scale = read.scale * UNITS[unit]
     index = {name: names.index(name) for name in names}
     world = scale * quat.rotate(turn, model_positions) + move
@@ -340,9 +341,8 @@ def _map(path: Path, map_path: Path | None, read: _Read) -> _Found:
         except QuadbakeError:
             from .rig_map import automatic
             found = automatic(names, read.parents, read.world(), str(path))
-            species, why = _species_guess(path, read.skin.name)
-            return _Found(found.parts, "mesh", species, None,
-                          {**found.reasons, "species": why})
+            # The species waits for the rig's size, which waits for its units (_with_species).
+            return _Found(found.parts, "mesh", "", None, found.reasons)
         keys = ["pelvis", "spine", "neck", "head", "tail"] + [f"legs.{leg}" for leg in LEG_NAMES]
         return _Found(known, contact, species, None, {key: why for key in keys + ["species"]})
     reader = Reader(str(map_path))
@@ -415,25 +415,40 @@ def _unit(given: str | None, found: _Found) -> str:
     return given or found.units or "m"
 
 
-# Words in a rig file's name (or its skin's) that say whose presets its gaits should be.
+# Words in a rig file's name (or its skin's) that say whose presets its gaits should be: the
+# species quadbake has presets for, and the animals nearest each (a bear walks as the heavy
+# lion more than as the light dog).
 _SPECIES_WORDS = {
-    "dog": ("dog", "fox", "wolf", "hound", "coyote", "jackal", "puppy", "husky"),
-    "cat": ("cat", "lion", "tiger", "leopard", "cheetah", "panther", "lynx", "puma", "cougar",
-            "jaguar"),
+    "dog": ("dog", "fox", "wolf", "coyote", "jackal", "puppy", "husky"),
+    "greyhound": ("greyhound", "whippet"),
+    "cat": ("cat", "kitten", "lynx", "puma", "cougar"),
+    "cheetah": ("cheetah",),
+    "lion": ("lion", "tiger", "leopard", "jaguar", "panther", "bear"),
     "horse": ("horse", "pony", "donkey", "zebra", "mule", "foal", "deer", "cow", "goat"),
 }
+# Without such a word: a hip this high (m) or higher walks as the horse, a lower one as the dog
+# (the bundled dog's hip stands 0.55 m high, the horse's 1.32 m).
+HORSE_SIZE_M = 1.0
 
 
-def _species_guess(path: Path, hint: str | None) -> tuple[str, str]:
-    """The species of a rig found without a map, and why: by a word in its file's or skin's
-    name, else the horse."""
-    for name in (path.stem, hint or ""):
+def _with_species(found: _Found, read: _Read, path: Path, unit: str) -> _Found:
+    """A rig found without a map (species "") with its species and why: by a word in its
+    file's or skin's name, else by its size (the hip at rest, as --print-rig-map judges it, in
+    `unit`)."""
+    if found.species:
+        return found
+    for name in (path.stem, read.skin.name or ""):
         words = [word.lower() for word in re.findall(r"[A-Za-z][a-z]*", name)]
         for species, known in _SPECIES_WORDS.items():
             word = next((word for word in words if word in known), None)
             if word:
-                return species, f"name: {name!r} (its file or skin) names a {word}"
-    return "horse", "default: no animal in its name (dog or cat for paws)"
+                why = f"name: {name!r} (its file or skin) names a {word}"
+                return replace(found, species=species, reasons={**found.reasons, "species": why})
+    hips = _rest_hips(read, found.parts, path) * UNITS[unit]
+    species = "horse" if hips >= HORSE_SIZE_M else "dog"
+    why = (f"size: no animal in its name, and its hip stands {hips:.2g} m high (the horse's "
+           f"presets from {HORSE_SIZE_M:g} m, else the dog's)")
+    return replace(found, species=species, reasons={**found.reasons, "species": why})
 
 
 def _side(chain: list[str], side: str) -> list[str]:
@@ -875,6 +890,7 @@ def guessed_map(path: Path, units: str | None = None) -> str:
                   "species: horse   # whose presets a bare gait name means",
                   "# joints: " + ", ".join(names)]
         return "\n".join(lines) + "\n"
+    found = _with_species(found, read, path, units or "m")
     parts, reasons = found.parts, found.reasons
 
     def listed(chain) -> str:

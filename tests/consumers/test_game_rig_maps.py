@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 import yaml
 
-from game_rigs import HIP_HEIGHT_M, KINDS, LEGS, game_rig
+from game_rigs import HIP_HEIGHT_M, KINDS, LEGS, MAPS, game_rig
 from quadbake.rig.legs import LEG_NAMES
 
 
@@ -22,6 +22,7 @@ def test_each_game_rig_is_mapped_as_it_was_built(cli_run, kind):
     assert all("#" in line for line in lines), printed.stdout
     read = yaml.safe_load(printed.stdout)
     assert {leg: tuple(read["legs"][leg]) for leg in LEG_NAMES} == LEGS[kind]
+    assert {key: read[key] for key in MAPS[kind]} == MAPS[kind]
     for leg in LEG_NAMES:
         line = next(line for line in lines if line.startswith(f"  {leg}:"))
         side = leg.split("_")[1]
