@@ -471,9 +471,13 @@ def _split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarra
         translations = np.concatenate([translations, added.local_translations])[order]
         rotations = quat.hemisphere_continuous(
             np.concatenate([rotations, added.local_rotations])[order])
-        # The new spans: each cut span's parts, at their new places.
+        # The new spans: each cut span's parts, at their new places (an added key is never
+        # the first or last). A mask, where np.unique's first call imports numpy.ma (10 ms).
         placed = np.argsort(order)[len(order) - len(added_times):]
-        check = np.unique(np.concatenate([placed - 1, placed]))
+        new_spans = np.zeros(len(times) - 1, dtype=bool)
+        new_spans[placed - 1] = True
+        new_spans[placed] = True
+        check = np.flatnonzero(new_spans)
     return times, translations, rotations, worst
 
 

@@ -9,6 +9,10 @@ from pathlib import Path
 
 import yaml
 
+# libyaml's parser where PyYAML has it, as inputs/yaml_reader.py uses. A bake's warnings read
+# horse_gaits.yaml: 1 ms with it, 21 ms without (species_gaits.yaml: 17 ms, 232 ms; a loaded
+# machine). Both give equal documents.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 FOLDER = Path(__file__).resolve().parent.parent / "reference"
 FILE = FOLDER / "horse_gaits.yaml"
 KINEMATICS_FILE = FOLDER / "horse_kinematics.yaml"
@@ -17,18 +21,18 @@ SPECIES_FILE = FOLDER / "species_gaits.yaml"
 
 @cache
 def published() -> dict:
-    return yaml.safe_load(FILE.read_text(encoding="utf-8"))
+    return yaml.load(FILE.read_text(encoding="utf-8"), _LOADER)
 
 
 @cache
 def kinematics() -> dict:
     """The published joint angles, pitch and vertical motion, by gait."""
-    return yaml.safe_load(KINEMATICS_FILE.read_text(encoding="utf-8"))
+    return yaml.load(KINEMATICS_FILE.read_text(encoding="utf-8"), _LOADER)
 
 
 @cache
 def species_published() -> dict:
-    return yaml.safe_load(SPECIES_FILE.read_text(encoding="utf-8"))
+    return yaml.load(SPECIES_FILE.read_text(encoding="utf-8"), _LOADER)
 
 
 def species_gait(species: str, name: str) -> dict:

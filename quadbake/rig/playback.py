@@ -52,30 +52,88 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     far any toe goes below the ground (0 where it stays above). Heights are above `ground`.
     """
     spans = np.arange(len(translations) - 1) if spans is None else np.asarray(spans)
-    # Only the hooves' chains matter: the joints from the root down to each hoof.
+    # Only the hooves' chains matter: the joints from the root down to each hoof. Held
+    # component first, (3, C, K) and (4, C, K), so that every step below is a product of whole
+    # rows of keys (numpy pays per 3 x 3 matrix in matmul, and per small axis in a reduction).
     chain, chain_parents, chain_hooves = _hoof_chains(parents, hoof_joints)
-    translations, rotations = translations[:, chain], rotations[:, chain]
-    keys, at = np.unique(np.concatenate([spans, spans + 1]), return_inverse=True)
-    key_toes = _toes(chain_parents, chain_hooves, translations[keys], rotations[keys])[at]
-    first, last = key_toes[:len(spans)], key_toes[len(spans):]
+    translations = np.transpose(translations[:, chain], (2, 1, 0))
+    rotations = np.transpose(rotations[:, chain], (2, 1, 0))
+    keys, first_key, last_key = _keys_of(spans, translations.shape[-1])
+    count = len(spans)
+    # One forward kinematics over the keys and every span at every point of `played_at`
+    # (point-major), then one over the spans where a hoof lands or lifts at
+    # `also_where_landing`: two calls in all, however many points.
+    played_translations, played_rotations = _played(translations, rotations, spans, played_at)
+    toes = _toes(chain_parents, chain_hooves,
+                 np.concatenate([translations[..., keys], played_translations], axis=-1),
+                 np.concatenate([rotations[..., keys], played_rotations], axis=-1))
+    key_toes, toes = toes[:len(keys)], toes[len(keys):]
+    first, last = key_toes[first_key], key_toes[last_key]  # (S, L, 3)
     first_down = ground.heights(first) < PLANTED_HEIGHT
     last_down = ground.heights(last) < PLANTED_HEIGHT
     planted = first_down & last_down
     drift = np.zeros(planted.shape)
     sink = np.zeros(planted.shape)
+    _worst_of(drift, sink, slice(None), toes.reshape(len(played_at), count, -1, 3),
+              played_at, first, last, planted, ground)
     landing = np.flatnonzero(np.any(first_down != last_down, axis=1))
-    plays = [(slice(None), along) for along in played_at]
-    if len(landing):
-        plays += [(landing, along) for along in also_where_landing]
-    for which, along in plays:
-        played = spans[which]
+    if len(landing) and len(also_where_landing):
         toes = _toes(chain_parents, chain_hooves,
-                     *_between(translations, rotations, played, np.full(len(played), along)))
-        chord = first[which] + along * (last[which] - first[which])
-        drift[which] = np.maximum(drift[which], np.where(
-            planted[which], np.linalg.norm(toes - chord, axis=-1), 0.0))
-        sink[which] = np.maximum(sink[which], -ground.heights(toes))
+                     *_played(translations, rotations, spans[landing], also_where_landing))
+        _worst_of(drift, sink, landing,
+                  toes.reshape(len(also_where_landing), len(landing), -1, 3),
+                  also_where_landing, first[landing], last[landing], planted[landing], ground)
     return drift, sink
+
+
+def _keys_of(spans: np.ndarray, key_count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The keys (N,) that spans (S,) k -> k + 1 start or end at, in order, and each span's
+    first and last key as places in that list (S,) each. (np.unique would do, but its first
+    call imports numpy.ma: 10 ms of a 0.25 s bake.)"""
+    used = np.zeros(key_count, dtype=bool)
+    used[spans] = True
+    used[spans + 1] = True
+    place = np.cumsum(used) - 1
+    return np.flatnonzero(used), place[spans], place[spans + 1]
+
+
+def _played(translations: np.ndarray, rotations: np.ndarray, spans: np.ndarray,
+            points: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Local translations (3, C, P * S) and rotations (4, C, P * S) of each span k -> k + 1 of
+    `spans` (S,) at each fraction of `points` (P,), point-major, from keys (3, C, K) and
+    (4, C, K): an engine's lerp, and quat.slerp's sums written out over the components, with
+    what a span's points share (its chord, angle and sign) worked once."""
+    start, end = translations[..., spans], translations[..., spans + 1]
+    a, b = rotations[..., spans], rotations[..., spans + 1]  # (4, C, S)
+    dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+    b = np.where(dot < 0, -b, b)
+    half = np.arccos(np.clip(np.abs(dot), 0.0, 1.0))
+    sine = np.sin(half)
+    close = sine < 1e-6
+    safe = np.where(close, 1.0, sine)
+    chord = end - start
+    played_rotations = []
+    for point in points:
+        q = (np.where(close, 1.0 - point, np.sin((1.0 - point) * half) / safe) * a
+             + np.where(close, point, np.sin(point * half) / safe) * b)
+        played_rotations.append(q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]
+                                            + q[3] * q[3]))
+    return (np.concatenate([start + point * chord for point in points], axis=-1),
+            np.concatenate(played_rotations, axis=-1))
+
+
+def _worst_of(drift: np.ndarray, sink: np.ndarray, which, toes: np.ndarray,
+              points: tuple[float, ...], first: np.ndarray, last: np.ndarray,
+              planted: np.ndarray, ground: Ground | WindingGround) -> None:
+    """Raise drift and sink (S, L) m of the spans `which` (W of them) in place to the worst of
+    their toes (P, W, L, 3), played at `points` (P,) of their way, from their toes at their
+    first and last keys (W, L, 3): drift off the chord where `planted` (W, L), sink below
+    `ground`."""
+    for point, played in zip(points, toes):
+        chord = first + point * (last - first)
+        drift[which] = np.maximum(drift[which], np.where(
+            planted, np.linalg.norm(played - chord, axis=-1), 0.0))
+        sink[which] = np.maximum(sink[which], -ground.heights(played))
 
 
 def _hoof_chains(parents: np.ndarray, hoof_joints: np.ndarray
@@ -95,16 +153,31 @@ def _hoof_chains(parents: np.ndarray, hoof_joints: np.ndarray
 
 def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
           rotations: np.ndarray) -> np.ndarray:
-    """(N, L, 3) world positions of the hooves: forward kinematics by rotation matrices (one
-    matrix product a joint, where quaternion products cost several array operations)."""
-    local = quat.to_matrix(rotations)  # (N, C, 3, 3)
+    """(N, L, 3) world positions of the hooves from local translations (3, C, N) and rotations
+    (4, C, N) of their chains: forward kinematics by rotation matrices (C, 3, 3, N), each
+    joint's step a few products of whole rows (quat.to_matrix's and matmul's sums written
+    out). Joints that are no one's parent (the hooves) need no world rotation."""
+    x, y, z, w = rotations
+    local = np.empty((len(parents), 3, 3, rotations.shape[-1]))
+    xx, yy, zz = x * x, y * y, z * z
+    xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
+    local[:, 0, 0], local[:, 0, 1], local[:, 0, 2] = 1 - 2 * (yy + zz), 2 * (xy - zw), 2 * (xz + yw)
+    local[:, 1, 0], local[:, 1, 1], local[:, 1, 2] = 2 * (xy + zw), 1 - 2 * (xx + zz), 2 * (yz - xw)
+    local[:, 2, 0], local[:, 2, 1], local[:, 2, 2] = 2 * (xz - yw), 2 * (yz + xw), 1 - 2 * (xx + yy)
+    steps = np.ascontiguousarray(np.swapaxes(translations, 0, 1))  # (C, 3, N)
+    is_parent = np.zeros(len(parents), dtype=bool)
+    is_parent[parents[parents >= 0]] = True
     world = np.empty(local.shape)
-    positions = np.empty(translations.shape)
+    positions = np.empty(steps.shape)
     for joint, parent in enumerate(parents):
         if parent < 0:
-            world[:, joint], positions[:, joint] = local[:, joint], translations[:, joint]
-        else:
-            world[:, joint] = world[:, parent] @ local[:, joint]
-            positions[:, joint] = positions[:, parent] + np.einsum(
-                "nij,nj->ni", world[:, parent], translations[:, joint])
-    return positions[:, hooves]
+            world[joint], positions[joint] = local[joint], steps[joint]
+            continue
+        above, step = world[parent], steps[joint]
+        positions[joint] = positions[parent] + (above[:, 0] * step[0] + above[:, 1] * step[1]
+                                                + above[:, 2] * step[2])
+        if is_parent[joint]:
+            own = local[joint]
+            world[joint] = (above[:, 0, None] * own[None, 0] + above[:, 1, None] * own[None, 1]
+                            + above[:, 2, None] * own[None, 2])
+    return np.transpose(positions[hooves], (2, 0, 1))
