@@ -10,7 +10,6 @@ worker's crash, the parent stops every worker before it returns.
 
 from __future__ import annotations
 
-import multiprocessing
 import os
 import signal
 import time
@@ -41,7 +40,8 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: S
 
 
 def _run_on_pool(jobs: list[batch.Job], workers: int, run):
-    with interrupts.held():  # 7 ms to import: only for a pool
+    with interrupts.held():  # 7 ms to import, and multiprocessing 7 more: only for a pool
+        import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
     formats = sorted({name for job in jobs for _, name in job.outputs})
     can_fork = "fork" in multiprocessing.get_all_start_methods()

@@ -10,7 +10,8 @@ buffer as a data URI so that one file is one atomic write.
 
 The document is written as plain JSON and the .glb container by hand (a 12-byte header and two
 chunks): pygltflib's object model costs more to import than the whole bake, and its save copies
-the binary buffer three times, which matters for hour-long clips. pygltflib reads files back.
+the binary buffer three times, which matters for hour-long clips. Files are read back from
+their JSON too (open_document): pygltflib's parse of a rig costs 45 ms.
 """
 
 from __future__ import annotations
@@ -221,21 +222,58 @@ def glb_bytes(document: dict, parts: list[bytes], length: int) -> bytes:
 
 
 def open_document(path: Path):
-    """A skinned glTF file read by pygltflib: (document, its binary buffer as bytes)."""
-    import pygltflib as gl  # for reading only
-
+    """A skinned glTF file: (document, its binary buffer as bytes). The document is read by
+    attribute as pygltflib's is (document.nodes[0].name), a property the file leaves out None;
+    it is the file's JSON itself, so reading it costs what json.loads does (pygltflib's objects
+    took 45 ms of a 0.5 s bake onto Rigify's horse, and a bake read the file twice)."""
     if path.suffix.lower() not in (".glb", ".gltf"):
         raise QuadbakeError("is not glTF; expected a .glb or .gltf file", file=str(path))
     try:
-        document = gl.GLTF2().load(str(path))
+        raw = _raw_json(path)
+        if not isinstance(raw, dict):
+            raise ValueError("the document is not a JSON object")
+        document = _Json(raw)
     except FileNotFoundError:
         raise QuadbakeError("no such file", file=str(path)) from None
-    except Exception as error:  # pygltflib raises many kinds on files that are not glTF
+    except QuadbakeError:
+        raise
+    except Exception as error:  # a file that is not glTF fails in many ways
         raise QuadbakeError(f"is not a readable glTF file ({type(error).__name__})",
                             file=str(path)) from None
-    if document is None or not document.skins:
+    if not document.skins:
         raise QuadbakeError("has no skin; expected a skinned glTF", file=str(path))
-    return document, _buffer(document, path)
+    return document, _raw_buffer(path, raw)
+
+
+class _Json:
+    """A glTF JSON object read by attribute: `view.name` is `fields["name"]`, None where the
+    file leaves it out; objects and lists of objects within read so too. `extras` and
+    `extensions` stay the file's dicts, and the document's lists of objects default to []."""
+
+    __slots__ = ("_fields",)
+    _LISTS = ("accessors", "animations", "bufferViews", "buffers", "materials", "meshes",
+              "nodes", "skins")
+
+    def __init__(self, fields: dict, top: bool = True):
+        self._fields = {key: value if key in ("extras", "extensions") else _as_json(value)
+                        for key, value in fields.items()}
+        if top:
+            for key in self._LISTS:
+                self._fields.setdefault(key, [])
+
+    def __getattr__(self, name: str):
+        try:
+            return self._fields[name]
+        except KeyError:
+            return None
+
+
+def _as_json(value):
+    if isinstance(value, dict):
+        return _Json(value, top=False)
+    if isinstance(value, list):
+        return [_as_json(item) for item in value]
+    return value
 
 
 def accessor_values(document, blob: bytes, index: int, path: Path) -> np.ndarray:
@@ -337,19 +375,6 @@ def read(path: Path, measured: bool = True) -> tuple[Rig, list[Clip]]:
     return rig, clips
 
 
-def _buffer(document, path: Path) -> bytes:
-    blob = document.binary_blob()
-    if blob is not None:
-        return blob
-    uri = document.buffers[0].uri or ""
-    if uri.startswith("data:"):
-        return document.decode_data_uri(uri)
-    try:
-        return (path.parent / uri).read_bytes()
-    except OSError:
-        raise QuadbakeError(f"buffer {uri!r} cannot be read", file=str(path)) from None
-
-
 def _raw_json(path: Path) -> dict:
     """A glTF file's document as its JSON says it, every key kept as written."""
     data = path.read_bytes()
@@ -359,6 +384,31 @@ def _raw_json(path: Path) -> dict:
             raise QuadbakeError("is a .glb whose first chunk is not JSON", file=str(path))
         return json.loads(data[20:20 + length])
     return json.loads(data.decode("utf-8"))
+
+
+def _raw_buffer(path: Path, document: dict) -> bytes:
+    """A glTF file's buffer as bytes, as open_document reads it (a .glb's last BIN chunk, else
+    the first buffer's data URI or file), from its JSON `document` (_raw_json). Writing a rig
+    back needs only these bytes: pygltflib's whole parse took 45 ms of a 0.5 s Rigify bake."""
+    data = path.read_bytes()
+    blob = None
+    if data[:4] == _GLB_MAGIC:
+        (length,) = struct.unpack_from("<I", data, 8)
+        index = 12
+        while index < length:
+            chunk_length, kind = struct.unpack_from("<I4s", data, index)
+            if kind == _BIN_CHUNK:
+                blob = data[index + 8:index + 8 + chunk_length]
+            index += 8 + chunk_length
+    if blob is not None:
+        return blob
+    uri = (document.get("buffers") or [{}])[0].get("uri") or ""
+    if uri.startswith("data:"):
+        return base64.decodebytes(uri.partition("base64,")[2].encode("utf8"))
+    try:
+        return (path.parent / uri).read_bytes()
+    except OSError:
+        raise QuadbakeError(f"buffer {uri!r} cannot be read", file=str(path)) from None
 
 
 def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb") -> None:
@@ -374,7 +424,7 @@ def build_onto(skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
     length."""
     user = skeleton.rig_file
     document = _raw_json(user.path)
-    _, blob = open_document(user.path)
+    blob = _raw_buffer(user.path, document)
     if len(document.get("buffers", [])) > 1:
         raise QuadbakeError("has several buffers; expected one (a .glb, or a .gltf with one "
                             "buffer)", file=str(user.path))
