@@ -345,7 +345,7 @@ def _repair(clip: Clip, rig: Rig, lever: np.ndarray, tolerance: float,
             frames, channel = frames[inexact], channel[inexact]
             values[frames, channel] = exact[frames, channel]
             kept[frames, channel] = True
-            for one in np.unique(channel):
+            for one in np.flatnonzero(np.bincount(channel)):  # np.unique imports numpy.ma
                 keys = np.flatnonzero(kept[:, one])
                 at = np.searchsorted(keys, frames[channel == one])
                 np.add.at(changed, keys[np.maximum(at - 1, 0)], 1)

@@ -181,6 +181,16 @@ def ground_of(clip: Clip) -> Ground | WindingGround:
     return LEVEL
 
 
+def _median(values: np.ndarray) -> float:
+    """np.median of values (N,), N > 0, without np.median, whose first call imports numpy.ma
+    (10-14 ms of a bake's warnings): the middle value sorted, or the mean of the middle two."""
+    ordered = np.sort(values)
+    middle = len(ordered) // 2
+    if len(ordered) % 2:
+        return float(ordered[middle])
+    return float((ordered[middle - 1] + ordered[middle]) / 2.0)
+
+
 def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
                 looping: bool = True, rotations: np.ndarray | None = None) -> HoofEvents:
     """When each hoof is down. A looping clip is read as one period, stances found across its
@@ -205,7 +215,7 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     down = heights < CONTACT_HEIGHT
     planted = down[:-1] & down[1:]
     velocity = np.diff(hooves[..., 2], axis=0) / step
-    slide = -float(np.median(velocity[planted])) if planted.any() else 0.0
+    slide = -_median(velocity[planted]) if planted.any() else 0.0
     speed = float(root_travel[2]) / period + slide
     world = hooves.copy()
     world[..., 2] += slide * clip.times[:, None]

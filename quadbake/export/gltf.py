@@ -411,6 +411,15 @@ def _raw_buffer(path: Path, document: dict) -> bytes:
         raise QuadbakeError(f"buffer {uri!r} cannot be read", file=str(path)) from None
 
 
+def _union(a: np.ndarray, b: np.ndarray, count: int) -> np.ndarray:
+    """np.union1d of two arrays of key indices below `count`, by a mask: np.union1d's first call
+    imports numpy.ma (10 ms)."""
+    keyed = np.zeros(count, dtype=bool)
+    keyed[a] = True
+    keyed[b] = True
+    return np.flatnonzero(keyed)
+
+
 def write_onto(path: Path, skeleton, clips: list[Clip], format_name: str = "glb") -> None:
     """Write a user's rig file back (skeleton.rig_file: inputs/rig_file.UserRig) with
     everything it had, its JSON kept key for key and its buffer byte for byte, and one
@@ -465,7 +474,8 @@ def build_onto(skeleton, clips: list[Clip]) -> tuple[dict, list[bytes], int]:
         for joint in range(1, skeleton.joint_count):
             frames = kept[joint]
             if skeleton.parents[joint] == 0:  # hangs from quadbake's root: placed, then back
-                frames = tuple(np.union1d(own, root) for own, root in zip(frames, kept[0]))
+                frames = tuple(_union(own, root, clip.key_count)
+                               for own, root in zip(frames, kept[0]))
                 position = t[:, 0] + quat.rotate(r[:, 0], t[:, joint])
                 translation = quat.rotate(back, position - user.shift) / user.scale
                 rotation = quat.multiply(back, quat.multiply(r[:, 0], r[:, joint]))

@@ -306,32 +306,34 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     return stations, float(positions[hoof, 1])
 
 
-def _catmull_rom(points: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _catmull_rom(points: np.ndarray, count: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centripetal Catmull-Rom through points (N, 3): `count` (N - 1,) samples per span, from
     its start (the last point added at the end); returns samples (S, 3), the span of each (S,)
-    and its share of the span (S,)."""
+    and its share of the span (S,). The knots are worked span by span, the samples all at once
+    (each by the same sums as one span's alone)."""
     padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
-    samples, spans, shares = [], [], []
+    knots = []  # (t1, t2, t3) of each span; t0 = 0
     for span in range(len(points) - 1):
         p0, p1, p2, p3 = padded[span:span + 4]
-        t0 = 0.0
-        t1 = t0 + max(np.linalg.norm(p1 - p0), 1e-9) ** 0.5
+        t1 = 0.0 + max(np.linalg.norm(p1 - p0), 1e-9) ** 0.5
         t2 = t1 + max(np.linalg.norm(p2 - p1), 1e-9) ** 0.5
-        t3 = t2 + max(np.linalg.norm(p3 - p2), 1e-9) ** 0.5
-        u = np.arange(count[span]) / count[span]
-        t = (t1 + u * (t2 - t1))[:, None]
-        a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
-        a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2
-        a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3
-        b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2
-        b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3
-        samples.append((t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2)
-        spans.append(np.full(count[span], span))
-        shares.append(u)
-    samples.append(points[-1:])
-    spans.append([len(points) - 2])
-    shares.append([1.0])
-    return np.concatenate(samples), np.concatenate(spans), np.concatenate(shares)
+        knots.append((t1, t2, t2 + max(np.linalg.norm(p3 - p2), 1e-9) ** 0.5))
+    spans = np.repeat(np.arange(len(points) - 1), count)
+    per_span = np.repeat(count, count)
+    u = (np.arange(len(spans)) - np.repeat(np.cumsum(count) - count, count)) / per_span
+    t0 = 0.0
+    t1, t2, t3 = (np.array(column)[spans][:, None] for column in zip(*knots))
+    p0, p1, p2, p3 = (padded[spans + offset] for offset in range(4))
+    t = t1 + u[:, None] * (t2 - t1)
+    a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
+    a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2
+    a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3
+    b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2
+    b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3
+    samples = (t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2
+    return (np.concatenate([samples, points[-1:]]), np.concatenate([spans, [len(points) - 2]]),
+            np.concatenate([u, [1.0]]))
 
 
 def _sweep(stations: list[_Station], around: int, joint_count: int,
