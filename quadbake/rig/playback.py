@@ -154,30 +154,33 @@ def _hoof_chains(parents: np.ndarray, hoof_joints: np.ndarray
 def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
           rotations: np.ndarray) -> np.ndarray:
     """(N, L, 3) world positions of the hooves from local translations (3, C, N) and rotations
-    (4, C, N) of their chains: forward kinematics by rotation matrices (C, 3, 3, N), each
-    joint's step a few products of whole rows (quat.to_matrix's and matmul's sums written
-    out). Joints that are no one's parent (the hooves) need no world rotation."""
-    x, y, z, w = rotations
-    local = np.empty((len(parents), 3, 3, rotations.shape[-1]))
-    xx, yy, zz = x * x, y * y, z * z
-    xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
-    local[:, 0, 0], local[:, 0, 1], local[:, 0, 2] = 1 - 2 * (yy + zz), 2 * (xy - zw), 2 * (xz + yw)
-    local[:, 1, 0], local[:, 1, 1], local[:, 1, 2] = 2 * (xy + zw), 1 - 2 * (xx + zz), 2 * (yz - xw)
-    local[:, 2, 0], local[:, 2, 1], local[:, 2, 2] = 2 * (xz - yw), 2 * (yz + xw), 1 - 2 * (xx + yy)
-    steps = np.ascontiguousarray(np.swapaxes(translations, 0, 1))  # (C, 3, N)
+    (4, C, N) of their chains: forward kinematics by rotation matrices (3, 3, N), each joint's
+    step a few products of whole rows (quat.to_matrix's and matmul's sums written out). A
+    joint's matrix is made as it is reached (one array of every joint's would not stay in the
+    cache: 10 ms rather than 6 at N = 2500); no one's parent (a hoof) needs none."""
+    count = rotations.shape[-1]
     is_parent = np.zeros(len(parents), dtype=bool)
     is_parent[parents[parents >= 0]] = True
-    world = np.empty(local.shape)
-    positions = np.empty(steps.shape)
+    world = {}  # joint -> (3, 3, N), of the joints that are parents
+    positions = np.empty((len(parents), 3, count))
     for joint, parent in enumerate(parents):
-        if parent < 0:
-            world[joint], positions[joint] = local[joint], steps[joint]
+        step = translations[:, joint]
+        if parent >= 0:
+            above = world[parent]
+            positions[joint] = positions[parent] + (above[:, 0] * step[0] + above[:, 1] * step[1]
+                                                    + above[:, 2] * step[2])
+        else:
+            positions[joint] = step
+        if not is_parent[joint]:
             continue
-        above, step = world[parent], steps[joint]
-        positions[joint] = positions[parent] + (above[:, 0] * step[0] + above[:, 1] * step[1]
-                                                + above[:, 2] * step[2])
-        if is_parent[joint]:
-            own = local[joint]
-            world[joint] = (above[:, 0, None] * own[None, 0] + above[:, 1, None] * own[None, 1]
-                            + above[:, 2, None] * own[None, 2])
+        x, y, z, w = rotations[:, joint]
+        xx, yy, zz = x * x, y * y, z * z
+        xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
+        own = np.empty((3, 3, count))
+        own[0, 0], own[0, 1], own[0, 2] = 1 - 2 * (yy + zz), 2 * (xy - zw), 2 * (xz + yw)
+        own[1, 0], own[1, 1], own[1, 2] = 2 * (xy + zw), 1 - 2 * (xx + zz), 2 * (yz - xw)
+        own[2, 0], own[2, 1], own[2, 2] = 2 * (xz - yw), 2 * (yz + xw), 1 - 2 * (xx + yy)
+        world[joint] = own if parent < 0 else (above[:, 0, None] * own[None, 0]
+                                               + above[:, 1, None] * own[None, 1]
+                                               + above[:, 2, None] * own[None, 2])
     return np.transpose(positions[hooves], (2, 0, 1))
