@@ -5,6 +5,8 @@ preset: consumers/test_gltf_validator.py.)"""
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -129,3 +131,22 @@ def test_measure_resamples_a_foreign_layout(tmp_path):
     figures = metrics.measure(read, rig)
     assert figures["stride_frequency_hz"] == pytest.approx(1.5, rel=1e-3)
     assert figures["beats"] == 2
+
+
+def test_a_document_reads_what_the_file_leaves_out_as_none(tmp_path):
+    """open_document reads the file's JSON by attribute: a property the file leaves out is None
+    (a node's rotation, a skin's inverse bind matrices), the document's lists [] where absent
+    (no animations), and an animation's extras stay a dict."""
+    path = tmp_path / "rig.gltf"
+    path.write_text(json.dumps({
+        "asset": {"version": "2.0"}, "nodes": [{"name": "root", "children": [1]},
+                                               {"name": "leg", "translation": [0, 1, 0]}],
+        "skins": [{"joints": [0, 1]}], "buffers": [{"byteLength": 0, "uri": "data:application/"
+                                                    "octet-stream;base64,"}]}))
+    document, blob = gltf.open_document(path)
+    assert document.nodes[1].translation == [0, 1, 0] and document.nodes[1].rotation is None
+    assert document.nodes[0].children == [1] and document.skins[0].inverseBindMatrices is None
+    assert document.animations == [] and document.materials == [] and blob == b""
+    path.write_text(json.dumps({**json.loads(path.read_text()), "animations": [
+        {"channels": [], "samplers": [], "extras": {"fps": 30}}]}))
+    assert gltf.open_document(path)[0].animations[0].extras == {"fps": 30}

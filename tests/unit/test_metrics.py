@@ -180,3 +180,11 @@ def test_a_hoof_sliding_in_a_stance_at_the_clips_start_is_measured_too():
     assert measured["legs"]["hind_left"]["max_stance_slip_m"] == pytest.approx(0.05 * 0.6,
                                                                                rel=0.02)
     assert measured["max_stance_slip_m"] == measured["legs"]["hind_left"]["max_stance_slip_m"]
+
+
+@pytest.mark.parametrize("count", [1, 2, 3, 4, 9, 10])
+def test_the_median_is_numpys(count):
+    """metrics._median (which spares a bake numpy.ma's import) gives np.median's value, of an
+    odd and an even count alike."""
+    values = np.random.default_rng(count).normal(size=count) * 1e-3
+    assert metrics._median(values) == float(np.median(values))

@@ -168,3 +168,33 @@ def test_the_keys_between_frames_are_what_holds_them():
     assert drift.max() > 0.01 and sink.max() > 0.01
     report = baked("gallop").report["between_keys"]
     assert report["frames"]["sink_mm"] > 10 and report["keys"]["sink_mm"] < 1
+
+
+def test_hoof_strays_measure_the_pose_an_engine_plays():
+    """hoof_strays (matrices over the hooves' chains alone, every span at once) against the
+    clip played point by point with playback.sample and the whole skeleton's quaternion forward
+    kinematics: drift and sink agree to a nanometre, in planted spans and landing ones."""
+    clip, rig = baked("gallop").clip, horse()
+    translations, rotations, times = clip.local_translations, clip.local_rotations, clip.times
+    points, near_landing = (0.25, 0.5, 0.75), (0.1, 0.9)
+    drift, sink = playback.hoof_strays(rig.parents, rig.hoof_joints, translations, rotations,
+                                       played_at=points, also_where_landing=near_landing)
+    toes = kinematics.forward_kinematics(rig.parents, translations,
+                                         rotations)[0][:, rig.hoof_joints]
+    first, last = toes[:-1], toes[1:]
+    first_down = first[..., 1] < playback.PLANTED_HEIGHT
+    last_down = last[..., 1] < playback.PLANTED_HEIGHT
+    planted, landing = first_down & last_down, np.any(first_down != last_down, axis=1)
+    assert planted.any() and landing.any()
+    want_drift, want_sink = np.zeros(planted.shape), np.zeros(planted.shape)
+    for point in points + near_landing:
+        at = times[:-1] + point * np.diff(times)
+        played = kinematics.forward_kinematics(rig.parents, *playback.sample(
+            times, translations, rotations, at))[0][:, rig.hoof_joints]
+        used = (np.ones(len(at), dtype=bool) if point in points else landing)[:, None]
+        off_chord = np.linalg.norm(played - (first + point * (last - first)), axis=-1)
+        want_drift = np.where(used & planted, np.maximum(want_drift, off_chord), want_drift)
+        want_sink = np.where(used, np.maximum(want_sink, -played[..., 1]), want_sink)
+    assert want_drift.max() > 1e-4
+    assert np.abs(drift - want_drift).max() < 1e-9
+    assert np.abs(sink - want_sink).max() < 1e-9
