@@ -313,12 +313,14 @@ def _catmull_rom(points: np.ndarray, count: np.ndarray
     and its share of the span (S,). The knots are worked span by span, the samples all at once
     (each by the same sums as one span's alone)."""
     padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
+    # Each gap's knot step once: a span's three are its own gap's and its neighbours'.
+    steps = [max(np.linalg.norm(after - before), 1e-9) ** 0.5
+             for before, after in zip(padded[:-1], padded[1:])]
     knots = []  # (t1, t2, t3) of each span; t0 = 0
     for span in range(len(points) - 1):
-        p0, p1, p2, p3 = padded[span:span + 4]
-        t1 = 0.0 + max(np.linalg.norm(p1 - p0), 1e-9) ** 0.5
-        t2 = t1 + max(np.linalg.norm(p2 - p1), 1e-9) ** 0.5
-        knots.append((t1, t2, t2 + max(np.linalg.norm(p3 - p2), 1e-9) ** 0.5))
+        t1 = 0.0 + steps[span]
+        t2 = t1 + steps[span + 1]
+        knots.append((t1, t2, t2 + steps[span + 2]))
     spans = np.repeat(np.arange(len(points) - 1), count)
     per_span = np.repeat(count, count)
     u = (np.arange(len(spans)) - np.repeat(np.cumsum(count) - count, count)) / per_span
