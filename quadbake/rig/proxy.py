@@ -170,16 +170,10 @@ def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
                      triangles.astype(np.int64))
 
 
-def _between(first: tuple[float, float], second: tuple[float, float],
-             share: float) -> tuple[float, float]:
-    """Radii (across, sagittal) `share` of the way from `first` to `second`."""
-    return (first[0] + share * (second[0] - first[0]), first[1] + share * (second[1] - first[1]))
-
-
 def _along(first: _Station, second: _Station, share: float, weights: dict) -> _Station:
     """A station `share` of the way from `first` to `second`, with `weights`."""
     return _Station(first.at + share * (second.at - first.at), weights,
-                    _between(first.radii, second.radii, share),
+                    tuple(a + share * (b - a) for a, b in zip(first.radii, second.radii)),
                     first.drop + share * (second.drop - first.drop))
 
 
@@ -270,9 +264,9 @@ def _neck_and_head(skeleton: Skeleton, positions, shape: Shape, scale: float):
     # muzzle (stations: the poll, the jowl, the rigid middle's end, the muzzle).
     jowl_at, middle, muzzle_at = stations[-3], stations[-2], stations[-1]
     jowl_at.radii, jowl_at.drop = (jowl[1] * scale, jowl[2] * scale), jowl[0] * scale
-    share = float(np.linalg.norm(middle.at - jowl_at.at)
-                  / max(float(np.linalg.norm(muzzle_at.at - jowl_at.at)), 1e-9))
-    middle.radii = _between(jowl_at.radii, muzzle_at.radii, share)
+    share = (np.linalg.norm(middle.at - jowl_at.at)
+             / max(np.linalg.norm(muzzle_at.at - jowl_at.at), 1e-9))
+    middle.radii = tuple(a + share * (b - a) for a, b in zip(jowl_at.radii, muzzle_at.radii))
     middle.drop = jowl_at.drop + share * (muzzle_at.drop - jowl_at.drop)
     return stations, None
 
@@ -301,7 +295,7 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     sole = sole + np.array([0.0, 0.6 * radii[-1][1], 0.0])
     girdle = shape.girdle[0 if leg.is_fore else 1]
     top = positions[joints[0]] + girdle * (positions[joints[1]] - positions[joints[0]])
-    radii[0] = _between(radii[0], radii[1], girdle)
+    radii[0] = tuple(a + girdle * (b - a) for a, b in zip(radii[0], radii[1]))
     points = [top, *[positions[j] for j in joints[1:-1]], sole]
     parent = int(skeleton.parents[joints[0]])
     stations = _bones(points, joints[:-1], radii, [0.0] * len(points),
@@ -312,35 +306,36 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     return stations, float(positions[hoof, 1])
 
 
-def _catmull_rom(points: np.ndarray,
-                 count: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _catmull_rom(points: np.ndarray, count: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centripetal Catmull-Rom through points (N, 3): `count` (N - 1,) samples per span, from
     its start (the last point added at the end); returns samples (S, 3), the span of each (S,)
-    and its share of the span (S,)."""
+    and its share of the span (S,). The knots are worked span by span, the samples all at once
+    (each by the same sums as one span's alone)."""
     padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
-    samples: list[np.ndarray] = []
-    spans: list[np.ndarray | list[int]] = []
-    shares: list[np.ndarray | list[float]] = []
+    # Each gap's knot step once: a span's three are its own gap's and its neighbours'.
+    steps = [max(np.linalg.norm(after - before), 1e-9) ** 0.5
+             for before, after in zip(padded[:-1], padded[1:])]
+    knots = []  # (t1, t2, t3) of each span; t0 = 0
     for span in range(len(points) - 1):
-        p0, p1, p2, p3 = padded[span:span + 4]
-        t0 = 0.0
-        t1 = t0 + max(float(np.linalg.norm(p1 - p0)), 1e-9) ** 0.5
-        t2 = t1 + max(float(np.linalg.norm(p2 - p1)), 1e-9) ** 0.5
-        t3 = t2 + max(float(np.linalg.norm(p3 - p2)), 1e-9) ** 0.5
-        u = np.arange(count[span]) / count[span]
-        t = (t1 + u * (t2 - t1))[:, None]
-        a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
-        a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2
-        a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3
-        b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2
-        b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3
-        samples.append((t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2)
-        spans.append(np.full(count[span], span))
-        shares.append(u)
-    samples.append(points[-1:])
-    spans.append([len(points) - 2])
-    shares.append([1.0])
-    return np.concatenate(samples), np.concatenate(spans), np.concatenate(shares)
+        t1 = 0.0 + steps[span]
+        t2 = t1 + steps[span + 1]
+        knots.append((t1, t2, t2 + steps[span + 2]))
+    spans = np.repeat(np.arange(len(points) - 1), count)
+    per_span = np.repeat(count, count)
+    u = (np.arange(len(spans)) - np.repeat(np.cumsum(count) - count, count)) / per_span
+    t0 = 0.0
+    t1, t2, t3 = (np.array(column)[spans][:, None] for column in zip(*knots))
+    p0, p1, p2, p3 = (padded[spans + offset] for offset in range(4))
+    t = t1 + u[:, None] * (t2 - t1)
+    a1 = (t1 - t) / (t1 - t0) * p0 + (t - t0) / (t1 - t0) * p1
+    a2 = (t2 - t) / (t2 - t1) * p1 + (t - t1) / (t2 - t1) * p2
+    a3 = (t3 - t) / (t3 - t2) * p2 + (t - t2) / (t3 - t2) * p3
+    b1 = (t2 - t) / (t2 - t0) * a1 + (t - t0) / (t2 - t0) * a2
+    b2 = (t3 - t) / (t3 - t1) * a2 + (t - t1) / (t3 - t1) * a3
+    samples = (t2 - t) / (t2 - t1) * b1 + (t - t1) / (t2 - t1) * b2
+    return (np.concatenate([samples, points[-1:]]), np.concatenate([spans, [len(points) - 2]]),
+            np.concatenate([u, [1.0]]))
 
 
 def _sweep(stations: list[_Station], around: int, joint_count: int,
@@ -402,10 +397,10 @@ def _sweep(stations: list[_Station], around: int, joint_count: int,
                             np.stack([a_next, b_next, b], -1).reshape(-1, 3)])
     start_pole, end_pole = rings * around, rings * around + 1
     first, last = index[0], index[-1]
-    cap_triangles = np.concatenate([
+    caps = np.concatenate([
         np.stack([np.full(around, start_pole), np.roll(first, -1), first], -1),
         np.stack([last, np.roll(last, -1), np.full(around, end_pole)], -1)])
-    return points, vertex_weights, np.concatenate([sides, cap_triangles])
+    return points, vertex_weights, np.concatenate([sides, caps])
 
 
 def _frames(line: np.ndarray, section: np.ndarray) -> tuple[np.ndarray, ...]:
