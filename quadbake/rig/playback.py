@@ -161,7 +161,7 @@ def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
     count = rotations.shape[-1]
     is_parent = np.zeros(len(parents), dtype=bool)
     is_parent[parents[parents >= 0]] = True
-    world = {}  # joint -> (3, 3, N), of the joints that are parents
+    world: dict[int, np.ndarray] = {}  # joint -> (3, 3, N), of the joints that are parents
     positions = np.empty((len(parents), 3, count))
     for joint, parent in enumerate(parents):
         step = translations[:, joint]

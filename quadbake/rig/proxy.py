@@ -170,10 +170,16 @@ def proxy_mesh(skeleton: Skeleton) -> ProxyMesh:
                      triangles.astype(np.int64))
 
 
+def _between(first: tuple[float, float], second: tuple[float, float],
+             share: float) -> tuple[float, float]:
+    """Radii (across, sagittal) `share` of the way from `first` to `second`."""
+    return (first[0] + share * (second[0] - first[0]), first[1] + share * (second[1] - first[1]))
+
+
 def _along(first: _Station, second: _Station, share: float, weights: dict) -> _Station:
     """A station `share` of the way from `first` to `second`, with `weights`."""
     return _Station(first.at + share * (second.at - first.at), weights,
-                    tuple(a + share * (b - a) for a, b in zip(first.radii, second.radii)),
+                    _between(first.radii, second.radii, share),
                     first.drop + share * (second.drop - first.drop))
 
 
@@ -264,9 +270,9 @@ def _neck_and_head(skeleton: Skeleton, positions, shape: Shape, scale: float):
     # muzzle (stations: the poll, the jowl, the rigid middle's end, the muzzle).
     jowl_at, middle, muzzle_at = stations[-3], stations[-2], stations[-1]
     jowl_at.radii, jowl_at.drop = (jowl[1] * scale, jowl[2] * scale), jowl[0] * scale
-    share = (np.linalg.norm(middle.at - jowl_at.at)
-             / max(np.linalg.norm(muzzle_at.at - jowl_at.at), 1e-9))
-    middle.radii = tuple(a + share * (b - a) for a, b in zip(jowl_at.radii, muzzle_at.radii))
+    share = float(np.linalg.norm(middle.at - jowl_at.at)
+                  / max(float(np.linalg.norm(muzzle_at.at - jowl_at.at)), 1e-9))
+    middle.radii = _between(jowl_at.radii, muzzle_at.radii, share)
     middle.drop = jowl_at.drop + share * (muzzle_at.drop - jowl_at.drop)
     return stations, None
 
@@ -295,7 +301,7 @@ def _leg(skeleton: Skeleton, leg, positions, shape: Shape, scale: float):
     sole = sole + np.array([0.0, 0.6 * radii[-1][1], 0.0])
     girdle = shape.girdle[0 if leg.is_fore else 1]
     top = positions[joints[0]] + girdle * (positions[joints[1]] - positions[joints[0]])
-    radii[0] = tuple(a + girdle * (b - a) for a, b in zip(radii[0], radii[1]))
+    radii[0] = _between(radii[0], radii[1], girdle)
     points = [top, *[positions[j] for j in joints[1:-1]], sole]
     parent = int(skeleton.parents[joints[0]])
     stations = _bones(points, joints[:-1], radii, [0.0] * len(points),
@@ -314,9 +320,9 @@ def _catmull_rom(points: np.ndarray, count: np.ndarray
     (each by the same sums as one span's alone)."""
     padded = np.concatenate([[2 * points[0] - points[1]], points, [2 * points[-1] - points[-2]]])
     # Each gap's knot step once: a span's three are its own gap's and its neighbours'.
-    steps = [max(np.linalg.norm(after - before), 1e-9) ** 0.5
+    steps = [max(float(np.linalg.norm(after - before)), 1e-9) ** 0.5
              for before, after in zip(padded[:-1], padded[1:])]
-    knots = []  # (t1, t2, t3) of each span; t0 = 0
+    knots: list[tuple[float, float, float]] = []  # (t1, t2, t3) of each span; t0 = 0
     for span in range(len(points) - 1):
         t1 = 0.0 + steps[span]
         t2 = t1 + steps[span + 1]
@@ -397,10 +403,10 @@ def _sweep(stations: list[_Station], around: int, joint_count: int,
                             np.stack([a_next, b_next, b], -1).reshape(-1, 3)])
     start_pole, end_pole = rings * around, rings * around + 1
     first, last = index[0], index[-1]
-    caps = np.concatenate([
+    cap_triangles = np.concatenate([
         np.stack([np.full(around, start_pole), np.roll(first, -1), first], -1),
         np.stack([last, np.roll(last, -1), np.full(around, end_pole)], -1)])
-    return points, vertex_weights, np.concatenate([sides, caps])
+    return points, vertex_weights, np.concatenate([sides, cap_triangles])
 
 
 def _frames(line: np.ndarray, section: np.ndarray) -> tuple[np.ndarray, ...]:
