@@ -346,7 +346,9 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
                 _say(f"quadbake: warning: {warning.one_line(FLAGS)}")
     for error in (error for outcome in failed for error in outcome.errors):
         _say(f"quadbake: error: {error.one_line(FLAGS)}")
-    if report is not None:
+    # A failed bake writes no report: one without the failed gait's clips would read as a
+    # whole run. A report already at that name stays as it was, as an output file does.
+    if report is not None and not failed:
         _write_report(report, [entry for outcome in outcomes for entry in outcome.reports])
     written = [path for outcome in outcomes for path in outcome.written]
     if quiet:

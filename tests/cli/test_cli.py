@@ -35,6 +35,44 @@ def test_report_holds_what_the_bake_measured(tmp_path, cli_run):
     assert 0.1 < measured["froude"] < 0.3
 
 
+def _failing_gait(tmp_path):
+    """The walk with a key past the longest clip: the gait loads, its bake fails (exit 2)."""
+    from quadbake.inputs import resources
+    path = tmp_path / "bad.yaml"
+    path.write_text(resources.find_gait("walk").read_text().replace(
+        "stride_frequency_hz: 0.9 ", "stride_frequency_hz: {0: 1, 1e6: 2} "))
+    return path
+
+
+def test_a_failed_bake_writes_no_report(tmp_path, cli_run):
+    report = tmp_path / "r.json"
+    result = cli_run("--gait", str(_failing_gait(tmp_path)), "-o", str(tmp_path / "w.glb"),
+                     "--report", str(report))
+    assert result.exit_code == 2 and "past the longest clip" in result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]  # nor a temporary
+
+
+def test_a_batch_with_a_failed_gait_writes_no_report(tmp_path, cli_run):
+    # The walk's clip is written; a report without the failed gait would read as the whole run.
+    report = tmp_path / "r.json"
+    result = cli_run("--gait", str(_failing_gait(tmp_path)), "--gait", "walk",
+                     "-o", str(tmp_path / "out") + "/", "--report", str(report))
+    assert result.exit_code == 2 and "failed: bad" in result.stderr
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["walk.glb"]
+    assert not report.exists()
+
+
+def test_a_failed_bake_leaves_an_earlier_report_as_it_was(tmp_path, cli_run):
+    report = tmp_path / "r.json"
+    assert cli_run("--gait", "walk", "-o", str(tmp_path / "w.glb"), "--report",
+                   str(report)).exit_code == 0
+    before = report.read_bytes()
+    assert json.loads(before)["clips"][0]["gait"] == "walk"
+    result = cli_run("--gait", str(_failing_gait(tmp_path)), "-o", str(tmp_path / "w.glb"),
+                     "--report", str(report))
+    assert result.exit_code == 2 and report.read_bytes() == before
+
+
 def test_in_place_records_the_speed_in_the_file(tmp_path, cli_run):
     import pygltflib
     output = tmp_path / "walk.gltf"
