@@ -44,9 +44,18 @@ def test_every_public_name_is_documented_and_has_a_docstring():
         assert re.search(rf"^### `(quadbake\.)?{re.escape(name)}\b", documented, re.M), name
         if name != "__version__":
             assert getattr(quadbake, name).__doc__, name
-    assert sorted(dir(quadbake)) == sorted(set(dir(quadbake)))
     with pytest.raises(AttributeError):
         quadbake.no_such_name  # noqa: B018
+
+
+def test_dir_lists_every_public_name_before_any_is_loaded():
+    # A fresh interpreter: here the names are loaded already. dir() is what editors and the
+    # REPL complete from; the lazy names are not module globals until first used.
+    code = ("import sys, quadbake; names = dir(quadbake); "
+            "print([n for n in quadbake.__all__ if n not in names], 'numpy' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True)
+    assert done.stdout.strip() == "[] False"
 
 
 def test_a_bake_saved_from_the_api_is_the_file_the_command_writes(tmp_path):

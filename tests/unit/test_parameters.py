@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,14 +20,41 @@ LEGS = "".join(f"  {leg}: {{impact_phase: 0.25, impact_duration: 0.5}}\n"
                for leg in ("front_left", "front_right", "hind_left", "hind_right"))
 
 
+# The spec types' fields, written out: code that reads a GaitSpec (the API's users' too) names
+# them, so a renamed, lost or new parameter must show here.
+GAIT_FIELDS = [
+    "name", "source",
+    "stride_frequency", "speed", "turn", "turn_pivot", "slope",
+    "trunk_height", "bounce", "bounces_per_stride", "bounce_phase",
+    "pitch", "pitches_per_stride", "pitch_phase", "pitch_pivot", "lean_share", "high",
+    "spine_swing", "spine_c_error", "spine_wave_lag", "spine_flex", "spine_flexes_per_stride",
+    "spine_flex_phase", "spine_stretch",
+    "sternum_l_osc", "sternum_c_error", "sternum_j_error",
+    "head_high", "head_pos", "nod", "head_oscillation", "nod_phase",
+    "tail_swing_amplitude", "tail_swing", "tail_wave_lag", "tail_carriage",
+    "carpus_flex", "hoof_flex", "hind_hoof_flex", "breakover", "breakover_share",
+    "blade_follow_through", "hind_breakover_share", "hock_drive",
+    "legs", "user_layer", "skeleton", "scale_to_size",
+]
+
+
 def test_the_spec_types_have_an_attribute_for_each_declared_parameter_and_no_other():
-    gait_fields = [field.name for field in dataclasses.fields(spec.GaitSpec)]
-    assert gait_fields == ["name", "source", *parameters.GAIT_ATTRIBUTES, "legs", "user_layer",
-                           "skeleton", "scale_to_size"]
+    assert [field.name for field in dataclasses.fields(spec.GaitSpec)] == GAIT_FIELDS
     assert [field.name for field in dataclasses.fields(spec.LegTiming)] == \
-        list(parameters.LEG_ATTRIBUTES) == ["impact_phase", "duty_factor", "lift"]
+        ["impact_phase", "duty_factor", "lift"]
     for attribute in parameters.GAIT_ATTRIBUTES + parameters.LEG_ATTRIBUTES:
         assert attribute in spec.GaitSpec.__doc__ + spec.LegTiming.__doc__
+
+
+def test_every_declared_parameter_is_read_by_the_bake():
+    # A parameter that the model never reads is a knob that does nothing. Read as an attribute
+    # (values.bounce) or by name (cycles("spine_c_error")), outside its declaration and types.
+    package = Path(parameters.__file__).resolve().parents[1]
+    code = "\n".join(path.read_text() for path in package.rglob("*.py")
+                     if path.name not in ("parameters.py", "spec.py"))
+    unread = [attribute for attribute in parameters.GAIT_ATTRIBUTES + parameters.LEG_ATTRIBUTES
+              if not re.search(rf"\.{attribute}\b|[\"']{attribute}[\"']", code)]
+    assert unread == []
 
 
 def _value_in_range(parameter) -> float | int:
