@@ -8,9 +8,9 @@
 See docs/api.md.
 """
 
-from __future__ import annotations
-
-from typing import TYPE_CHECKING
+# typing is not imported: the command's start (quadbake/__main__.py) runs after this module, and
+# an import before it could lose a Ctrl-C. Type checkers read TYPE_CHECKING as true.
+TYPE_CHECKING = False
 
 from .errors import QuadbakeError
 from .version import __version__

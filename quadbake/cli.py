@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import sys
 from contextlib import ExitStack
 from pathlib import Path
@@ -78,13 +79,18 @@ class _OneLineErrors(click.Command):
         sys.exit(0)
 
 
-def run() -> None:
+def run(start_mask: set | None = None) -> None:
     """The `quadbake` command: `main`, then the end of the process without the interpreter's
     clean-up, which frees every object one by one (20-40 ms, usd-core's the most) when every
-    file is already written, closed and renamed into place."""
+    file is already written, closed and renamed into place.
+
+    start_mask: the signal mask from before quadbake/__main__.py blocked Ctrl-C and SIGTERM
+    (None: not blocked). They stay blocked through click's parsing, which imports modules too,
+    and the command sets the mask again (_let_stops_in).
+    """
     try:
         with interrupts.terminate_unwinds():
-            main()
+            main(obj=start_mask)
         status = 0
     except SystemExit as done:
         status = interrupts.exit_status(done)
@@ -94,6 +100,13 @@ def run() -> None:
     except OSError:  # the reader went away (`quadbake ... | head`)
         status = status or 1
     os._exit(status)
+
+
+def _let_stops_in(start_mask: set | None) -> None:
+    """Ctrl-C and SIGTERM, held since the command's start, arrive here, inside the command:
+    Ctrl-C ends it as `aborted` (exit 2), SIGTERM as status 143."""
+    if start_mask is not None:
+        signal.pthread_sigmask(signal.SIG_SETMASK, start_mask)
 
 
 def _fail(message: str) -> None:
@@ -207,6 +220,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
          slope_deg, report, plot_to, measure_paths, view_path, print_spec_reference, json_schema,
          strict, quiet, list_presets, preset_table_kind):
     """Bake a procedural quadruped gait (Bhatti et al.) into looping animation clips."""
+    _let_stops_in(context.obj)
     mode = _mode(context)
     if in_place and context.get_parameter_source("root_motion") is not \
             click.core.ParameterSource.DEFAULT and root_motion != "in-place":
@@ -326,9 +340,10 @@ def _bake(gait_names, skeleton_name, rig_map, output, formats, fps, cycles, root
         def show(outcome, finished: int, total: int) -> None:
             if total > 1:
                 if not bars:
-                    bars.append(stack.enter_context(click.progressbar(
-                        length=total, label="baking", file=sys.stderr,
-                        item_show_func=lambda stem: stem or "")))
+                    with interrupts.held():  # it imports click's terminal code
+                        bar = click.progressbar(length=total, label="baking", file=sys.stderr,
+                                                item_show_func=lambda stem: stem or "")
+                    bars.append(stack.enter_context(bar))
                 bars[0].update(1, outcome.job.gaits[0].stem)
 
         outcomes = api.bake_batch(

@@ -41,13 +41,15 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str, settings: S
 
 
 def _run_on_pool(jobs: list[batch.Job], workers: int, run):
-    with interrupts.held():  # 7 ms to import: only for a pool
-        from concurrent.futures import ProcessPoolExecutor
     formats = sorted({name for job in jobs for _, name in job.outputs})
     can_fork = "fork" in multiprocessing.get_all_start_methods()
-    pool = ProcessPoolExecutor(
-        max_workers=workers, mp_context=multiprocessing.get_context("fork") if can_fork else None,
-        initializer=_start_worker, initargs=(os.getpid(), formats))
+    # 7 ms to import: only for a pool. Making the pool imports multiprocessing's locks too.
+    with interrupts.held():
+        from concurrent.futures import ProcessPoolExecutor
+        pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=multiprocessing.get_context("fork") if can_fork else None,
+            initializer=_start_worker, initargs=(os.getpid(), formats))
     finished = False
     try:
         with interrupts.held():  # the pool forks on the first submit; fork's hooks lose a Ctrl-C

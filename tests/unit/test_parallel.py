@@ -222,18 +222,100 @@ def test_a_stopped_batch_leaves_no_partial_file_and_no_process(tmp_path, how, jo
     assert running_in_group(batch_run.pid) == []  # no worker is left in the batch's group
 
 
-@pytest.mark.parametrize("delay_s", [0.05, 0.15])
-def test_a_ctrl_c_while_the_workers_start_stops_the_batch(tmp_path, delay_s):
-    # The parent plans, the workers import numpy, the bake and usd-core: code that loses an
-    # exception raised inside it, so a stop must not depend on a worker's SIGTERM arriving.
-    batch_run, out, folder = launch_batch(tmp_path)
-    time.sleep(delay_s)
-    os.killpg(batch_run.pid, signal.SIGINT)
-    _, stderr = batch_run.communicate(timeout=60)
-    assert batch_run.returncode != 0, stderr
+# The command as its console script runs it, with a probe first in sys.meta_path. At the first
+# import of module POINT (in the parent; "worker:" before it: in a worker) it sends Ctrl-C to
+# the process group from inside a weakref callback, where CPython drops a KeyboardInterrupt (it
+# prints it as ignored and goes on), as it does in the callback that frees an import's lock.
+# LOG, if given, gets each module the parent imports and whether Ctrl-C was blocked then.
+AT_AN_IMPORT = r"""
+import os, signal, sys, weakref
+point, log = sys.argv.pop(1), sys.argv.pop(1)
+in_worker, module = point.startswith("worker:"), point.split(":")[-1]
+parent = os.getpid()
+sent = []
+
+def ctrl_c_in_a_callback():
+    class Token:
+        pass
+    token = Token()
+    ref = weakref.ref(token, lambda _: os.killpg(0, signal.SIGINT))
+    del token
+
+class AtImport:
+    def find_spec(self, name, path=None, target=None):
+        if log and os.getpid() == parent:
+            blocked = signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, [])
+            with open(log, "a") as file:
+                file.write(f"{name} {blocked}\n")
+        if name == module and not sent and (os.getpid() != parent) == in_worker:
+            sent.append(name)
+            ctrl_c_in_a_callback()
+        return None
+
+sys.meta_path.insert(0, AtImport())
+sys.argv[0] = "quadbake"
+from quadbake.__main__ import run
+run()
+"""
+
+BATCH = ("trot", "gallop", "walk_trot_canter", "pace")
+
+
+def launch_at_an_import(tmp_path, point: str, log: str = ""):
+    """A batch of BATCH, 20 s clips at 60 fps in three formats on two workers (8 s of work
+    here), through AT_AN_IMPORT; in a process group of its own, its temporary folder
+    tmp_path/tmp."""
+    out, folder = tmp_path / "out", tmp_path / "tmp"
+    folder.mkdir()
+    gaits = [argument for name in BATCH for argument in ("--gait", name)]
+    batch_run = subprocess.Popen(
+        [sys.executable, "-c", AT_AN_IMPORT, point, log, *gaits, "-o", f"{out}/", "--format",
+         "glb,usdc,bvh", "--fps", "60", "--seconds", "20", "--jobs", "2"],
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
+        env={**os.environ, "TMPDIR": str(folder)})
+    return batch_run, out, folder
+
+
+@pytest.mark.parametrize("point", [
+    "click",  # the command's start: about 130 modules import in the parent
+    "multiprocessing.synchronize",  # the pool is made
+    "multiprocessing.popen_fork",  # the pool forks its first worker
+    "worker:quadbake.pipeline",  # a worker imports the bake
+    "click._termui_impl",  # the first job is done: the progress bar is drawn
+])
+def test_a_ctrl_c_where_python_would_drop_it_stops_the_batch(tmp_path, point):
+    # Lost, the batch would run to its end: exit 0 with all 12 files.
+    batch_run, out, folder = launch_at_an_import(tmp_path, point)
+    try:
+        _, stderr = batch_run.communicate(timeout=120)
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(batch_run.pid, signal.SIGKILL)
+    assert batch_run.returncode == 2, stderr
+    assert stderr.strip().endswith("quadbake: error: aborted"), stderr
+    assert "Traceback" not in stderr and "Exception ignored" not in stderr
+    written = sorted(path.name for path in out.iterdir()) if out.exists() else []
+    assert len(written) < 3 * len(BATCH), written
     assert running_in_group(batch_run.pid) == []
     assert partial_files(out) == []
     assert not list(folder.iterdir())
+
+
+def test_the_command_imports_with_ctrl_c_held_from_its_start(tmp_path):
+    # Every module the parent imports after quadbake/__main__.py, through click's parsing,
+    # the batch's plan, the pool's start and the progress bar; before it, only what the console
+    # script's own `from quadbake.__main__ import run` brings.
+    log = tmp_path / "imports.txt"
+    batch_run, out, folder = launch_at_an_import(tmp_path, "no-such-module", str(log))
+    _, stderr = batch_run.communicate(timeout=120)
+    assert batch_run.returncode == 0, stderr
+    imports = [line.split() for line in log.read_text().splitlines()]
+    names = [name for name, _ in imports]
+    start = names.index("quadbake.__main__") + 1
+    assert names[0] == "quadbake" and len(names[:start]) <= 6, names[:start]
+    assert {"click", "quadbake.cli", "quadbake.parallel", "multiprocessing.synchronize",
+            "click._termui_impl"} <= set(names[start:])
+    assert [name for name, blocked in imports[start:] if blocked != "True"] == []
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the kernel's parent-death "
