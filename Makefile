@@ -1,6 +1,7 @@
-# quadbake: `make demo` bakes horse.glb, `make test` runs every test. Both set up what they need
-# from scratch: the project's virtual environment, the npm tools (glTF-Validator, three.js,
-# playwright-core), Blender's bpy and Debian's chromium for the viewer page's browser tests.
+# quadbake: `make demo` bakes horse.glb, `make test` runs every test, `make check` the quick ones
+# (under 90 s). They set up what they need from scratch: the project's virtual environment, and
+# for `make test` the npm tools (glTF-Validator, three.js, playwright-core), Blender's bpy and
+# Debian's chromium for the viewer page's browser tests.
 
 PYTHON ?= python3.11
 VENV := .venv
@@ -12,13 +13,18 @@ BLENDER_VENV := .venv-blender
 BLENDER := $(BLENDER_VENV)/bin/python
 BPY := $(BLENDER_VENV)/.bpy-5.0.1
 
-.PHONY: demo test bench setup readme schemas figures viewer chromium clean
+.PHONY: demo test check bench setup readme schemas figures viewer chromium clean
 
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
 test: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
 	$(BIN)/python -m pytest
+
+# The unit and command-line tests while working: no Blender, npm or chromium, no network, none
+# of the slow ones (pyproject.toml's markers say which).
+check: $(BIN)/quadbake
+	$(BIN)/python -m pytest -n 2 tests/unit tests/cli -m "not slow and not tools and not network"
 
 setup: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
 

@@ -415,6 +415,7 @@ def bake_spec(text: str, scratch, *options: str):
 # --- 1. every key of a spec, given anything -----------------------------------------------------
 
 
+@pytest.mark.slow  # 15 examples of about 100 keys, each a bake: 60-190 s
 @pytest.mark.parametrize("key", KEYS, ids=key_id)
 @settings(HOSTILE, max_examples=15 * SCALE)
 @given(value=values)
@@ -531,6 +532,7 @@ suffixes = mostly(st.sampled_from([".glb", ".gltf", ".usda", ".usdc", ".usdz", "
 names = st.tuples(stems, suffixes).map("".join)
 
 
+@pytest.mark.slow  # 500 examples, each a bake: 60 s
 @settings(HOSTILE, max_examples=500 * SCALE)
 # What this test found (a traceback, or a two-line message, before the fix named beside it).
 # A name too long for the system (OSError from pathlib), a NUL in it (ValueError from

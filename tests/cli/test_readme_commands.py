@@ -20,6 +20,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from conftest import ROOT, SCRIPT
 
 # Fenced blocks whose lines are shell commands (```console lines may carry a `$ ` prompt).
@@ -137,6 +139,7 @@ def test_the_readme_finds_shell_commands_in_fenced_and_indented_blocks():
     assert skipped == [(4, "make demo")]
 
 
+@pytest.mark.slow  # every command of the README: 35-95 s
 def test_every_readme_command_runs_in_a_fresh_copy(tmp_path):
     assert SCRIPT.is_file(), "the console script is installed by `make test` (pip install -e .)"
     bash = shutil.which("bash")

@@ -9,6 +9,8 @@ import pytest
 from conftest import ALL_PRESETS, ROOT, validate_gltf
 
 
+@pytest.mark.slow  # every preset in every format: 20 s
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_a_folder_of_gaits_bakes_every_preset_in_every_format(tmp_path, cli_run):
     out = tmp_path / "out"
     report = tmp_path / "report.json"

@@ -97,6 +97,7 @@ def test_the_file_replays_the_clip(tmp_path, name):
     assert np.allclose(positions, expected, atol=1e-5)
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_several_clips_in_one_file_are_one_animation_each(tmp_path):
     path = tmp_path / "horse.glb"
     clips = [baked("walk").clip, baked("trot").clip, baked("amble").clip]

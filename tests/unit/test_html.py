@@ -43,6 +43,7 @@ def test_the_page_holds_the_glb_the_gltf_writer_writes_and_the_hooves(tmp_path):
     assert [names[node] for node in data["follow"]] == ["root", "pelvis"]
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_the_page_is_self_contained_and_carries_threes_licence(tmp_path):
     path = tmp_path / "trot.html"
     export.write(path, horse(), [baked("trot").clip])
@@ -62,6 +63,7 @@ def test_the_page_is_byte_identical_on_a_second_run(tmp_path):
     assert (tmp_path / "a.html").read_bytes() == (tmp_path / "b.html").read_bytes()
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_the_shipped_three_is_what_the_pinned_npm_package_bundles(tmp_path):
     """quadbake/viewer/three.min.js and three.LICENSE, as `make viewer` regenerates them from
     tests/tools' pinned three and esbuild."""

@@ -13,6 +13,7 @@ from conftest import baked, horse, validate_gltf
 from readers import gltf_document, played_from_file
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_key_reduction_keeps_every_joint_within_the_tolerance(tmp_path, cli_run):
     clip = baked("trot", fps=60, cycles=3).clip
     full, reduced = tmp_path / "full.glb", tmp_path / "reduced.glb"

@@ -134,6 +134,7 @@ def test_the_retargeted_clip_plays_between_keys_as_the_plain_one(tmp_path):
                   - theirs[:, [rig.index(n) for n in shared]]).max() < 1e-6
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_the_retargeted_files_are_validator_clean(tmp_path):
     rig = api.load_skeleton(blender_like(tmp_path))
     path = tmp_path / "blender_horse.glb"

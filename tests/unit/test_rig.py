@@ -121,6 +121,7 @@ def lowered_as_rig(source, map_path=None):
 MOVE = (1.0, 0.5, 2.0)  # an armature standing off the origin, its ground at y 0.5
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 @pytest.mark.parametrize("case", ["renamed", "centimetres", "facing_back", "moved"])
 def test_a_strange_rig_gets_the_trot_its_mesh_and_skin_untouched(tmp_path, cli_run, case):
     rename = case == "renamed"

@@ -103,6 +103,7 @@ def test_after_a_change_the_body_moves_in_step_with_the_new_gaits_footfalls():
     assert np.abs(clip.local_translations[late, 1, 1] - steady_height).max() < 1e-3
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_the_sequence_is_validator_clean_and_plays_in_one_animation(tmp_path, sequence):
     from quadbake import export
     path = tmp_path / "walk_trot_canter.glb"
