@@ -41,14 +41,17 @@ def run_all(jobs: list[batch.Job], workers: int, skeleton_name: str | None, sett
 
 
 def _run_on_pool(jobs: list[batch.Job], workers: int, run):
-    with interrupts.held():  # 7 ms to import, and multiprocessing 7 more: only for a pool
+    formats = sorted({name for job in jobs for _, name in job.outputs})
+    # 7 ms to import, and multiprocessing 7 more: only for a pool. Making the pool imports
+    # multiprocessing's locks too.
+    with interrupts.held():
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor
-    formats = sorted({name for job in jobs for _, name in job.outputs})
-    can_fork = "fork" in multiprocessing.get_all_start_methods()
-    pool = ProcessPoolExecutor(
-        max_workers=workers, mp_context=multiprocessing.get_context("fork") if can_fork else None,
-        initializer=_start_worker, initargs=(os.getpid(), formats))
+        can_fork = "fork" in multiprocessing.get_all_start_methods()
+        pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=multiprocessing.get_context("fork") if can_fork else None,
+            initializer=_start_worker, initargs=(os.getpid(), formats))
     finished = False
     try:
         with interrupts.held():  # the pool forks on the first submit; fork's hooks lose a Ctrl-C

@@ -6,6 +6,8 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -83,6 +85,17 @@ def test_a_spec_made_in_code_takes_the_declared_defaults_as_a_loaded_one_does(wr
     assert dataclasses.replace(made, source=loaded.source, skeleton=loaded.skeleton) == loaded
     assert made.is_steady and made.stride_length == 1.0
     assert "stride_frequency: Value" in inspect.getsource(spec.GaitSpec)
+
+
+def test_every_declared_parameter_is_read_by_the_bake():
+    # A parameter that the model never reads is a knob that does nothing. Read as an attribute
+    # (values.bounce) or by name (cycles("spine_c_error")), outside its declaration and types.
+    package = Path(parameters.__file__).resolve().parents[1]
+    code = "\n".join(path.read_text() for path in package.rglob("*.py")
+                     if path.name not in ("parameters.py", "spec.py"))
+    unread = [attribute for attribute in parameters.GAIT_ATTRIBUTES + parameters.LEG_ATTRIBUTES
+              if not re.search(rf"\.{attribute}\b|[\"']{attribute}[\"']", code)]
+    assert unread == []
 
 
 def _value_in_range(parameter) -> float | int:
