@@ -162,6 +162,7 @@ def animation(path, name="walk"):
             for c in clip.channels}
 
 
+@pytest.mark.tools  # the npm tools of tests/tools
 def test_a_rig_in_centimetres_is_warned_of_and_baked_at_its_true_size(tmp_path, cli_run):
     """The Biped rig written in centimetres with no scale node reads 46 m tall: one warning
     line naming the fix. Told --rig-units cm (or units: cm in its map), it bakes the clip of
