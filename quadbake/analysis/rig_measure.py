@@ -1,0 +1,203 @@
+"""What a clip of a user's rig does, its feet read from its skinned mesh: the rig's own clips
+(keyed by its artist, inputs/rig_clips.py) or quadbake's written onto it, measured alike.
+
+Each foot is its mesh below the wrist or hock (rig/body.FootMesh), skinned by every influence a
+vertex has (linear blend skinning, as glTF plays it). Its height at a frame is its lowest
+vertex's, above the ground of the rig's rest pose: the floor the rig was modelled standing on
+(the lowest contact at rest, rig_file.load), which quadbake's bakes plant their feet on. The
+clip's own lowest point is not taken as the ground: one foot keyed too deep would lift the
+ground under the other three, and hide its own sinking (its `lowest_toe_height_m` shows it).
+
+A foot is down where it is within its contact height of the ground: CONTACT_SHARE of its own
+lift over the clip (a hand-keyed foot wanders by millimetres in stance between its keys, while
+its swing lifts it by centimetres), and no less than FLOOR_SHARE of the hip height (a foot that
+never lifts, in an idle, is down throughout). Within a stance, the planted contact is the mesh
+touching the ground: the vertices within PLANTED_SHARE of the hip height of the foot's lowest
+at that frame. Each is followed while it stays so: a foot that rolls over its toe without
+sliding moves none of them, though its lowest vertex passes from heel to toe.
+
+A clip whose pelvis does not travel (an artist's treadmill cycle) is measured against the one
+ground speed v (m/s, along the facing, +Z) that best keeps its planted contacts planted: the
+ground moved back under the rig at v, the least-squares v over every planted step (each foot's
+planted vertices' mean movement from a frame to the next, one a foot and step). Its
+`speed_m_s` is v; its slide is what remains. A travelling clip is measured as it travels.
+
+Every clip is taken to loop (its last frame repeats its first), as --measure takes any clip.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.speed import GRAVITY
+from ..rig import quat
+from ..rig.clip import Clip, on_frames
+from ..rig.kinematics import forward_kinematics
+from ..rig.legs import LEG_NAMES
+from ..rig.retarget import Retargeted
+from ..rig.skeleton import hip_height
+from .metrics import HoofEvents, _crossing, _footfalls, _suspension, contact_runs
+
+# A foot is down within this share of its own lift (its highest over the clip above the
+# ground). quadbake's walk on the fox holds its feet at 0 in stance, lifts them 22-34 mm, and
+# in the frame before landing or after lifting stands them 3-6 mm up: 10 % keeps those frames
+# in swing (at 20 % the fore stances grew by 4 % of the stride). The fox's hand-keyed walk
+# wanders from -6 to +5 mm in stance between its keys (one paw floats at 5-8 mm before it
+# lifts, which this counts as off the ground) and lifts 45-50 mm.
+CONTACT_SHARE = 0.1
+# ... and within no less than this share of the hip height (1.9 mm at the fox's 0.38 m): a
+# foot that never lifts, in an idle, is down wherever it stays this close to the ground.
+FLOOR_SHARE = 0.005
+# A foot's vertex within this share of the hip height of its lowest vertex touches the ground
+# (1.9 mm on the fox): a sole rolling 1.9 mm up off a 3 cm paw moves its edge 0.06 mm in plan.
+PLANTED_SHARE = 0.005
+# A pelvis travelling less than this share of the hip height over the clip does not travel.
+IN_PLACE_SHARE = 0.1
+
+
+def foot_points(skeleton: Retargeted, clip: Clip) -> list[np.ndarray]:
+    """Per leg (LEG_NAMES order) the foot's vertices (F, V, 3), model space (m), at each key,
+    by linear blend skinning; and the pelvis positions (F, 3), last."""
+    positions, turns = forward_kinematics(skeleton.parents, clip.local_translations,
+                                          clip.local_rotations)
+    feet = []
+    for foot in skeleton.feet:
+        # (F, V, K, 3): each influence's joint carries the vertex's offset in its frame.
+        carried = positions[:, foot.joints] + quat.rotate(turns[:, foot.joints],
+                                                          foot.offsets[None])
+        feet.append(np.einsum("vk,fvka->fva", foot.weights, carried))
+    return feet + [positions[:, skeleton.pelvis]]
+
+
+def measure(skeleton: Retargeted, clip: Clip) -> dict:
+    """The report of one looping clip of a rig (skeleton: inputs/rig_file.load, with its
+    feet): the keys --measure reports of quadbake's own clips where they apply (duty factors,
+    phases, footfalls, speed, stride, slip per leg), and how the clip was read (`in_place`,
+    `ground`, each leg's `contact_height_m`)."""
+    clip = on_frames(clip)
+    *feet, pelvis = foot_points(skeleton, clip)
+    hips = hip_height(skeleton)
+    n = clip.frame_count - 1  # frames in one period: the last repeats the first
+    period = float(clip.times[-1] - clip.times[0])
+    step = period / n
+    travel = pelvis[-1] - pelvis[0]
+    in_place = bool(np.hypot(travel[0], travel[2]) < IN_PLACE_SHARE * hips)
+
+    # Three loops end to end (each carried on by the loop's travel), so that a stance across
+    # the seam is whole; each stance taken once, by where it lands.
+    lowest = [points[..., 1].min(axis=1) for points in feet]  # (F,) per leg, above the ground
+    reach = [max(CONTACT_SHARE * float(low.max()), FLOOR_SHARE * hips) for low in lowest]
+    loop_travel = travel * [1.0, 0.0, 1.0]
+    tiled = [np.concatenate([points[:-1] + copy * loop_travel for copy in range(3)])
+             for points in feet]  # (3n, V, 3)
+    runs = []  # per leg [(first, last)] tiled frames of each stance
+    for low, height in zip(lowest, reach):
+        down = np.tile(low[:-1], 3) < height
+        runs.append([(first, last) for first, last in contact_runs(down)
+                     if 2 <= first <= n + 1 and last + 2 < 3 * n])
+        if not runs[-1] and down.all():  # down the whole loop: one stance of it all
+            runs[-1] = [(n, 2 * n - 1)]
+
+    def planted(points: np.ndarray) -> np.ndarray:
+        """(k, V) which vertices of (k, V, 3) touch the ground, frame by frame."""
+        low = points[..., 1].min(axis=1, keepdims=True)
+        return points[..., 1] <= low + PLANTED_SHARE * hips
+
+    # The ground speed: least squares over every planted step of every foot.
+    steps = []
+    for points, found in zip(tiled, runs):
+        for first, last in found:
+            stance = points[first:last + 1]
+            touching = planted(stance)
+            both = touching[:-1] & touching[1:]
+            moved = np.diff(stance[..., 2], axis=0)  # (k - 1, V) m along the facing
+            kept = both.any(axis=1)
+            steps.extend(np.sum(moved * both, axis=1)[kept] / both.sum(axis=1)[kept])
+    speed = -float(np.mean(steps)) / step if in_place and steps else 0.0
+    if not in_place:
+        speed = float(np.hypot(travel[0], travel[2])) / period
+    ground_shift = np.zeros((3 * n, 1, 3))
+    ground_shift[:, 0, 2] = speed * step * np.arange(3 * n) if in_place else 0.0
+
+    stances: dict[str, list] = {}
+    for name, points, low, height, found in zip(LEG_NAMES, tiled, lowest, reach, runs):
+        heights = np.tile(low[:-1], 3)
+        world = points + ground_shift
+        stances[name] = []
+        for first, last in found:
+            stance = world[first:last + 1]
+            touching = planted(stance)
+            # Each vertex from the first frame it touches within the stance, in plan.
+            since = np.argmax(touching, axis=0)  # (V,)
+            start = stance[since, np.arange(stance.shape[1])]
+            away = np.linalg.norm((stance - start)[..., [0, 2]], axis=-1)
+            slide = float(np.max(np.where(touching, away, 0.0)))
+            if first == n and last == 2 * n - 1:
+                touchdown, liftoff = 0.0, period
+            else:
+                # Between a swing frame and a stance frame: the line through the two swing
+                # frames beside it, down to the stance frame's height (metrics._stances).
+                touchdown = (first - 1 + _crossing(heights[first - 1], heights[first - 2],
+                                                   heights[first])) * step
+                liftoff = (last + 1 - _crossing(heights[last + 1], heights[last + 2],
+                                                heights[last])) * step
+            stances[name].append((touchdown, liftoff, slide))
+
+    strides = max(1, len(stances["hind_left"]))
+    stride_period = period / strides
+    legs: dict[str, dict] = {}
+    for index, name in enumerate(LEG_NAMES):
+        found = stances[name]
+        first = min((touchdown % period for touchdown, _, _ in found), default=None)
+        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
+        legs[name] = {
+            "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
+            "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
+            "max_stance_slip_m": max((slide for _, _, slide in found), default=0.0),
+            "lowest_toe_height_m": float(lowest[index].min()),
+            "contact_height_m": reach[index],
+        }
+    events = HoofEvents(period, strides, stride_period, speed, np.stack(lowest, axis=1),
+                        stances, True, {name: legs[name]["max_stance_slip_m"]
+                                        for name in LEG_NAMES})
+    stride_length = speed * stride_period
+    phases = {name: legs[name]["touchdown_phase"] for name in LEG_NAMES}
+    return {
+        "strides": strides,
+        "duration_s": period,
+        "stride_frequency_hz": 1.0 / stride_period,
+        "speed_m_s": speed,
+        "in_place": in_place,
+        "stride_length_m": stride_length,
+        "leg_length_m": hips,
+        "relative_stride_length": stride_length / hips,
+        "froude": speed ** 2 / (GRAVITY * hips),
+        "duty_factor": {
+            "fore": float(np.mean([legs[n]["duty_factor"] for n in LEG_NAMES[:2]])),
+            "hind": float(np.mean([legs[n]["duty_factor"] for n in LEG_NAMES[2:]])),
+        },
+        **_footfalls(phases),
+        **_suspension(events),
+        "footfalls": {name: [[touchdown % period, liftoff % period]
+                             for touchdown, liftoff, _ in stances[name]]
+                      for name in LEG_NAMES},
+        "lowest_hoof_height_m": float(min(low.min() for low in lowest)),
+        "max_stance_slip_m": max(leg["max_stance_slip_m"] for leg in legs.values()),
+        "contacts": "mesh",
+        "ground": "rest pose",
+        "legs": legs,
+    }
+
+
+def summary(entry: dict) -> str:
+    """One line of what a rig's clip measured (`entry`: measure's report, with its file and
+    clip), for the command line."""
+    worst = max(LEG_NAMES, key=lambda name: entry["legs"][name]["max_stance_slip_m"])
+    order = " ".join("+".join(beat) for beat in entry["footfall_order"]) or "none"
+    how = "in place, fitted ground speed" if entry["in_place"] else "travelling at"
+    return (f"{entry['file']} {entry['clip']}: {how} {entry['speed_m_s']:.3f} m/s, "
+            f"{entry['stride_frequency_hz']:.2f} strides/s, duty factor fore "
+            f"{entry['duty_factor']['fore']:.2f} hind {entry['duty_factor']['hind']:.2f}, "
+            f"footfalls {order}, stance slide up to {entry['max_stance_slip_m'] * 1e3:.1f} mm "
+            f"({worst.replace('_', ' ')}), lowest foot vertex "
+            f"{entry['lowest_hoof_height_m'] * 1e3:.1f} mm")
