@@ -405,11 +405,18 @@ def run(job: Job, skeleton_name: str, settings: Settings, options: export.Option
                    tuple(error for error in errors if error is not None), baked.warnings)
 
 
-def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
+def measure_files(paths: list[Path], plot_to: str | None = None,
+                  rig_map: Path | None = None) -> list[dict]:
     """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
-    (one clip) or a folder (`<folder>/<file>_<clip>.png`)."""
+    (one clip) or a folder (`<folder>/<file>_<clip>.png`). With `rig_map`, each file is a
+    user's rig of those joints, measured on its mesh (measure_rigs)."""
     from .analysis import metrics
     from .export import gltf
+    if rig_map is not None:
+        if plot_to is not None:
+            raise QuadbakeError("draws clips of quadbake's own joint names; expected no --plot "
+                                "beside --rig-map", argument="plot")
+        return measure_rigs(paths, rig_map)
     measured = []
     read = [(path, *gltf.read(path)) for path in paths]
     clip_count = sum(len(clips) for _, _, clips in read)
@@ -426,4 +433,24 @@ def measure_files(paths: list[Path], plot_to: str | None = None) -> list[dict]:
                           if is_folder_output(plot_to) else Path(plot_to))
                 target.parent.mkdir(parents=True, exist_ok=True)
                 plot.write(target, clip, rig)
+    return measured
+
+
+def measure_rigs(paths: list[Path], rig_map: Path) -> list[dict]:
+    """Measure every animation of users' rig files, each read with the map `rig_map`
+    (inputs/rig_file.load): its own clips, or quadbake's written onto it, on its feet's mesh
+    (analysis/rig_measure.py)."""
+    from .analysis import rig_measure
+    from .inputs import rig_clips, rig_file
+    measured = []
+    for path in paths:
+        resources.check_name(str(path), "measure_paths")
+        skeleton = rig_file.load_any(str(path), str(rig_map))
+        if getattr(skeleton, "feet", None) is None:
+            raise QuadbakeError("is not a rig file; expected a .glb or .gltf rig beside "
+                                "--rig-map", file=str(path))
+        for clip in rig_clips.read(skeleton):
+            measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
+                             "frames": clip.frame_count, "rig_map": str(rig_map),
+                             **rig_measure.measure(skeleton, clip)})
     return measured

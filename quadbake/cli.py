@@ -47,6 +47,7 @@ Examples:
   quadbake --gait walk --slope 8 -o walk_uphill.glb
   quadbake --gait gaits/ -o out/ --report out/report.json --plot out/
   quadbake --measure horse.glb                           (measure any glTF clip)
+  quadbake --measure fox.glb --rig-map fox.yaml          (a rig's own clips, on its mesh)
   quadbake --gait trot -o trot.html                      (a viewer page: open it in a browser)
   quadbake --view horse.glb -o horse_view.html           (a viewer page for any glTF file)
   quadbake --print-spec-reference > my_gait.yaml
@@ -120,7 +121,8 @@ def _say(line: str) -> None:
                    "the output is that file with the clips added, keyed on its joints.")
 @click.option("--rig-map", "rig_map", metavar="FILE.yaml",
               help="Which of the rig's joints is which (pelvis, spine, neck, head, tail, legs, "
-                   "contact), where they are not named as quadbake's.")
+                   "contact), where they are not named as quadbake's; with --measure, the "
+                   "joints of the rig files measured.")
 @click.option("--godot-loop-names", is_flag=True,
               help="Name each looping clip <name>-loop: Godot's scene importer sets the loop "
                    "flag of animations so named.")
@@ -173,8 +175,9 @@ def _say(line: str) -> None:
               help="Draw each clip's footfall diagram and hoof heights (needs matplotlib).")
 @click.option("--measure", "measure_paths", metavar="FILE.glb", multiple=True,
               type=click.Path(dir_okay=False, path_type=Path),
-              help="Measure the animations of an existing glTF file (quadbake's joint names) "
-                   "and print the report (or write it to --report); --plot draws them.")
+              help="Measure the animations of an existing glTF file (quadbake's joint names, "
+                   "or a rig's with --rig-map: its own clips, its feet read from its mesh) and "
+                   "print the report (or write it to --report); --plot draws them.")
 @click.option("--view", "view_path", metavar="FILE.glb",
               type=click.Path(dir_okay=False, path_type=Path),
               help="Write a viewer page (-o FILE.html) playing every animation of any glTF "
@@ -241,7 +244,12 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
             _say(f"quadbake: wrote {written} (a viewer page of {view_path})")
     elif mode == "measure_paths":
         _check_report(report)
-        _write_report(report, api.measure(measure_paths, plot=plot_to))
+        measured = api.measure(measure_paths, plot=plot_to, rig_map=rig_map)
+        if rig_map is not None and not quiet:
+            from .analysis.rig_measure import summary
+            for entry in measured:
+                _say(f"quadbake: measured {summary(entry)}")
+        _write_report(report, measured)
     else:
         if rig_path is not None and skeleton_name is not None:
             raise click.UsageError("--rig and --skeleton name two skeletons; give one")
@@ -261,7 +269,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
 # Each mode but baking, with the options it takes beside it.
 MODES = {
     "print_spec_reference": (), "json_schema": (), "list_presets": (), "preset_table_kind": (),
-    "measure_paths": ("report", "plot_to", "quiet"), "print_rig_map": ("rig_path",),
+    "measure_paths": ("report", "plot_to", "quiet", "rig_map"), "print_rig_map": ("rig_path",),
     "view_path": ("output", "quiet"),
 }
 

@@ -193,11 +193,14 @@ def summary(entry: dict) -> str:
     """One line of what a rig's clip measured (`entry`: measure's report, with its file and
     clip), for the command line."""
     worst = max(LEG_NAMES, key=lambda name: entry["legs"][name]["max_stance_slip_m"])
+    lowest = f"lowest foot vertex {entry['lowest_hoof_height_m'] * 1e3:.1f} mm"
+    if all(entry["legs"][name]["duty_factor"] >= 1.0 for name in LEG_NAMES):
+        return (f"{entry['file']} {entry['clip']}: standing (no foot lifts), its feet sliding "
+                f"up to {entry['max_stance_slip_m'] * 1e3:.1f} mm, {lowest}")
     order = " ".join("+".join(beat) for beat in entry["footfall_order"]) or "none"
     how = "in place, fitted ground speed" if entry["in_place"] else "travelling at"
     return (f"{entry['file']} {entry['clip']}: {how} {entry['speed_m_s']:.3f} m/s, "
             f"{entry['stride_frequency_hz']:.2f} strides/s, duty factor fore "
             f"{entry['duty_factor']['fore']:.2f} hind {entry['duty_factor']['hind']:.2f}, "
             f"footfalls {order}, stance slide up to {entry['max_stance_slip_m'] * 1e3:.1f} mm "
-            f"({worst.replace('_', ' ')}), lowest foot vertex "
-            f"{entry['lowest_hoof_height_m'] * 1e3:.1f} mm")
+            f"({worst.replace('_', ' ')}), {lowest}")
