@@ -103,11 +103,18 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
         low = points[..., 1].min(axis=1, keepdims=True)
         return points[..., 1] <= low + PLANTED_SHARE * hips
 
+    def inner(first: int, last: int) -> slice:
+        """The frames of a stance its foot is surely on the ground in: it lands between its
+        first frame and the next, and lifts between its last two, so those two may still
+        stand it a few millimetres up and moving at its swing's speed (quadbake's canter on
+        the fox: 4.6 mm up, 12 mm short of where it lands)."""
+        return slice(first + 1, last) if last - first >= 2 else slice(first, last + 1)
+
     # The ground speed: least squares over every planted step of every foot.
     steps = []
     for points, found in zip(tiled, runs):
         for first, last in found:
-            stance = points[first:last + 1]
+            stance = points[inner(first, last)]
             touching = planted(stance)
             both = touching[:-1] & touching[1:]
             moved = np.diff(stance[..., 2], axis=0)  # (k - 1, V) m along the facing
@@ -125,7 +132,7 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
         world = points + ground_shift
         stances[name] = []
         for first, last in found:
-            stance = world[first:last + 1]
+            stance = world[inner(first, last)]
             touching = planted(stance)
             # Each vertex from the first frame it touches within the stance, in plan.
             since = np.argmax(touching, axis=0)  # (V,)
