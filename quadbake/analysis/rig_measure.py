@@ -142,12 +142,9 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
             if first == n and last == 2 * n - 1:
                 touchdown, liftoff = 0.0, period
             else:
-                # Between a swing frame and a stance frame: the line through the two swing
-                # frames beside it, down to the stance frame's height (metrics._stances).
-                touchdown = (first - 1 + _crossing(heights[first - 1], heights[first - 2],
-                                                   heights[first])) * step
-                liftoff = (last + 1 - _crossing(heights[last + 1], heights[last + 2],
-                                                heights[last])) * step
+                band = PLANTED_SHARE * hips
+                touchdown = (first - 1 + _edge(heights[first - 2:first + 2], band)) * step
+                liftoff = (last + 1 - _edge(heights[last + 2:last - 2:-1], band)) * step
             stances[name].append((touchdown, liftoff, slide))
 
     strides = max(1, len(stances["hind_left"]))
@@ -194,6 +191,20 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
         "ground": "rest pose",
         "legs": legs,
     }
+
+
+def _edge(heights: np.ndarray, band: float) -> float:
+    """How many frames past its last swing frame a foot meets the ground, from four heights
+    (m) across a stance's edge: two swing frames, the stance's first, the next (a lift-off's
+    read backwards). Where the first stance frame stands it on the ground, between the swing
+    frame and it: the line through the two swing frames, down to its height
+    (metrics._stances). Where it still stands it higher than the next by more than `band`
+    (a foot met between frames, within its contact height but in the air), between it and
+    the next: the line through the swing frame and it, down to the next one's height."""
+    far, near, edge, inside = heights
+    if edge - inside <= band or near <= edge:
+        return _crossing(near, far, edge)
+    return float(np.clip((near - inside) / (near - edge), 1.0, 2.0))
 
 
 def summary(entry: dict) -> str:

@@ -26,8 +26,8 @@ from ..rig.clip import Clip, frozen
 from ..rig.retarget import Retargeted
 
 # Frames a second the clips are sampled at, where their length is a whole number of them; else
-# the lowest rate up to FASTEST_FPS that ends nearest a whole frame (a 25-frame clip at 24 fps,
-# 1.0417 s, at 96 fps), so that a looping clip's last frame is its last key.
+# the lowest rate up to FASTEST_FPS that ends nearest a whole frame (25 frame steps at 24 fps,
+# 1.0417 s, at 72 fps), so that a looping clip's last frame is its last key.
 FPS = 60
 FASTEST_FPS = 240
 _PATHS = ("translation", "rotation")
