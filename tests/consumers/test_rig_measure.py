@@ -130,6 +130,9 @@ def test_the_rigs_hand_keyed_walk_slides_against_its_fitted_speed(fox, tmp_path,
     both = down[:-1] & down[1:]
     speed = -np.diff(world[..., 2], axis=0)[both].mean() * walk["fps"]
     assert walk["speed_m_s"] == pytest.approx(speed, rel=0.05)
+    # The treadmill's speed tools/game_rig.py keys the walk for (0.30 m/s), off by what its
+    # Bezier curves and its animator's few millimetres at each stance key leave.
+    assert walk["speed_m_s"] == pytest.approx(0.30, rel=0.05)
     idle = entries["Idle"]  # breathing: no foot lifts
     assert all(idle["legs"][name]["duty_factor"] == 1.0 for name in LEGS)
     assert "standing (no foot lifts)" in next(line for line in lines if " Idle: " in line)
