@@ -13,7 +13,8 @@ Placement: the rig's topmost joints hang from its armature node, in file units; 
 stands them in quadbake's frame (m, +Y up, facing +Z) by placed = scale * turn(local) + shift
 (rig_file.UserRig). A topmost joint's keys are placed so, which carries the clip's root motion
 into quadbake's frame; every other joint's keys are local to its parent and only scaled to
-metres. quadbake's own root (joint 0) stays at the origin.
+metres. quadbake's own root (joint 0) stays at the origin. Keys on the nodes above the joints
+(an armature node's own motion) are not read: the rig's placement is its nodes' rest.
 """
 
 from __future__ import annotations
@@ -57,7 +58,8 @@ def read(skeleton: Retargeted) -> list[Clip]:
                              for c in channels))
         first, last = min(starts), max(ends)
         fps = _rate(last - first)
-        times = first + np.arange(int(round((last - first) * fps)) + 1) / fps
+        # A pose (every key at one time) is held for a frame: a clip that stands still.
+        times = first + np.arange(max(2, int(round((last - first) * fps)) + 1)) / fps
         translations = np.broadcast_to(skeleton.rest_translations,
                                        (len(times), skeleton.joint_count, 3)).copy()
         rotations = np.broadcast_to(skeleton.rest_rotations,

@@ -6,7 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from quadbake import api, batch
+from quadbake.export import gltf
+from quadbake.inputs import rig_clips, rig_file
 from quadbake.inputs.rig_clips import _rate, played
+from quadbake.rig.clip import Clip
 
 
 def test_linear_translations_are_interpolated_and_held_beyond_the_keys():
@@ -46,3 +50,25 @@ def test_sampling_rate_ends_on_the_last_key():
     assert _rate(1.0) == 60
     assert _rate(0.35) == 60
     assert _rate(25 / 24) == 72  # 25 frame steps at 24 fps: 75 at 72 fps, none whole at 60-71
+
+
+def test_a_pose_of_one_key_is_read_as_a_clip_standing_for_a_frame(tmp_path):
+    """A rig file whose animation keys one time (a pose): a clip of two frames 1/60 s apart,
+    both that pose, which the rig's measure reads as a standing clip."""
+    horse = tmp_path / "horse.glb"
+    api.bake("walk").save(horse)  # a skinned rig quadbake recognises without a map
+    rig = api.load_skeleton(horse)
+    clip = api.bake("walk", rig).clip
+    pose = Clip("pose", clip.fps, clip.times[:1], clip.local_translations[:1],
+                clip.local_rotations[:1], {})
+    out = tmp_path / "pose.glb"
+    gltf.write_onto(out, rig, [pose])
+    read = next(c for c in rig_clips.read(api.load_skeleton(out)) if c.name == "pose")
+    assert read.times == pytest.approx([0.0, 1 / 60])
+    assert read.local_rotations[0] == pytest.approx(read.local_rotations[1])
+    rig_map = tmp_path / "map.yaml"
+    rig_map.write_text(rig_file.guessed_map(horse))
+    entry = next(e for e in batch.measure_rigs([out], rig_map) if e["clip"] == "pose")
+    # The walk's first pose: each foot down throughout (duty 1) or never (a fore in swing).
+    assert entry["in_place"] and entry["speed_m_s"] == 0.0
+    assert sorted(leg["duty_factor"] for leg in entry["legs"].values()) == [0.0, 1.0, 1.0, 1.0]
