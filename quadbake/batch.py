@@ -409,48 +409,62 @@ def measure_files(paths: list[Path], plot_to: str | None = None,
                   rig_map: Path | None = None) -> list[dict]:
     """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
     (one clip) or a folder (`<folder>/<file>_<clip>.png`). With `rig_map`, each file is a
-    user's rig of those joints, measured on its mesh (measure_rigs)."""
+    user's rig of those joints, measured on its mesh (measure_rigs); so is a file without
+    quadbake's hoof or paw names, read as `--rig` reads it without a map."""
     from .analysis import metrics
     from .export import gltf
-    if rig_map is not None:
-        if plot_to is not None:
-            raise QuadbakeError("draws clips of quadbake's own joint names; expected no --plot "
-                                "beside --rig-map", argument="plot")
-        return measure_rigs(paths, rig_map)
-    measured = []
-    read = [(path, *gltf.read(path)) for path in paths]
+    ours = [rig_map is None and _named_as_ours(path) for path in paths]
+    if plot_to is not None and not all(ours):
+        raise QuadbakeError("draws clips of quadbake's own joint names; expected no --plot "
+                            "beside a rig's file", argument="plot")
+    read = [(path, *gltf.read(path)) for path, named in zip(paths, ours) if named]
     clip_count = sum(len(clips) for _, _, clips in read)
     if plot_to is not None and not is_folder_output(plot_to) and clip_count > 1:
         raise QuadbakeError(f"one plot file for {clip_count} clips; give a folder (out/)",
                             file=plot_to, argument="plot")
+    by_file: list[list[dict]] = []
     for path, rig, clips in read:
+        by_file.append([])
         for clip in clips:
-            measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
-                             "frames": clip.frame_count, **metrics.measure(clip, rig)})
+            by_file[-1].append({"file": str(path), "clip": clip.name, "fps": clip.fps,
+                                "frames": clip.frame_count, **metrics.measure(clip, rig)})
             if plot_to is not None:
                 from .analysis import plot
                 target = (Path(plot_to) / f"{path.stem}_{clip.name}.png"
                           if is_folder_output(plot_to) else Path(plot_to))
                 target.parent.mkdir(parents=True, exist_ok=True)
                 plot.write(target, clip, rig)
-    return measured
+    quadbake_named = iter(by_file)
+    return [entry for path, named in zip(paths, ours)
+            for entry in (next(quadbake_named) if named else measure_rigs([path], rig_map))]
 
 
-def measure_rigs(paths: list[Path], rig_map: Path) -> list[dict]:
-    """Measure every animation of users' rig files, each read with the map `rig_map`
-    (inputs/rig_file.load): its own clips, or quadbake's written onto it, on its feet's mesh
-    (analysis/rig_measure.py)."""
+def _named_as_ours(path: Path) -> bool:
+    """Whether a glTF file's skin names quadbake's four hoof or paw joints (a file that is
+    not a skinned glTF is its reader's error)."""
+    from .export.gltf import open_document
+    from .rig.legs import HOOF_JOINTS, PAW_JOINTS
+    document, _ = open_document(path)
+    names = {document.nodes[joint].name for joint in document.skins[0].joints}
+    return set(HOOF_JOINTS) <= names or set(PAW_JOINTS) <= names
+
+
+def measure_rigs(paths: list[Path], rig_map: Path | None) -> list[dict]:
+    """Measure every animation of users' rig files, each read with the map `rig_map` (None:
+    recognised by its names, inputs/rig_file.load): its own clips, or quadbake's written onto
+    it, on its feet's mesh (analysis/rig_measure.py)."""
     from .analysis import rig_measure
     from .inputs import rig_clips, rig_file
     measured = []
     for path in paths:
         resources.check_name(str(path), "measure_paths")
-        skeleton = rig_file.load_any(str(path), str(rig_map))
+        skeleton = rig_file.load_any(str(path), None if rig_map is None else str(rig_map))
         if getattr(skeleton, "feet", None) is None:
             raise QuadbakeError("is not a rig file; expected a .glb or .gltf rig beside "
                                 "--rig-map", file=str(path))
         for clip in rig_clips.read(skeleton):
             measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
-                             "frames": clip.frame_count, "rig_map": str(rig_map),
+                             "frames": clip.frame_count,
+                             "rig_map": None if rig_map is None else str(rig_map),
                              **rig_measure.measure(skeleton, clip)})
     return measured

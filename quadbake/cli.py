@@ -245,10 +245,11 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, godot_loop_names
     elif mode == "measure_paths":
         _check_report(report)
         measured = api.measure(measure_paths, plot=plot_to, rig_map=rig_map)
-        if rig_map is not None and not quiet:
+        if not quiet:
             from .analysis.rig_measure import summary
             for entry in measured:
-                _say(f"quadbake: measured {summary(entry)}")
+                if "in_place" in entry:  # a rig's clip, measured on its mesh
+                    _say(f"quadbake: measured {summary(entry)}")
         _write_report(report, measured)
     else:
         if rig_path is not None and skeleton_name is not None:
