@@ -108,17 +108,20 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
 
 
 def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
-            plot: str | None = None, rig_map: str | os.PathLike | None = None) -> list[dict]:
+            plot: str | None = None, rig_map: str | os.PathLike | None = None,
+            rig_units: str | None = None) -> list[dict]:
     """What `--measure` reports of glTF files (a path or several): one entry per animation
     (duty factors, phases, footfalls, slip, speed, Froude, kinematics), read from the file
     alone by forward kinematics. plot: a PNG (one animation) or a folder ending in "/"
     (`<file>_<clip>.png` each) for footfall diagrams. rig_map: each file is a user's rig
     whose joints the map names (as for `bake(..., rig_map=)`): its own clips, and any
     quadbake wrote onto it, measured on its feet's skinned mesh; an in-place clip against the
-    ground speed that best keeps its planted feet planted (`speed_m_s`, `in_place`)."""
+    ground speed that best keeps its planted feet planted (`speed_m_s`, `in_place`).
+    rig_units: the rig files' length unit where it is not metres, as for `bake`."""
     paths = [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
     return batch.measure_files([Path(path) for path in paths], plot,
-                               None if rig_map is None else Path(os.fspath(rig_map)))
+                               None if rig_map is None else Path(os.fspath(rig_map)),
+                               rig_units)
 
 
 def view(gltf_file: str | os.PathLike, output: str | os.PathLike) -> Path:

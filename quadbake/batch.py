@@ -416,11 +416,12 @@ def run(job: Job, skeleton_name: str | None, settings: Settings, options: export
 
 
 def measure_files(paths: list[Path], plot_to: str | None = None,
-                  rig_map: Path | None = None) -> list[dict]:
+                  rig_map: Path | None = None, rig_units: str | None = None) -> list[dict]:
     """Measure every animation of existing glTF files; draw each where `plot_to` names a PNG
     (one clip) or a folder (`<folder>/<file>_<clip>.png`). With `rig_map`, each file is a
     user's rig of those joints, measured on its mesh (measure_rigs); so is a file without
-    quadbake's hoof or paw names, read as `--rig` reads it without a map."""
+    quadbake's hoof or paw names, read as `--rig` reads it without a map. rig_units: the rig
+    files' length unit (None: their map's, else metres)."""
     from .analysis import metrics
     from .export import gltf
     ours = [rig_map is None and _named_as_ours(path) for path in paths]
@@ -446,7 +447,7 @@ def measure_files(paths: list[Path], plot_to: str | None = None,
                 plot.write(target, clip, rig)
     quadbake_named = iter(by_file)
     return [entry for path, named in zip(paths, ours)
-            for entry in (next(quadbake_named) if named else measure_rigs([path], rig_map))]
+            for entry in (next(quadbake_named) if named else measure_rigs([path], rig_map, rig_units))]
 
 
 def _named_as_ours(path: Path) -> bool:
@@ -459,17 +460,20 @@ def _named_as_ours(path: Path) -> bool:
     return set(HOOF_JOINTS) <= names or set(PAW_JOINTS) <= names
 
 
-def measure_rigs(paths: list[Path], rig_map: Path | None) -> list[dict]:
+def measure_rigs(paths: list[Path], rig_map: Path | None,
+                 rig_units: str | None = None) -> list[dict]:
     """Measure every animation of users' rig files, each read with the map `rig_map` (None:
     recognised by its names, inputs/rig_file.load): its own clips, or quadbake's written onto
     it, on its feet's mesh (analysis/rig_measure.py)."""
     from .analysis import rig_measure
     from .inputs import rig_clips, rig_file
+    from .rig.retarget import Retargeted
     measured = []
     for path in paths:
         resources.check_name(str(path), "measure_paths")
-        skeleton = rig_file.load_any(str(path), None if rig_map is None else str(rig_map))
-        if getattr(skeleton, "feet", None) is None:
+        skeleton = rig_file.load_any(str(path), None if rig_map is None else str(rig_map),
+                                     rig_units)
+        if not isinstance(skeleton, Retargeted) or skeleton.feet is None:
             raise QuadbakeError("is not a rig file; expected a .glb or .gltf rig beside "
                                 "--rig-map", file=str(path))
         for clip in rig_clips.read(skeleton):

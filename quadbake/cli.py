@@ -262,7 +262,8 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, rig_units, godot
             _say(f"quadbake: wrote {written} (a viewer page of {view_path})")
     elif mode == "measure_paths":
         _check_report(report)
-        measured = api.measure(measure_paths, plot=plot_to, rig_map=rig_map)
+        measured = api.measure(measure_paths, plot=plot_to, rig_map=rig_map,
+                               rig_units=rig_units)
         if not quiet:
             from .analysis.rig_measure import summary
             for entry in measured:

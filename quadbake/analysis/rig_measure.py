@@ -61,7 +61,7 @@ def foot_points(skeleton: Retargeted, clip: Clip) -> list[np.ndarray]:
     positions, turns = forward_kinematics(skeleton.parents, clip.local_translations,
                                           clip.local_rotations)
     feet = []
-    for foot in skeleton.feet:
+    for foot in skeleton.feet or ():
         # (F, V, K, 3): each influence's joint carries the vertex's offset in its frame.
         carried = positions[:, foot.joints] + quat.rotate(turns[:, foot.joints],
                                                           foot.offsets[None])
@@ -126,7 +126,7 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
     ground_shift = np.zeros((3 * n, 1, 3))
     ground_shift[:, 0, 2] = speed * step * np.arange(3 * n) if in_place else 0.0
 
-    stances: dict[str, list] = {}
+    stances: dict[str, list[tuple[float, float, float]]] = {}
     for name, points, low, height, found in zip(LEG_NAMES, tiled, lowest, reach, runs):
         heights = np.tile(low[:-1], 3)
         world = points + ground_shift
