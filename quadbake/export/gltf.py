@@ -320,8 +320,11 @@ def read(path: Path, measured: bool = True) -> tuple[Rig, list[Clip]]:
         listed, key=lambda node: (depth(node), listed.index(node)))
     if any(nodes[node].matrix for node in joints):
         raise QuadbakeError("has joints with a matrix; expected TRS joints", file=str(path))
-    rest_translations = np.array([nodes[n].translation or [0.0, 0.0, 0.0] for n in joints])
-    rest_rotations = np.array([nodes[n].rotation or [0.0, 0.0, 0.0, 1.0] for n in joints])
+    # As floats: a file may write [0, 0, 0, 1] (gltfpack does), which numpy would keep as ints.
+    rest_translations = np.array([nodes[n].translation or [0.0, 0.0, 0.0] for n in joints],
+                                 dtype=float)
+    rest_rotations = np.array([nodes[n].rotation or [0.0, 0.0, 0.0, 1.0] for n in joints],
+                              dtype=float)
     names = tuple(nodes[node].name or f"joint_{node}" for node in joints)
     contacts = HOOF_JOINTS if HOOF_JOINTS[0] in names else PAW_JOINTS
     missing = [name for name in contacts if name not in names]
