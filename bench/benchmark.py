@@ -24,6 +24,15 @@ ROOT = Path(__file__).resolve().parent.parent
 PYTHON = sys.executable
 QUADBAKE = str(Path(PYTHON).parent / "quadbake")
 GAITS = ROOT / "gaits"
+BLENDER = ROOT / ".venv-blender" / "bin" / "python"  # Blender's bpy, which `make setup` installs
+TOOLS = ROOT / "tests" / "tools"
+# Issue 27's targets: a 10 s, 60 fps trot to glb at most 1.3 times the import floor, the same
+# trot onto Rigify's horse at most 1.5 times, and the Blender-scripted peer (blender_peer.py)
+# at least 25 times as long as quadbake's trot. Issue 26's: a 10 s, 60 fps dog trot onto a game
+# rig (the fox of tests/game_rigs.py) at most 1.5 times the floor.
+TARGETS = {"trot_glb_over_floor": ("at most", 1.3), "rigify_trot_glb_over_floor": ("at most", 1.5),
+           "fox_trot_glb_over_floor": ("at most", 1.5),
+           "blender_peer_over_quadbake": ("at least", 25.0)}
 
 
 # Commands run as an installed quadbake runs: with Python's bytecode cache (a shell that sets
@@ -188,6 +197,67 @@ def in_process_work(clip_seconds: float, suffix: str, repeats: int) -> float:
     return statistics.median(measured)
 
 
+def trot_command(out: Path, *extra: str, gait: str = "trot") -> list[str]:
+    return [QUADBAKE, "--gait", gait, "--fps", "60", "--seconds", "10", *extra, "-o", str(out)]
+
+
+def against_targets(out: Path, repeats: int) -> dict:
+    """Issue 27's and 26's figures, each a median over turns of the floor and the command run
+    in turn (a shared machine drifts; the ratio of a turn does not): the trot to glb, onto
+    Rigify's horse (its metarig, built by Blender: tests/tools/rigify_rig.py) and the dog's
+    trot onto the fox game rig (tests/game_rigs.py, in centimetres) over the floor, and the
+    Blender-scripted peer's time over quadbake's trot. Rigify, the fox and the peer need
+    Blender's bpy (.venv-blender): without it they are left out."""
+    floor = [PYTHON, "-c", "import numpy, pygltflib, click, yaml"]
+    commands = {"trot_glb_over_floor": trot_command(out / "target_trot.glb")}
+    if BLENDER.is_file():
+        rig = out / "horse_metarig.glb"
+        subprocess.run([str(BLENDER), str(TOOLS / "rigify_rig.py"), "horse", str(rig),
+                        str(out / "horse_deform.glb")], check=True, capture_output=True)
+        commands["rigify_trot_glb_over_floor"] = trot_command(out / "target_rigify.glb",
+                                                              "--rig", str(rig))
+        sys.path.insert(0, str(ROOT / "tests"))
+        from game_rigs import game_rig  # built by Blender once, then cached
+        commands["fox_trot_glb_over_floor"] = trot_command(
+            out / "target_fox.glb", "--rig", str(game_rig("fox")), "--rig-units", "cm",
+            gait="dog/trot")
+    figures, loads = {}, {}
+    for name, command in commands.items():
+        _, (ratio,) = paired_runs([floor, command], repeats)
+        figures[name], loads[name] = 1.0 / ratio, os.getloadavg()[0]
+    if BLENDER.is_file():
+        # The peer takes seconds a run: three turns of it beside quadbake's trot.
+        _, (ratio,) = paired_runs([_peer_command(out), trot_command(out / "target_trot.glb")],
+                                  3)
+        figures["blender_peer_over_quadbake"] = ratio
+        loads["blender_peer_over_quadbake"] = os.getloadavg()[0]
+    return {name: {"measured": value, "target": TARGETS[name][1], "sense": TARGETS[name][0],
+                   "met": value <= TARGETS[name][1] if TARGETS[name][0] == "at most"
+                   else value >= TARGETS[name][1], "load": loads[name]}
+            for name, value in figures.items()}
+
+
+def _peer_command(out: Path) -> list[str]:
+    """blender_peer.py's command, given the 10 s, 60 fps trot's pose at every frame (worked
+    here, untimed)."""
+    sys.path.insert(0, str(ROOT))
+    from quadbake import pipeline
+    from quadbake.inputs import gait_file, resources, skeleton_file
+    from quadbake.rig.clip import on_frames
+    from quadbake.rig.skeleton import rest_model_transforms
+    from quadbake.settings import Settings
+    rig = skeleton_file.load(resources.find_skeleton("horse"))
+    clip = on_frames(pipeline.bake(gait_file.load(resources.find_gait("trot")), rig,
+                                   Settings(fps=60, seconds=10.0)).clip)
+    positions, rotations = rest_model_transforms(rig)
+    pose = out / "peer_pose.npz"
+    np.savez(pose, names=np.array(rig.joint_names), parents=rig.parents,
+             rest_positions=positions, rest_rotations=rotations,
+             translations=clip.local_translations, rotations=clip.local_rotations, fps=60)
+    return [str(BLENDER), str(ROOT / "bench" / "blender_peer.py"), str(pose),
+            str(out / "peer.glb")]
+
+
 def two_core_ceiling(repeats: int) -> float:
     """How much faster two CPU-bound processes finish than the same work in one, on this
     machine (two virtual cores of a shared machine seldom give twice one's speed). Each loop
@@ -214,7 +284,13 @@ def amdahl_bound(jobs_1: float, start_up: float, ceiling: float) -> float:
 def main() -> None:
     repeats = int(os.environ.get("BENCH_REPEATS", "7"))
     results: dict = {"machine": {"python": platform.python_version(), "cores": os.cpu_count(),
-                                 "platform": platform.platform()}}
+                                 "platform": platform.platform(),
+                                 "load": " ".join(f"{v:.2f}" for v in os.getloadavg())}}
+    if os.environ.get("BENCH_TARGETS_ONLY"):  # the targets alone, printed, no file written
+        with tempfile.TemporaryDirectory() as folder:
+            results["targets"] = against_targets(Path(folder), repeats)
+        print("\n".join(target_lines(results)))
+        return
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder)
         floor, _ = median_run([PYTHON, "-c", "import numpy, pygltflib, click, yaml"], repeats)
@@ -277,6 +353,8 @@ def main() -> None:
                 row["per_clip_second_ms"] = (row["seconds"] - one) / (int(length) - 1) * 1000
         results["scaling_60fps"] = scaling
         results["key_reduction_10s_trot_60fps"] = key_reduction(out)
+        # After the peak resident sets: the peer's pose is worked in this process.
+        results["targets"] = against_targets(out, repeats)
     # Last: this process grows with what it imports, and every process it starts afterwards would
     # count that in its peak resident set.
     results["stages_s"] = in_process_stages(repeats)
@@ -292,11 +370,35 @@ def main() -> None:
     print(markdown(results))
 
 
+LABELS = {"trot_glb_over_floor": "10 s, 60 fps trot to glb, over the import floor",
+          "rigify_trot_glb_over_floor": "the same trot onto Rigify's horse, over the floor",
+          "fox_trot_glb_over_floor": "10 s, 60 fps dog trot onto the fox game rig (cm), over "
+                                     "the floor",
+          "blender_peer_over_quadbake": "Blender-scripted peer (bench/blender_peer.py) over "
+                                        "quadbake's trot"}
+
+
+def target_lines(results: dict) -> list[str]:
+    """The figures against their targets, as Markdown: each beside its target, met or not."""
+    lines = [f"Load average at the start: {results['machine'].get('load', 'unknown')}.", "",
+             "## Against the issues' targets", "",
+             "| figure | measured | target | met | load average |", "|---|---|---|---|---|"]
+    for name, row in results.get("targets", {}).items():
+        lines.append(f"| {LABELS[name]} | {row['measured']:.2f}x | {row['sense']} "
+                     f"{row['target']:g}x | {'yes' if row['met'] else 'no'} | "
+                     f"{row.get('load', float('nan')):.2f} |")
+    return lines + ["", "Each a median over turns of the two commands run in turn; the load "
+                    "average (1 minute) as its turns ended, on "
+                    f"{results['machine']['cores']} cores. The floor: a bare interpreter "
+                    "importing numpy, pygltflib, click and yaml.", ""]
+
+
 def markdown(results: dict) -> str:
     lines = ["# quadbake benchmarks", "",
              f"Written by `make bench` (bench/benchmark.py) on {results['machine']['cores']} "
              f"cores, Python {results['machine']['python']}. Medians of several runs taken in "
              "one run of the script; compare only figures from the same run.", "",
+             *target_lines(results),
              "## Start-up and a 10 s, 60 fps trot, end to end", "",
              "| what | seconds | ratio to its floor | peak RSS (MB) | file (bytes) |",
              "|---|---|---|---|---|",
