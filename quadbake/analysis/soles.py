@@ -47,11 +47,87 @@ def foot_heights(skeleton: Skeleton, feet: tuple[FootMesh, ...], clip: Clip) -> 
     return lowest
 
 
+# Of every vertex at every time, lowest_heights works exactly only those an estimate puts
+# within this (m) of the lowest. The estimate differs from the exact heights by rounding alone
+# (1e-12 m on a clip kilometres long), so the lowest is always among them.
+ESTIMATE_MARGIN_M = 1e-5
+
+
+def lowest_heights(skeleton: Skeleton, feet: tuple[FootMesh, ...], clip: Clip) -> np.ndarray:
+    """(L,) m: the lowest each leg's foot (`feet`, LEG_NAMES order) goes above the ground over
+    the clip, the very floats of foot_heights(...).min(axis=0), for a tenth of the work.
+
+    Only the joints the feet hang from are played. Every vertex is estimated at once: each
+    joint's rotation matrix times the vertex's offsets in its frame, weighted and summed (one
+    matrix product a foot). Then the vertices and times within ESTIMATE_MARGIN_M of the
+    estimate's lowest are worked as foot_heights works them."""
+    times = clip.times
+    at = np.sort(np.concatenate([times, 0.5 * (times[:-1] + times[1:])]))
+    chain, chain_parents = _above(skeleton.parents, feet)
+    place = np.full(skeleton.joint_count, -1)
+    place[chain] = np.arange(len(chain))
+    translations, rotations = sample(times, clip.local_translations[:, chain],
+                                     clip.local_rotations[:, chain], at)
+    positions, turns = forward_kinematics(chain_parents, translations, rotations)
+    ground = ground_of(clip)
+    lowest = np.full(len(feet), np.inf)
+    for leg, foot in enumerate(feet):
+        if not len(foot.weights):
+            continue
+        joints = place[foot.joints]  # (V, K) in the chain
+        if ground.is_level:  # (T, V): the heights are the vertices' y
+            estimate = _estimate(positions, turns, foot, joints, (1,))[..., 0]
+        else:
+            estimate = ground.heights(_estimate(positions, turns, foot, joints, (0, 1, 2)))
+        when, which = np.nonzero(estimate <= estimate.min() + ESTIMATE_MARGIN_M)
+        # As foot_heights: (1, N, K, 3), each pair of a time and a vertex in place of a vertex.
+        carried = positions[when[:, None], joints[which]] + quat.rotate(
+            turns[when[:, None], joints[which]], foot.offsets[which])
+        moved = np.einsum("vk,tvka->tva", foot.weights[which], carried[None])
+        lowest[leg] = ground.heights(moved).min()
+    return lowest
+
+
+def _above(parents: np.ndarray, feet: tuple[FootMesh, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """The joints the feet's vertices follow and every joint above them, parents first (C,),
+    and their parents as places in that list (C,)."""
+    wanted = np.zeros(len(parents), dtype=bool)
+    for foot in feet:
+        wanted[foot.joints] = True
+    for joint in range(len(parents) - 1, -1, -1):  # children after their parents
+        if wanted[joint] and parents[joint] >= 0:
+            wanted[parents[joint]] = True
+    chain = np.flatnonzero(wanted)
+    place = np.cumsum(wanted) - 1
+    return chain, np.where(parents[chain] >= 0, place[parents[chain]], -1)
+
+
+def _estimate(positions: np.ndarray, turns: np.ndarray, foot: FootMesh,
+              joints: np.ndarray, axes: tuple[int, ...]) -> np.ndarray:
+    """(T, V, A) m: the `axes` (A,) of a foot's vertices by linear blend skinning, from its
+    joints' positions (T, C, 3) and turns (T, C, 4), `joints` (V, K) its influences' places
+    among them; summed in another order than foot_heights', so equal to its heights but for
+    rounding. Two matrix products over every time at once."""
+    used = np.flatnonzero(np.bincount(joints.ravel(), minlength=positions.shape[1]))
+    slot = np.searchsorted(used, joints)  # (V, K) places in `used`
+    vertices = np.arange(len(joints))[:, None]
+    offsets = np.zeros((len(used), len(joints), 3))  # weighted, in each joint's frame
+    weights = np.zeros((len(used), len(joints)))
+    np.add.at(offsets, (slot, vertices), foot.weights[..., None] * foot.offsets)
+    np.add.at(weights, (slot, vertices), foot.weights)
+    rows = len(positions) * len(axes)
+    # (T, U, A, 3) -> (T A, U 3) against (U 3, V); (T, U, A) -> (T A, U) against (U, V).
+    matrices = quat.to_matrix(turns[:, used])[:, :, axes].transpose(0, 2, 1, 3).reshape(rows, -1)
+    moved = matrices @ offsets.transpose(0, 2, 1).reshape(-1, len(joints)) + (
+        positions[:, used][..., axes].transpose(0, 2, 1).reshape(rows, -1) @ weights)
+    return moved.reshape(len(positions), len(axes), -1).transpose(0, 2, 1)
+
+
 def sinking(skeleton: Skeleton, feet: tuple[FootMesh, ...], clip: Clip
             ) -> tuple[dict[str, float], list[str]]:
     """Per leg the lowest its foot's mesh goes (m above the ground, negative below), and one
     line per leg whose mesh sinks deeper than SINK_SHARE of the hip height."""
-    heights = foot_heights(skeleton, feet, clip).min(axis=0)
+    heights = lowest_heights(skeleton, feet, clip)
     limit = SINK_SHARE * hip_height(skeleton)
     lowest = {name: float(height) for name, height in zip(LEG_NAMES, heights)}
     lines = [f"{name}: its foot's mesh goes {-height * 1e3:.1f} mm below the ground (more than "
