@@ -531,6 +531,9 @@ def _check_map(reader: Reader, top: dict, parts: dict, names: list[str],
 
 
 
+_TEMPLATE_JOINT = re.compile(r"\{name: ([A-Za-z0-9_]+)")
+
+
 def _recognised(path: Path, names: list[str], hint: str | None = None):
     """The parts of a rig named as one of quadbake's bundled templates (its contacts its last
     joints: they stand on the ground) or as a Rigify metarig or the deform bones of the rig
@@ -554,7 +557,13 @@ def _recognised(path: Path, names: list[str], hint: str | None = None):
     # (its skin and scene carry the template's name) first.
     templates = sorted(bundled(skeletons_folder()), key=lambda name: name != hint)
     for template in templates:
-        known = skeleton_file.load(find_skeleton(template))
+        path = find_skeleton(template)
+        # Read (7 ms a template) only where the rig has every joint the template's file names
+        # in a `{name: ...}` entry: its joints' (a test holds the bundled files to that).
+        listed = set(_TEMPLATE_JOINT.findall(path.read_text(encoding="utf-8")))
+        if not listed - {"root"} <= present:
+            continue
+        known = skeleton_file.load(path)
         if set(known.joint_names) - {"root"} <= set(names):
             def named(joints) -> list[str]:
                 return [known.joint_names[j] for j in joints]
@@ -719,7 +728,10 @@ def _sole(foot: FootMesh, contact: np.ndarray, hips: float) -> np.ndarray:
     """(P, 3) m: the points of a foot's mesh near the ground at rest, from its contact (placed,
     m), each once (a box's corners are shared by its faces)."""
     near = foot.rest[:, 1] < contact[1] + SOLE_SHARE * hips
-    return frozen(np.unique(np.round(foot.rest[near] - contact, 6), axis=0))
+    # return_counts takes np.unique's sorting way, as rows always do, without the check for a
+    # masked array that imports numpy.ma (14 ms).
+    return frozen(np.unique(np.round(foot.rest[near] - contact, 6), axis=0,
+                            return_counts=True)[0])
 
 
 def _contact_point(leg: LegChain, contact, placed, placed_rotations, vertices, skin, joints,

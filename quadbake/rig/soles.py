@@ -54,8 +54,9 @@ def sole_of(points: np.ndarray) -> Sole:
     steps = 0.5 * (lift[1:] + lift[:-1]) * np.diff(pitches)
     roll = np.concatenate([[0.0], np.cumsum(steps)])
     roll -= np.interp(0.0, pitches, roll)
+    # The points lowest at some pitch, in order (np.unique would do, but imports numpy.ma: 14 ms).
     return Sole(frozen(pitches), frozen(lift), frozen(roll),
-                frozen(points[np.unique(lowest)]))
+                frozen(points[np.flatnonzero(np.bincount(lowest))]))
 
 
 def rolled(sole: Sole, pitch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -48,3 +48,12 @@ def test_leg_joints_must_lie_in_the_leg_plane(write_yaml):
     error = _broken(write_yaml, "{name: front_carpus_l, parent: front_radius_l, offset: [0,",
                     "{name: front_carpus_l, parent: front_radius_l, offset: [0.05,")
     assert error.key == "legs.front_left.carpus" and "sideways" in error.message
+
+
+@pytest.mark.parametrize("name", resources.names(resources.skeletons_folder()))
+def test_a_bundled_templates_joints_are_its_name_entries(name):
+    # A rig file is matched against a bundled template by these entries before the template is
+    # read (inputs/rig_file._recognised): they must be its joints' names, all of them.
+    from quadbake.inputs.rig_file import _TEMPLATE_JOINT
+    path = resources.find_skeleton(name)
+    assert _TEMPLATE_JOINT.findall(path.read_text()) == list(skeleton_file.load(path).joint_names)
