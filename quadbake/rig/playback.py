@@ -56,8 +56,12 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     # component first, (3, C, K) and (4, C, K), so that every step below is a product of whole
     # rows of keys (numpy pays per 3 x 3 matrix in matmul, and per small axis in a reduction).
     chain, chain_parents, chain_hooves = _hoof_chains(parents, hoof_joints)
+    # Only the rotations of joints with a child on the way move a hoof: the others' (the
+    # hooves' own, a sole's points') are never played (a third of the slerps on a game rig).
+    turning = np.zeros(len(chain), dtype=bool)
+    turning[chain_parents[chain_parents >= 0]] = True
     translations = np.transpose(translations[:, chain], (2, 1, 0))
-    rotations = np.transpose(rotations[:, chain], (2, 1, 0))
+    rotations = np.transpose(rotations[:, chain[turning]], (2, 1, 0))
     keys, first_key, last_key = _keys_of(spans, translations.shape[-1])
     count = len(spans)
     # One forward kinematics over the keys and every span at every point of `played_at`
@@ -99,9 +103,9 @@ def _keys_of(spans: np.ndarray, key_count: int) -> tuple[np.ndarray, np.ndarray,
 
 def _played(translations: np.ndarray, rotations: np.ndarray, spans: np.ndarray,
             points: tuple[float, ...]) -> tuple[np.ndarray, np.ndarray]:
-    """Local translations (3, C, P * S) and rotations (4, C, P * S) of each span k -> k + 1 of
+    """Local translations (3, C, P * S) and rotations (4, R, P * S) of each span k -> k + 1 of
     `spans` (S,) at each fraction of `points` (P,), point-major, from keys (3, C, K) and
-    (4, C, K): an engine's lerp, and quat.slerp's sums written out over the components, with
+    (4, R, K): an engine's lerp, and quat.slerp's sums written out over the components, with
     what a span's points share (its chord, angle and sign) worked once."""
     start, end = translations[..., spans], translations[..., spans + 1]
     a, b = rotations[..., spans], rotations[..., spans + 1]  # (4, C, S)
@@ -153,8 +157,9 @@ def _hoof_chains(parents: np.ndarray, hoof_joints: np.ndarray
 
 def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
           rotations: np.ndarray) -> np.ndarray:
-    """(N, L, 3) world positions of the hooves from local translations (3, C, N) and rotations
-    (4, C, N) of their chains: forward kinematics by rotation matrices (3, 3, N), each joint's
+    """(N, L, 3) world positions of the hooves from local translations (3, C, N) of their
+    chains and rotations (4, R, N) of the R joints of them that are parents, in order: forward
+    kinematics by rotation matrices (3, 3, N), each joint's
     step a few products of whole rows (quat.to_matrix's and matmul's sums written out). A
     joint's matrix is made as it is reached (one array of every joint's would not stay in the
     cache: 10 ms rather than 6 at N = 2500); no one's parent (a hoof) needs none."""
@@ -163,6 +168,7 @@ def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
     is_parent[parents[parents >= 0]] = True
     world: dict[int, np.ndarray] = {}  # joint -> (3, 3, N), of the joints that are parents
     positions = np.empty((len(parents), 3, count))
+    turned = 0  # the parents so far: the next one's place in `rotations`
     for joint, parent in enumerate(parents):
         step = translations[:, joint]
         if parent >= 0:
@@ -173,7 +179,8 @@ def _toes(parents: np.ndarray, hooves: np.ndarray, translations: np.ndarray,
             positions[joint] = step
         if not is_parent[joint]:
             continue
-        x, y, z, w = rotations[:, joint]
+        x, y, z, w = rotations[:, turned]
+        turned += 1
         xx, yy, zz = x * x, y * y, z * z
         xy, xz, yz, xw, yw, zw = x * y, x * z, y * z, x * w, y * w, z * w
         own = np.empty((3, 3, count))
