@@ -648,12 +648,35 @@ def _splits(name: str, above: str) -> bool:
 class _Vertices:
     """Every skinned vertex of a rig file at rest, placed: points (V, 3) m where the rest pose
     puts it (every influence set, JOINTS_n and WEIGHTS_n, as glTF skins); weights (V, S) its
-    share of each skin slot (rows sum to 1, or 0 for a vertex no joint moves); offsets
-    (S, V, 3) m, where it stands in each slot's joint frame (its inverse bind matrix, scaled)."""
+    share of each skin slot (rows sum to 1, or 0 for a vertex no joint moves); binds (S, 4, 4)
+    the skin's inverse bind matrices and stored (V, 3) the vertices, both in file units, and
+    scale (m a file unit), from which `offsets` works where a vertex stands in a joint's frame."""
 
     points: np.ndarray
     weights: np.ndarray
-    offsets: np.ndarray
+    binds: np.ndarray
+    stored: np.ndarray
+    scale: float
+
+    def offsets(self, slots: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+        """(..., 3) m: where each vertex of `vertices` stands in the joint frame of its slot of
+        `slots` (index arrays, broadcast together): its inverse bind matrix, scaled. Worked a
+        slot at a time, by the einsum that works every slot and vertex at once (a few per cent
+        of them are needed), which gives these very floats."""
+        slots, vertices = np.broadcast_arrays(slots, vertices)
+        flat_slots, flat_vertices = slots.ravel(), vertices.ravel()
+        found = np.empty((len(flat_slots), 3))
+        for slot in np.flatnonzero(np.bincount(flat_slots, minlength=len(self.binds))):
+            here = np.flatnonzero(flat_slots == slot)
+            found[here] = _offsets(self.binds[slot:slot + 1], self.stored[flat_vertices[here]],
+                                   self.scale)[0]
+        return found.reshape(slots.shape + (3,))
+
+
+def _offsets(binds: np.ndarray, stored: np.ndarray, scale: float) -> np.ndarray:
+    """(S, V, 3) m: where vertices `stored` (V, 3) stand in the frames of joints whose inverse
+    bind matrices are `binds` (S, 4, 4), both in file units, `scale` m a unit."""
+    return scale * (np.einsum("sab,vb->sva", binds[:, :3, :3], stored) + binds[:, None, :3, 3])
 
 
 def _rest_vertices(document, blob, skin, joints: list[int], placed: np.ndarray,
@@ -685,14 +708,31 @@ def _rest_vertices(document, blob, skin, joints: list[int], placed: np.ndarray,
         shares.append(np.divide(weight, total, out=np.zeros_like(weight), where=total > 0.0))
     if not positions:
         empty = np.zeros((0, 3))
-        return _Vertices(empty, np.zeros((0, len(skin.joints))), np.zeros((len(slots), 0, 3)))
+        return _Vertices(empty, np.zeros((0, len(skin.joints))), inverse, empty, scale)
     points, weights = np.concatenate(positions), np.concatenate(shares)
     # Each influence: the inverse bind matrix takes the vertex into its joint's frame (file
     # units); the joint's rest transform, placed, carries it on into quadbake's frame (m).
-    offsets = scale * (np.einsum("sab,vb->sva", inverse[:, :3, :3], points)
-                       + inverse[:, None, :3, 3])
-    moved = placed[slots][:, None] + quat.rotate(placed_rotations[slots][:, None], offsets)
-    return _Vertices(np.einsum("vs,sva->va", weights, moved), weights, offsets)
+    vertices = _Vertices(points, weights, inverse, points, scale)
+    return replace(vertices, points=_skinned(vertices, placed[slots], placed_rotations[slots]))
+
+
+def _skinned(vertices: _Vertices, positions: np.ndarray, rotations: np.ndarray) -> np.ndarray:
+    """(V, 3) m: the vertices by linear blend skinning, each skin slot's joint at `positions`
+    (S, 3) m turned by `rotations` (S, 4). Where no vertex has more than two influences (a
+    game rig's, Rigify's), only those are worked (a few per cent of V x S): a sum of two
+    products is rounded once in any order, and the zero products the whole sum adds change
+    nothing, so the floats are the whole sum's."""
+    weights = vertices.weights
+    influences = weights > 0.0
+    if influences.sum(axis=1).max(initial=0) > 2:
+        offsets = _offsets(vertices.binds, vertices.stored, vertices.scale)
+        moved = positions[:, None] + quat.rotate(rotations[:, None], offsets)
+        return np.einsum("vs,sva->va", weights, moved)
+    vertex, slot = np.nonzero(influences)
+    moved = positions[slot] + quat.rotate(rotations[slot], vertices.offsets(slot, vertex))
+    points = np.zeros((len(weights), 3))
+    np.add.at(points, vertex, weights[vertex, slot][:, None] * moved)
+    return points
 
 
 def _foot(leg: LegChain, vertices: _Vertices, skin, joints: list[int],
@@ -713,7 +753,7 @@ def _foot(leg: LegChain, vertices: _Vertices, skin, joints: list[int],
     kept = np.take_along_axis(weights, strongest, axis=1)
     skeleton_joints = np.array([joints.index(node) + 1 for node in skin.joints])
     return FootMesh(
-        offsets=frozen(vertices.offsets[strongest, mine[:, None]]),
+        offsets=frozen(vertices.offsets(strongest, mine[:, None])),
         joints=frozen(np.where(kept > 0.0, skeleton_joints[strongest], 0)),
         weights=frozen(kept / np.maximum(kept.sum(axis=1, keepdims=True), 1e-12)),
         rest=frozen(vertices.points[mine]))
