@@ -57,35 +57,65 @@ def lowest_heights(skeleton: Skeleton, feet: tuple[FootMesh, ...], clip: Clip) -
     """(L,) m: the lowest each leg's foot (`feet`, LEG_NAMES order) goes above the ground over
     the clip, the very floats of foot_heights(...).min(axis=0), for a tenth of the work.
 
-    Only the joints the feet hang from are played. Every vertex is estimated at once: each
-    joint's rotation matrix times the vertex's offsets in its frame, weighted and summed (one
-    matrix product a foot). Then the vertices and times within ESTIMATE_MARGIN_M of the
-    estimate's lowest are worked as foot_heights works them."""
+    Only the joints the feet hang from are played. Every vertex is estimated at once, at each
+    key and halfway between keys, where a slerp is the normalised sum of its two keys (no
+    trigonometry): each joint's rotation matrix times the vertex's offsets in its frame,
+    weighted and summed (one matrix product a foot). Then the vertices and times within
+    ESTIMATE_MARGIN_M of the estimate's lowest are worked as foot_heights works them."""
     times = clip.times
+    if len(times) < 2:
+        return foot_heights(skeleton, feet, clip).min(axis=0)
     at = np.sort(np.concatenate([times, 0.5 * (times[:-1] + times[1:])]))
     chain, chain_parents = _above(skeleton.parents, feet)
     place = np.full(skeleton.joint_count, -1)
     place[chain] = np.arange(len(chain))
-    translations, rotations = sample(times, clip.local_translations[:, chain],
-                                     clip.local_rotations[:, chain], at)
-    positions, turns = forward_kinematics(chain_parents, translations, rotations)
+    keyed = clip.local_translations[:, chain], clip.local_rotations[:, chain]
+    positions, turns = forward_kinematics(chain_parents, *_halfway(*keyed))
     ground = ground_of(clip)
-    lowest = np.full(len(feet), np.inf)
-    for leg, foot in enumerate(feet):
+    # Per foot: the times (places in `at`) and vertices to work exactly.
+    found: list[tuple[np.ndarray, ...] | None] = []
+    for foot in feet:
         if not len(foot.weights):
+            found.append(None)
             continue
         joints = place[foot.joints]  # (V, K) in the chain
         if ground.is_level:  # (T, V): the heights are the vertices' y
             estimate = _estimate(positions, turns, foot, joints, (1,))[..., 0]
         else:
             estimate = ground.heights(_estimate(positions, turns, foot, joints, (0, 1, 2)))
-        when, which = np.nonzero(estimate <= estimate.min() + ESTIMATE_MARGIN_M)
+        found.append(np.nonzero(estimate <= estimate.min() + ESTIMATE_MARGIN_M))
+    # Those times alone played as foot_heights plays them (each one's floats its own).
+    needed = np.flatnonzero(np.bincount(np.concatenate(
+        [pairs[0] for pairs in found if pairs is not None] + [np.zeros(0, dtype=int)]),
+        minlength=len(at)))
+    positions, turns = forward_kinematics(chain_parents, *sample(times, *keyed, at[needed]))
+    lowest = np.full(len(feet), np.inf)
+    for leg, (foot, pairs) in enumerate(zip(feet, found)):
+        if pairs is None:
+            continue
+        when, which = np.searchsorted(needed, pairs[0]), pairs[1]
+        joints = place[foot.joints]
         # As foot_heights: (1, N, K, 3), each pair of a time and a vertex in place of a vertex.
         carried = positions[when[:, None], joints[which]] + quat.rotate(
             turns[when[:, None], joints[which]], foot.offsets[which])
         moved = np.einsum("vk,tvka->tva", foot.weights[which], carried[None])
         lowest[leg] = ground.heights(moved).min()
     return lowest
+
+
+def _halfway(translations: np.ndarray, rotations: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Local translations (2K - 1, C, 3) and rotations (2K - 1, C, 4) at each key of (K, C, 3)
+    and (K, C, 4) and halfway between keys, in time order, near enough to a slerp's for an
+    estimate: halfway, the short way round, a slerp is the normalised sum of its keys."""
+    count = 2 * len(translations) - 1
+    halfway_translations = np.empty((count,) + translations.shape[1:])
+    halfway_rotations = np.empty((count,) + rotations.shape[1:])
+    halfway_translations[0::2], halfway_rotations[0::2] = translations, rotations
+    halfway_translations[1::2] = 0.5 * (translations[:-1] + translations[1:])
+    first, last = rotations[:-1], rotations[1:]
+    side = np.where(np.sum(first * last, axis=-1, keepdims=True) < 0.0, -1.0, 1.0)
+    halfway_rotations[1::2] = quat.normalize(first + side * last)
+    return halfway_translations, halfway_rotations
 
 
 def _above(parents: np.ndarray, feet: tuple[FootMesh, ...]) -> tuple[np.ndarray, np.ndarray]:
