@@ -25,17 +25,37 @@ def forward_kinematics(parents: np.ndarray, local_translations: np.ndarray,
 
     parents: (J,), parents first. local_translations (F, J, 3) m, local_rotations (F, J, 4).
     """
-    positions = np.empty(local_translations.shape)
-    rotations = np.empty(local_rotations.shape)
+    # Component first, (3, J, F) and (4, J, F), so each step below is a product of whole
+    # contiguous rows: quat.rotate's and quat.multiply's sums written out, term for term in
+    # their order, so the floats are theirs.
+    frames = local_translations.shape[:-2]
+    count = len(parents)
+    steps = np.moveaxis(local_translations.reshape(-1, count, 3), (0, 1, 2), (2, 1, 0))
+    turns = np.moveaxis(local_rotations.reshape(-1, count, 4), (0, 1, 2), (2, 1, 0))
+    steps, turns = np.ascontiguousarray(steps, float), np.ascontiguousarray(turns, float)
+    positions = np.empty(steps.shape)
+    rotations = np.empty(turns.shape)
     for joint, parent in enumerate(parents):
         if parent < 0:
-            positions[:, joint] = local_translations[:, joint]
-            rotations[:, joint] = local_rotations[:, joint]
-        else:
-            positions[:, joint] = positions[:, parent] + quat.rotate(
-                rotations[:, parent], local_translations[:, joint])
-            rotations[:, joint] = quat.multiply(rotations[:, parent], local_rotations[:, joint])
-    return positions, rotations
+            positions[:, joint] = steps[:, joint]
+            rotations[:, joint] = turns[:, joint]
+            continue
+        x, y, z, w = rotations[:, parent]
+        vx, vy, vz = steps[:, joint]
+        tx, ty, tz = 2.0 * (y * vz - z * vy), 2.0 * (z * vx - x * vz), 2.0 * (x * vy - y * vx)
+        above = positions[:, parent]
+        positions[0, joint] = above[0] + (vx + w * tx + y * tz - z * ty)
+        positions[1, joint] = above[1] + (vy + w * ty + z * tx - x * tz)
+        positions[2, joint] = above[2] + (vz + w * tz + x * ty - y * tx)
+        bx, by, bz, bw = turns[:, joint]
+        rotations[0, joint] = w * bx + x * bw + y * bz - z * by
+        rotations[1, joint] = w * by - x * bz + y * bw + z * bx
+        rotations[2, joint] = w * bz + x * by - y * bx + z * bw
+        rotations[3, joint] = w * bw - x * bx - y * by - z * bz
+    return (np.ascontiguousarray(np.moveaxis(positions, (0, 1, 2), (2, 1, 0))).reshape(
+                frames + (count, 3)),
+            np.ascontiguousarray(np.moveaxis(rotations, (0, 1, 2), (2, 1, 0))).reshape(
+                frames + (count, 4)))
 
 
 # Widths over which soft_min and soft_max round off their corner: lengths (m) and angles (rad).

@@ -36,6 +36,27 @@ def test_forward_kinematics_matches_the_matrix_reference():
     assert np.allclose(positions, fk_reference(parents, translations, rotations))
 
 
+def test_forward_kinematics_gives_the_floats_of_quats_joint_by_joint():
+    # Its products written out over whole rows are quat.rotate's and quat.multiply's, term for
+    # term: every bake's files depend on these very floats.
+    from quadbake.rig import quat
+    parents = np.array([-1, 0, 1, 1, 3, 0, 5])
+    translations = RNG.normal(size=(50, 7, 3))
+    rotations = random_quats(350).reshape(50, 7, 4)
+    positions, turns = kinematics.forward_kinematics(parents, translations, rotations)
+    want_positions, want_turns = np.empty_like(positions), np.empty_like(turns)
+    for joint, parent in enumerate(parents):
+        if parent < 0:
+            want_positions[:, joint] = translations[:, joint]
+            want_turns[:, joint] = rotations[:, joint]
+            continue
+        want_positions[:, joint] = want_positions[:, parent] + quat.rotate(
+            want_turns[:, parent], translations[:, joint])
+        want_turns[:, joint] = quat.multiply(want_turns[:, parent], rotations[:, joint])
+    assert positions.tobytes() == want_positions.tobytes()
+    assert turns.tobytes() == want_turns.tobytes()
+
+
 def two_segment_reference(upper: complex, lower: complex, target: complex, sign: float):
     """Scalar reference: search the bend angle on a fine grid, then point the chain."""
     best = None
