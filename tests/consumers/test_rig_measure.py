@@ -181,9 +181,9 @@ def test_a_clip_made_to_slide_a_known_amount_measures_that_slide_at_its_speed(
 
 
 def test_bad_rig_input_is_one_line_exit_2(fox, tmp_path, cli_run):
-    """A rig with no animations, a map that names joints the rig lacks, a rig quadbake does
-    not recognise given no map, and --plot beside --rig-map: one line each, exit 2, no
-    traceback, no report."""
+    """A rig with no animations, a map that names joints the rig lacks, and --plot beside
+    --rig-map: one line each, exit 2, no traceback, no report. (A rig given no map is mapped
+    as --rig maps it: test_game_rig_bakes.py measures each game rig so.)"""
     path, rig_map = fox
     document = gl.GLTF2().load(str(path))
     document.animations = []
@@ -195,7 +195,6 @@ def test_bad_rig_input_is_one_line_exit_2(fox, tmp_path, cli_run):
     for args, words in (
             (("--measure", bare, "--rig-map", rig_map), "has no animation"),
             (("--measure", path, "--rig-map", other), "'hips' is not a joint of fox.glb"),
-            (("--measure", path), "expected a rig map (--rig-map map.yaml)"),
             (("--measure", path, "--rig-map", rig_map, "--plot", tmp_path / "p.png"),
              "--plot")):
         result = cli_run(*args, "--report", report)
