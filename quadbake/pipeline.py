@@ -141,6 +141,8 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
         twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
+    elif any(leg.two_bone for leg in skeleton.legs):
+        twist = _two_bone_twist(skeleton, body_rotations)
     def solved(toes: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
         return solve_legs(
             skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
@@ -170,6 +172,21 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         rotations[:, joint] = rotation
     layers.compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
+
+
+def _two_bone_twist(skeleton: Skeleton, body_rotations: np.ndarray) -> np.ndarray:
+    """(F, L) rad: on a straight way, how far each 2-bone leg turns about its girdle's vertical
+    axis to hinge across the way (0 for the other legs). Its foot rides on its lower bone, so
+    without the turn it yaws with the trunk's swing and a planted foot twists on the ground (a
+    toy's walk: 2 degrees a stance, 1.1 mm at a vertex 3 cm behind the contact). Longer legs
+    set their foot's heading at the pastern."""
+    twist = np.zeros((len(body_rotations), len(skeleton.legs)))
+    for index, leg in enumerate(skeleton.legs):
+        if leg.two_bone:
+            girdle = skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
+            forward = quat.rotate(body_rotations[:, girdle], np.array([0.0, 0.0, 1.0]))
+            twist[:, index] = -np.arctan2(forward[:, 0], forward[:, 2])
+    return twist
 
 
 # Solves of a rig with 2-bone legs after its first, each rolling the feet as the last turned

@@ -49,8 +49,9 @@ CONTACT_SHARE = 0.1
 # foot that never lifts, in an idle, is down wherever it stays this close to the ground.
 FLOOR_SHARE = 0.005
 # A foot's vertex within this share of the hip height of its lowest vertex touches the ground
-# (1.9 mm on the fox): a sole rolling 1.9 mm up off a 3 cm paw moves its edge 0.06 mm in plan.
-PLANTED_SHARE = 0.005
+# (0.76 mm on the fox). A rounder foot's side comes this close as it rolls: at 0.5 % the toy's
+# ball feet (0.30 m at the hip) measured 0.25 mm of slide in quadbake's trot, 0.1 mm at 0.2 %.
+PLANTED_SHARE = 0.002
 # A pelvis travelling less than this share of the hip height over the clip does not travel.
 IN_PLACE_SHARE = 0.1
 

@@ -15,7 +15,7 @@ two thirds of the way between frames, as an engine plays them:
 - the files are validator-clean and keep the rig's own clips;
 - three.js and Blender play a baked trot (the lion's walk on the bear) where the tests' reader
   does, and `--measure` reads it back planted and on the preset's timing.
-Two known defects are held as strict expected failures (KNOWN, below)."""
+A known defect is held as a strict expected failure (KNOWN, below)."""
 
 from __future__ import annotations
 
@@ -141,17 +141,11 @@ def phase_gap(a: float, b: float) -> float:
     return abs((a - b + 0.5) % 1.0 - 0.5)
 
 
-# Known defects (issue 26 left open on them), each failing as stated: the tests hold them so a
-# fix shows. The toy's ball feet roll sideways as the trunk sways over a planted foot (its 2-bone
-# leg tilts with the trunk, its foot rigid on the lower bone): a touching vertex moves 0.23-1.15
-# mm in a stance, against 0.23 mm allowed. The bear's hind soles are weighted partly to the shin,
-# thigh and pelvis: as the shin turns over the flat foot in stance, the heel's vertices sink 43
-# mm (quadbake warns of it).
-TOY_ROLLS = pytest.mark.xfail(strict=True, reason="the toy's ball feet roll sideways in stance")
+# A known defect (issue 26 left open on it), failing as stated: the test holds it so a fix
+# shows. The bear's hind soles are weighted partly to the shin, thigh and pelvis: as the shin
+# turns over the flat foot in stance, the heel's vertices sink 43 mm (quadbake warns of it).
 BEAR_SINKS = pytest.mark.xfail(strict=True, reason="the bear's shin-weighted heel sinks")
-KNOWN = {("toy", "dog/canter"): TOY_ROLLS, ("toy", "dog/pace"): TOY_ROLLS,
-         ("toy", "dog/walk"): TOY_ROLLS, ("toy", "dog/walk_trot_gallop"): TOY_ROLLS,
-         ("bear", "lion/walk"): BEAR_SINKS}
+KNOWN = {("bear", "lion/walk"): BEAR_SINKS}
 CASES = [pytest.param(kind, name, marks=KNOWN.get((kind, name), ()))
          for kind in KINDS for name in presets(MAPS[kind]["species"])]
 
@@ -305,8 +299,8 @@ def test_blender_imports_each_rig_and_deforms_its_mesh_where_the_tests_reader_do
         assert np.abs(mine - theirs).max() < 1e-3 * unit, (kind, frame)
 
 
-@pytest.mark.parametrize("kind", [pytest.param(kind, marks={"toy": TOY_ROLLS, "bear": BEAR_SINKS}
-                                               .get(kind, ())) for kind in KINDS])
+@pytest.mark.parametrize("kind", [pytest.param(kind, marks=KNOWN.get((kind, showcase(kind)), ()))
+                                  for kind in KINDS])
 def test_measure_reads_each_rigs_baked_clip_planted_and_on_its_timing(bakes, cli_run,
                                                                       tmp_path, kind):
     """`--measure FILE` with no map reads the rig as --rig does and measures the baked clip on
