@@ -14,8 +14,7 @@ two thirds of the way between frames, as an engine plays them:
   phases of the legs' touchdowns after the left hind's);
 - the files are validator-clean and keep the rig's own clips;
 - three.js and Blender play a baked trot (the lion's walk on the bear) where the tests' reader
-  does, and `--measure` reads it back planted and on the preset's timing.
-A known defect is held as a strict expected failure (KNOWN, below)."""
+  does, and `--measure` reads it back planted and on the preset's timing."""
 
 from __future__ import annotations
 
@@ -141,13 +140,7 @@ def phase_gap(a: float, b: float) -> float:
     return abs((a - b + 0.5) % 1.0 - 0.5)
 
 
-# A known defect (issue 26 left open on it), failing as stated: the test holds it so a fix
-# shows. The bear's hind soles are weighted partly to the shin, thigh and pelvis: as the shin
-# turns over the flat foot in stance, the heel's vertices sink 43 mm (quadbake warns of it).
-BEAR_SINKS = pytest.mark.xfail(strict=True, reason="the bear's shin-weighted heel sinks")
-KNOWN = {("bear", "lion/walk"): BEAR_SINKS}
-CASES = [pytest.param(kind, name, marks=KNOWN.get((kind, name), ()))
-         for kind in KINDS for name in presets(MAPS[kind]["species"])]
+CASES = [(kind, name) for kind in KINDS for name in presets(MAPS[kind]["species"])]
 
 
 @pytest.mark.parametrize("kind, name", CASES)
@@ -299,8 +292,7 @@ def test_blender_imports_each_rig_and_deforms_its_mesh_where_the_tests_reader_do
         assert np.abs(mine - theirs).max() < 1e-3 * unit, (kind, frame)
 
 
-@pytest.mark.parametrize("kind", [pytest.param(kind, marks=KNOWN.get((kind, showcase(kind)), ()))
-                                  for kind in KINDS])
+@pytest.mark.parametrize("kind", KINDS)
 def test_measure_reads_each_rigs_baked_clip_planted_and_on_its_timing(bakes, cli_run,
                                                                       tmp_path, kind):
     """`--measure FILE` with no map reads the rig as --rig does and measures the baked clip on

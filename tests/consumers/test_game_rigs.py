@@ -68,7 +68,7 @@ def test_each_rig_builds_with_its_legs_skin_and_own_clips(kind):
             assert parent_of[names[below]] == names[above], (above, below)
     assert [a.name for a in document.animations] == list(ANIMATIONS[kind])
     # Every vertex weighted to one bone or, where bones meet, two (the bear's hind soles to
-    # five, in two influence sets); the weights sum to 1.
+    # five at the backs of its hind feet, in two influence sets); the weights sum to 1.
     _, accessor = gltf_document(path)
     weights = np.concatenate([
         np.concatenate([accessor(getattr(primitive.attributes, f"WEIGHTS_{n}"))

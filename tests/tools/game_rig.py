@@ -25,8 +25,9 @@ The quirks, one a rig:
   armature node.
 - unreal: Unreal names with a `root` bone on the ground, metres, Y-up as Blender exports.
 - toy: 2-bone legs ending in round feet, Blender's `.L`/`.R` names, metres.
-- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres; its
-  hind soles' bottoms weighted to five bones, so its skin has a second influence set.
+- bear: plantigrade (the whole hind foot flat on the ground), `l_`/`r_` prefixes, metres; the
+  backs of its hind feet, at the ankle, weighted to five bones, so its skin has a second
+  influence set.
 """
 
 import json
@@ -53,7 +54,8 @@ def tube(start, end, size0, size1, blend=True):
 def sole(x, back, front, top_back, top_front, half_width, top, blend=True, spread=None):
     """A foot's box: its bottom face flat on the ground (z = 0) from f = back to front, its top
     face at height top from top_back to top_front; with blend the top is weighted to the
-    parent too; spread: the bottom's weights {bone: weight} if not all on the bone."""
+    parent too; spread: the weights {bone: weight} of the top's back edge (at the ankle) if not
+    the top's."""
     return ("sole", x, back, front, top_back, top_front, half_width, top, blend, spread)
 
 
@@ -349,12 +351,15 @@ def bear():
                      [tube(offset(hip, dz=0.08), knee, (0.13, 0.18), (0.1, 0.11))]),
                 bone(f"{side}_Shin", f"{side}_Thigh", knee, ankle,
                      [tube(knee, offset(ankle, dz=0.03), (0.09, 0.1), (0.07, 0.07))]),
-                # The sole's bottom spread over five bones, as automatic weights leave it: the
-                # exporter writes JOINTS_1 and WEIGHTS_1 for it.
+                # The foot's back at the ankle spread over five bones, as automatic weights
+                # leave a joint's surroundings: the exporter writes JOINTS_1 and WEIGHTS_1 for
+                # it. The sole's bottom is the foot's alone, as an artist weights a sole that
+                # stands flat (spread over the shin, the thigh and the pelvis, it sank 43 mm as
+                # the shin turned over it in stance).
                 bone(f"{side}_Foot", f"{side}_Shin", ankle, ball_,
                      [sole(x, -0.55, -0.27, -0.53, -0.28, 0.08, 0.10,
-                           spread={f"{side}_Foot": 0.6, f"{side}_Shin": 0.15,
-                                   f"{side}_Toe": 0.1, f"{side}_Thigh": 0.1, "Pelvis": 0.05})]),
+                           spread={f"{side}_Foot": 0.45, f"{side}_Shin": 0.4,
+                                   f"{side}_Toe": 0.05, f"{side}_Thigh": 0.05, "Pelvis": 0.05})]),
                 bone(f"{side}_Toe", f"{side}_Foot", ball_, tip,
                      [sole(x, -0.27, -0.16, -0.27, -0.19, 0.085, 0.06)])]
     return bones + mirrored(("l", "r"), fore) + mirrored(("l", "r"), hind)
@@ -458,10 +463,11 @@ def build_mesh(bones, rig, unit, colour):
                 _, x, back, front, top_back, top_front, half_width, top, blend, spread = piece
                 bottom = add([(x - half_width, back, 0.0), (x + half_width, back, 0.0),
                               (x + half_width, front, 0.0), (x - half_width, front, 0.0)],
-                             spread or {name: 1.0})
-                upper = add([(x - half_width, top_back, top), (x + half_width, top_back, top),
-                             (x + half_width, top_front, top), (x - half_width, top_front, top)],
-                            ring_weight(name, blend))
+                             {name: 1.0})
+                upper = add([(x - half_width, top_back, top), (x + half_width, top_back, top)],
+                            spread or ring_weight(name, blend)) + \
+                    add([(x + half_width, top_front, top), (x - half_width, top_front, top)],
+                        ring_weight(name, blend))
                 built.faces.new(bottom[::-1])
                 built.faces.new(upper)
                 for k in range(4):
