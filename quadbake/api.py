@@ -186,7 +186,7 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
         gaits, (str, os.PathLike)) else [os.fspath(gait) for gait in gaits]
     if not names and speed is None:
         raise QuadbakeError("missing; expected a preset name, a spec file or a folder, or a "
-                            "speed", argument="gait")
+                            "speed", argument="gaits")
     planned = batch.plan(names, os.fspath(output), list(formats) if formats else None,
                          plot=plot, speeds=_values(speed), turns=_values(turn),
                          slopes=_values(slope), skeleton_name=skeleton, base_layer=layers,

@@ -109,7 +109,7 @@ def plan(gait_names: list[str], output: str, formats: list[str] | None,
         resources.check_name(plot, "plot")
     if speeds and not gait_names:  # one gait: a bake in this process
         if len(speeds) > 1:
-            raise QuadbakeError("several speeds make a family of one gait; expected --gait",
+            raise QuadbakeError("several speeds make a family of one gait; expected `gaits`",
                                 argument="speed")
         from .inputs import rig_file
         from .model import speed
@@ -356,7 +356,7 @@ def _named_skeleton(job: Job, specs: list) -> str:
     if len(named) > 1:
         names = ", ".join(sorted(Path(path).stem for path in named))
         raise QuadbakeError(f"its gaits are made for different skeletons ({names}); one file "
-                            "holds one skeleton: give --skeleton or a folder output",
+                            "holds one skeleton: give `skeleton` or a folder output",
                             file=str(job.outputs[0][0]) if job.outputs else None,
                             argument="skeleton")
     return named.pop()
@@ -370,7 +370,7 @@ def _ignored(gait_spec, settings: Settings, source: str) -> list[QuadbakeError]:
     if settings.cycles != 1 and not steady:
         warnings.append(QuadbakeError(
             "has no effect: a sequence or a gait with animated values plays its own seconds "
-            "(or --seconds)", file=source, argument="cycles"))
+            "(or `seconds`)", file=source, argument="cycles"))
     if settings.base_layer:
         layered = gait_spec.user_layer if isinstance(gait_spec, GaitSpec) else \
             gait_spec.user_layer + tuple(entry for item in gait_spec.items
@@ -426,7 +426,7 @@ def measure_files(paths: list[Path], plot_to: str | None = None,
     from .export import gltf
     ours = [rig_map is None and _named_as_ours(path) for path in paths]
     if plot_to is not None and not all(ours):
-        raise QuadbakeError("draws clips of quadbake's own joint names; expected no --plot "
+        raise QuadbakeError("draws clips of quadbake's own joint names; expected no `plot` "
                             "beside a rig's file", argument="plot")
     read = [(path, *gltf.read(path)) for path, named in zip(paths, ours) if named]
     clip_count = sum(len(clips) for _, _, clips in read)
@@ -470,12 +470,12 @@ def measure_rigs(paths: list[Path], rig_map: Path | None,
     from .rig.retarget import Retargeted
     measured = []
     for path in paths:
-        resources.check_name(str(path), "measure_paths")
+        resources.check_name(str(path), "paths")
         skeleton = rig_file.load_any(str(path), None if rig_map is None else str(rig_map),
                                      rig_units)
         if not isinstance(skeleton, Retargeted) or skeleton.feet is None:
             raise QuadbakeError("is not a rig file; expected a .glb or .gltf rig beside "
-                                "--rig-map", file=str(path))
+                                "`rig_map`", file=str(path))
         for clip in rig_clips.read(skeleton):
             measured.append({"file": str(path), "clip": clip.name, "fps": clip.fps,
                              "frames": clip.frame_count,

@@ -19,21 +19,26 @@ import click  # noqa: E402
 
 # None of these imports numpy or the bake: a batch's parent forks its workers before them.
 from . import api, export, interrupts  # noqa: E402
-from .errors import QuadbakeError  # noqa: E402
+from .errors import QuadbakeError, renamed  # noqa: E402
 from .files import check_folder, write_bytes  # noqa: E402
 from .inputs import resources  # noqa: E402
 from .settings import CYCLES_RANGE, FPS_RANGE, LONGEST_S  # noqa: E402
 from .version import __version__  # noqa: E402
 
-# The library's argument names as this command's flags, for its error messages.
-FLAGS = {"gait": "--gait", "skeleton": "--skeleton", "output": "-o", "formats": "--format",
+# The library's argument names as this command's flags. An error names an argument by its
+# label (`speed: ...`) or inside its message (`seconds`, `rig_units="cm"`: errors.renamed);
+# _spoken prints both as flags. One entry is a whole mention: a rig is this command's --rig.
+FLAGS = {"gait": "--gait", "gaits": "--gait", "skeleton": "--skeleton",
+         'skeleton="FILE.glb"': "--rig FILE.glb", "output": "-o", "formats": "--format",
          "fps": "--fps", "cycles": "--cycles", "seconds": "--seconds",
          "root_motion": "--root-motion", "layers": "--layers", "tolerance_mm": "--tolerance",
          "jobs": "--jobs", "bvh_units": "--bvh-units", "speed": "--speed", "speed_m_s": "--speed",
          "turn": "--turn", "turn_deg_s": "--turn", "slope": "--slope", "slope_deg": "--slope",
          "report": "--report",
          "plot": "--plot", "measure": "--measure", "strict": "--strict",
-         "rig_map": "--rig-map", "rig_units": "--rig-units", "gltf_file": "--view"}
+         "godot_loop_names": "--godot-loop-names",
+         "paths": "--measure", "rig_map": "--rig-map", "rig_units": "--rig-units",
+         "gltf_file": "--view"}
 
 EXAMPLES = """
 \b
@@ -70,7 +75,7 @@ class _OneLineErrors(click.Command):
         except click.exceptions.Exit as done:
             sys.exit(done.exit_code)
         except QuadbakeError as error:
-            _fail(error.one_line(FLAGS))
+            _fail(_spoken(error))
         except click.ClickException as error:
             _fail(error.format_message())
         except click.exceptions.Abort:
@@ -108,6 +113,14 @@ def _let_stops_in(start_mask: set | None) -> None:
     Ctrl-C ends it as `aborted` (exit 2), SIGTERM as status 143."""
     if start_mask is not None:
         signal.pthread_sigmask(signal.SIG_SETMASK, start_mask)
+
+
+def _spoken(said: QuadbakeError | str) -> str:
+    """What the library said, in this command's words: the arguments an error or a text names
+    become their flags (FLAGS). The one place FLAGS is read."""
+    if isinstance(said, QuadbakeError):
+        return said.one_line(FLAGS)
+    return renamed(said, FLAGS)
 
 
 def _fail(message: str) -> None:
@@ -253,7 +266,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, rig_units, godot
         if rig_path is None:
             raise click.UsageError("--print-rig-map prints a rig's map; expected --rig FILE.glb")
         from .inputs import rig_file
-        click.echo(rig_file.guessed_map(Path(rig_path), rig_units), nl=False)
+        click.echo(_spoken(rig_file.guessed_map(Path(rig_path), rig_units)), nl=False)
     elif mode == "view_path":
         if output is None:
             raise click.UsageError("--view writes a page; expected -o FILE.html")
@@ -376,9 +389,9 @@ def _bake(gait_names, skeleton_name, rig_map, rig_units, output, formats, fps, c
     for outcome in outcomes:
         if not (strict and outcome.errors):  # under --strict the warnings are the errors
             for warning in outcome.warnings:
-                _say(f"quadbake: warning: {warning.one_line(FLAGS)}")
+                _say(f"quadbake: warning: {_spoken(warning)}")
     for error in (error for outcome in failed for error in outcome.errors):
-        _say(f"quadbake: error: {error.one_line(FLAGS)}")
+        _say(f"quadbake: error: {_spoken(error)}")
     # A failed bake writes no report: one without the failed gait's clips would read as a
     # whole run. A report already at that name stays as it was, as an output file does.
     if report is not None and not failed:

@@ -3,6 +3,10 @@
 Every message names where the problem is (file, line, dotted key, or the library argument it
 came by), the value found and what was expected, so that it reads as one line. The library
 names its own arguments (`gait`, `output`); the command line names them as its flags.
+
+A message may name another argument in backticks: `seconds`, or with a value, `rig_units="cm"`.
+The library prints it so. The command line prints each as its flag (`--seconds`, `--rig-units
+cm`), through `renamed`.
 """
 
 from __future__ import annotations
@@ -39,7 +43,29 @@ class QuadbakeError(Exception):
             label = (argument_names or {}).get(self.argument, self.argument)
         if label:
             where = f"{where}: {label}" if where else label
-        return f"{where}: {self.message}" if where else self.message
+        message = self.message if argument_names is None else renamed(self.message,
+                                                                       argument_names)
+        return f"{where}: {message}" if where else message
+
+
+def renamed(text: str, argument_names: Mapping[str, str]) -> str:
+    """`text` with each argument it names in backticks renamed by `argument_names`.
+
+    A mention is `name` or `name="value"`. A mention found whole in `argument_names` takes
+    its entry. Otherwise the name takes its entry, and the value follows after a space. A
+    mention of no known name stays as it is.
+    """
+    import re  # only the command line renames: `import quadbake` stays light
+
+    def rename(match: re.Match) -> str:
+        whole, name, value = match.group(1), match.group(2), match.group(3)
+        if whole in argument_names:
+            return argument_names[whole]
+        if name not in argument_names:
+            return match.group(0)
+        return argument_names[name] if value is None else f"{argument_names[name]} {value}"
+
+    return re.sub(r'`(([a-z_]+)(?:="([^"`]*)")?)`', rename, text)
 
 
 def _rebuild(message, file, line, key, argument) -> QuadbakeError:

@@ -65,7 +65,7 @@ def bake_trouble(clip: Clip, rig: Rig, unreached: np.ndarray, between_keys_m: fl
                          "the first")
     if frames_only:
         between_keys_m = max(metrics.strays(on_frames(clip), rig))
-        where = ("between its frames (BVH keys every frame and no more: a higher --fps holds "
+        where = ("between its frames (BVH keys every frame and no more: a higher `fps` holds "
                  "them closer)")
     else:
         where = "between its keys"

@@ -158,7 +158,7 @@ def _skeleton(reader: Reader, path: Path, node: Located | None) -> str:
     name = reader.field(node, SKELETON, "")
     if is_rig(name):
         raise reader.fail(f"{name!r} is a rig; a spec names a skeleton template (a rig is "
-                          "given on the command line: --rig)", node, "skeleton")
+                          "given to the bake: `skeleton=\"FILE.glb\"`)", node, "skeleton")
     beside = path.parent / name
     try:
         check_name(str(beside))

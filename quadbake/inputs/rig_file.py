@@ -303,13 +303,13 @@ def _size_notes(path: Path, hips: float, unit: str, told: bool) -> tuple[str, ..
     if hips > high:
         fits = [name for name, metres in UNITS.items()
                 if low <= hips * metres / UNITS[unit] <= high and metres < UNITS[unit]]
-        fix = (f"give --rig-units {fits[0]} (or units: {fits[0]} in its rig map) if it is in "
+        fix = (f'give `rig_units="{fits[0]}"` (or units: {fits[0]} in its rig map) if it is in '
                f"{ {'cm': 'centimetres', 'mm': 'millimetres', 'm': 'metres'}[fits[0]]}"
                if fits else "scale the node above its joints to metres")
     else:
         fits = [name for name, metres in UNITS.items()
                 if low <= hips * metres / UNITS[unit] <= high and metres > UNITS[unit]]
-        fix = (f"give --rig-units {fits[0]} (or units: {fits[0]} in its rig map)" if fits
+        fix = (f'give `rig_units="{fits[0]}"` (or units: {fits[0]} in its rig map)' if fits
                else "check the scale of the node above its joints")
     return (f"{path}: its hip stands {hips:.3g} m high read{said} with its nodes' scales; "
             f"expected {low * 100:g} cm to {high:g} m: {fix}",)
@@ -409,7 +409,7 @@ def _unit(given: str | None, found: _Found) -> str:
         raise QuadbakeError(f"{given!r}; expected one of {', '.join(UNITS)}",
                             argument="rig_units")
     if given is not None and found.units is not None and given != found.units:
-        raise QuadbakeError(f"--rig-units {given} and the map's units: {found.units} disagree; "
+        raise QuadbakeError(f"`rig_units=\"{given}\"` and the map's units: {found.units} disagree; "
                             "expected one unit (or the same in both)",
                             file=found.reader.file if found.reader else None, key="units")
     return given or found.units or "m"
@@ -567,7 +567,7 @@ def _recognised(path: Path, names: list[str], hint: str | None = None):
     raise QuadbakeError("its joints are not named as any of quadbake's templates "
                         f"({', '.join(bundled(skeletons_folder()))}) nor as a Rigify quadruped "
                         "(horse, wolf, cat); expected a rig map "
-                        "(--rig-map map.yaml) naming its pelvis, spine, neck, head and legs",
+                        '(`rig_map="map.yaml"`) naming its pelvis, spine, neck, head and legs',
                         file=str(path))
 
 
@@ -964,10 +964,10 @@ def load_any(name_or_path: str, rig_map: str | None = None,
         return _load_once(name_or_path, rig_map, _stamp(name_or_path), _stamp(rig_map),
                           rig_units)
     if rig_map is not None:
-        raise QuadbakeError("maps a rig's joints; expected --rig FILE.glb beside it",
+        raise QuadbakeError("maps a rig's joints; expected `skeleton=\"FILE.glb\"` beside it",
                             argument="rig_map")
     if rig_units is not None:
-        raise QuadbakeError("is a rig file's unit; expected --rig FILE.glb beside it",
+        raise QuadbakeError("is a rig file's unit; expected `skeleton=\"FILE.glb\"` beside it",
                             argument="rig_units")
     return skeleton_file.load(find_skeleton(name_or_path))
 

@@ -196,13 +196,13 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
         pelvis = tree.meet(hind_roots)
         if pelvis < 0:
             raise QuadbakeError("its hind legs hang from no common joint; expected a pelvis "
-                                "above both (give a rig map, --rig-map)", file=where,
+                                "above both (give a rig map, `rig_map`)", file=where,
                                 key="pelvis")
         reasons["pelvis"] = "topology: where the hind legs meet"
     chest = tree.meet(fore_roots)
     if chest < 0:
         raise QuadbakeError("its fore legs hang from no common joint; expected a chest above "
-                            "both (give a rig map, --rig-map)", file=where, key="spine")
+                            "both (give a rig map, `rig_map`)", file=where, key="spine")
     trunk = tree.between(pelvis, chest)
     # A neck or head named on the way from the pelvis to where the fore legs meet (3ds Max's
     # Biped hangs its clavicles from its neck) ends the spine.
@@ -229,7 +229,7 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
         if not walk:
             raise QuadbakeError(
                 f"no chain reaches forward from {names[start]} but the legs; expected a neck "
-                "and head there (give a rig map, --rig-map)", file=where, key="head")
+                "and head there (give a rig map, `rig_map`)", file=where, key="head")
         head, neck = walk[-1], walk[:-1]
         reasons["head"] = "topology: the end of the chain reaching farthest forward"
         reasons["neck"] = "topology: the chain from the spine toward the head"
@@ -240,7 +240,7 @@ def automatic(names: list[str], parents: list[int], positions: np.ndarray,
         part = "spine" if not spine else "neck"
         raise QuadbakeError(
             f"has no {part} joint between {names[pelvis]} and {names[head]}; expected a spine "
-            "joint and a neck joint there (give a rig map, --rig-map)", file=where, key=part)
+            "joint and a neck joint there (give a rig map, `rig_map`)", file=where, key=part)
 
     taken |= set(neck) | {head}
     tails = [j for j, label in enumerate(labels) if label.part == "tail" and j not in taken]
@@ -387,7 +387,7 @@ def _shaped_legs(tree: _Tree, labels: list[Named], reasons: dict, where: str,
             f"({len(feet)} of the leaf joints {', '.join(tree.names[j] for j in leaves)} end "
             f"near the ground: {ends}); expected a side and a leg word in its joints' names "
             "(thigh_l, Bip01 L Thigh, upper_arm.L) or four chains ending at the ground; give a "
-            "rig map (--rig-map)", file=where, key=f"legs.{leg}")
+            "rig map (`rig_map`)", file=where, key=f"legs.{leg}")
     feet = feet[:4]
     lasts = [foot[0] for foot in feet]  # the lowest leaf of each foot
 

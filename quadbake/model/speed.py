@@ -136,7 +136,7 @@ def check(speed: float, hip_height: float = HORSE_HIP_M) -> None:
         raise QuadbakeError(f"{speed:g} m/s is out of range; expected {slowest:.3g} to "
                             f"{fastest:.3g} m/s at a {hip_height:.3g} m hip height (the horse's "
                             f"{SLOWEST:g} to {FASTEST:g} m/s at {HORSE_HIP_M:g} m, by dynamic "
-                            "similarity)", key="--speed")
+                            "similarity)", argument="speed")
 
 
 # A walking gait stays walking (some hoof always down: duty factor above 0.5) and a running gait
