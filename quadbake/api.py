@@ -35,9 +35,20 @@ JOBS_RANGE = (1, 256)
 
 
 def load_gait(gait: str | os.PathLike, species: str = "horse") -> GaitSpec | Sequence:
-    """A gait spec or a sequence, validated, in code units (m, s, rad, stride fractions): a
-    bundled preset's name (`"trot"`, of `species`: `load_gait("trot", "dog")`) or a YAML
-    file's path."""
+    """Read a gait spec or a sequence, and validate it.
+
+    Parameters
+    ----------
+    gait : str or os.PathLike
+        A bundled preset name (`"trot"`, `"dog/trot"`) or a spec file.
+    species : str
+        The species whose preset a bare name is: `load_gait("trot", "dog")`.
+
+    Returns
+    -------
+    GaitSpec or Sequence
+        The gait in code units: m, s, rad, and stride fractions.
+    """
     from .inputs import gait_file
     return gait_file.load(resources.find_gait(os.fspath(gait), species))
 
@@ -45,10 +56,22 @@ def load_gait(gait: str | os.PathLike, species: str = "horse") -> GaitSpec | Seq
 def load_skeleton(skeleton: str | os.PathLike = "horse",
                   rig_map: str | os.PathLike | None = None,
                   rig_units: str | None = None) -> Skeleton:
-    """A skeleton, validated: a bundled name (`"horse"`), a template's YAML file, or a user's
-    rig, a skinned .glb or .gltf file (with `rig_map`, a YAML file naming its joints, where
-    they are not quadbake's names; `rig_units`, "m", "cm" or "mm", the file's length unit where
-    it is not metres)."""
+    """Read a skeleton template or a user's rig, and validate it.
+
+    Parameters
+    ----------
+    skeleton : str or os.PathLike
+        A bundled name (`"horse"`), a template file, or a skinned .glb or .gltf rig.
+    rig_map : str, os.PathLike, or None
+        A YAML file naming the rig's joints, where they are not quadbake's names.
+    rig_units : str or None
+        The rig file's length unit, "m", "cm" or "mm", where it is not metres.
+
+    Returns
+    -------
+    Skeleton
+        The joints, parents first, placed in quadbake's frame.
+    """
     from .inputs import rig_file
     return rig_file.load_any(os.fspath(skeleton), None if rig_map is None else os.fspath(rig_map),
                              rig_units)
@@ -62,19 +85,48 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
          godot_loop_names: bool = False, rig_units: str | None = None) -> BakeResult:
     """Bake one gait into a clip.
 
-    gait: a preset name, a spec file, or a spec from load_gait; None with a `speed`: the gait
-    the skeleton's species uses at that speed. skeleton: a bundled name, a template file, or a Skeleton (None:
-    the one the spec names, else the horse); a preset name is that skeleton's species'. fps:
-    keys per second. cycles: strides of a steady gait's clip (it loops). seconds: the clip's
-    length (a steady gait: the whole strides nearest it). root_motion: "travel", "in_place"
-    (or "in-place") or "pelvis". speed (m/s): move the gait there by dynamic similarity.
-    turn (deg/s, left +) and slope (deg, uphill +): the gait's turn_deg_s and slope_deg.
-    layers: also bake the procedural base alone (`result.base`), to compare with a user_layer.
-    A skeleton that is a user's rig (a .glb or .gltf, `rig_map` naming its joints) bakes onto
-    its own joints; `.save` writes the rig's file back with the clip added; rig_units ("m",
-    "cm", "mm") is the rig file's length unit, where it is not metres. godot_loop_names:
-    a looping clip is named `<name>-loop`, which Godot's importer loops.
-    Returns a BakeResult: `.clip`, `.base`, `.report`, `.save(path)`.
+    Parameters
+    ----------
+    gait : str, os.PathLike, GaitSpec, Sequence, or None
+        A preset name, a spec file, or a spec from load_gait. None with a `speed`: the gait the
+        species uses at that speed.
+    skeleton : str, os.PathLike, Skeleton, or None
+        A bundled name, a template file, a Skeleton, or a .glb or .gltf rig. None: the one the
+        spec names, else the horse. A preset name is the preset of this skeleton's species.
+    fps : int
+        Keys per second, 1 to 1000.
+    cycles : int
+        Strides in the clip of a steady gait. The clip loops.
+    seconds : float or None, in s
+        The clip's length. A steady gait takes the whole strides nearest it.
+    root_motion : str
+        What carries the forward motion: "travel" (the root), "in_place" (nothing) or
+        "pelvis". "in-place" works too.
+    speed : float or None, in m/s
+        Move the gait to this speed by dynamic similarity.
+    turn : float or None, in deg/s
+        The gait's turn_deg_s, left +.
+    slope : float or None, in deg
+        The gait's slope_deg, uphill +.
+    layers : bool
+        Also bake the procedural base alone (`result.base`), to compare with a user_layer.
+    rig_map : str, os.PathLike, or None
+        A YAML file naming the joints of a rig given as `skeleton`.
+    godot_loop_names : bool
+        Name a looping clip `<name>-loop`. Godot's importer loops clips so named.
+    rig_units : str or None
+        The rig file's length unit, "m", "cm" or "mm", where it is not metres.
+
+    Returns
+    -------
+    BakeResult
+        The clip (`.clip`), the base (`.base`), the report (`.report`) and `.save(path)`. A rig
+        is baked onto its own joints, and `.save` writes its file back with the clip added.
+
+    Raises
+    ------
+    QuadbakeError
+        A bad argument or file. The error names the argument: `speed: ...`.
     """
     from . import pipeline
     from .model import speed as speeds
@@ -110,14 +162,30 @@ def bake(gait: str | os.PathLike | GaitSpec | Sequence | None = None,
 def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
             plot: str | None = None, rig_map: str | os.PathLike | None = None,
             rig_units: str | None = None) -> list[dict]:
-    """What `--measure` reports of glTF files (a path or several): one entry per animation
-    (duty factors, phases, footfalls, slip, speed, Froude, kinematics), read from the file
-    alone by forward kinematics. plot: a PNG (one animation) or a folder ending in "/"
-    (`<file>_<clip>.png` each) for footfall diagrams. rig_map: each file is a user's rig
-    whose joints the map names (as for `bake(..., rig_map=)`): its own clips, and any
-    quadbake wrote onto it, measured on its feet's skinned mesh; an in-place clip against the
-    ground speed that best keeps its planted feet planted (`speed_m_s`, `in_place`).
-    rig_units: the rig files' length unit where it is not metres, as for `bake`."""
+    """Measure every animation of glTF files, as `quadbake --measure` does.
+
+    Each is read from the file alone, by forward kinematics.
+
+    Parameters
+    ----------
+    paths : str, os.PathLike, or several
+        A glTF file, or several.
+    plot : str or None
+        A PNG file (one animation) or a folder ending in "/" for footfall diagrams. A folder
+        gets `<file>_<clip>.png` each.
+    rig_map : str, os.PathLike, or None
+        Each file is a user's rig whose joints this map names. It is measured on the skinned
+        mesh of its feet.
+    rig_units : str or None
+        The rig files' length unit, "m", "cm" or "mm", where it is not metres.
+
+    Returns
+    -------
+    list of dict
+        One entry an animation: duty factors, phases, footfalls, slip, speed, Froude number and
+        kinematics. An in-place clip of a rig is measured against the ground speed that best
+        keeps its planted feet planted (`speed_m_s`, `in_place`).
+    """
     paths = [paths] if isinstance(paths, (str, os.PathLike)) else list(paths)
     return batch.measure_files([Path(path) for path in paths], plot,
                                None if rig_map is None else Path(os.fspath(rig_map)),
@@ -125,10 +193,24 @@ def measure(paths: str | os.PathLike | Iterable[str | os.PathLike],
 
 
 def view(gltf_file: str | os.PathLike, output: str | os.PathLike) -> Path:
-    """What `--view` writes: a self-contained viewer page (.html) playing every animation of
-    any glTF file (a .glb, or a .gltf with its buffers embedded), with the hoof prints and
-    footfall diagram where its joints carry quadbake's hoof or paw names and its animations
-    quadbake's `extras.footfalls`. Written to a temporary file and renamed. Returns the path."""
+    """Write a viewer page for any glTF file, as `quadbake --view` does.
+
+    The page is self-contained and plays every animation on the file's mesh. Joints with
+    quadbake's hoof or paw names and animations with quadbake's `extras.footfalls` also get
+    hoof prints and a footfall diagram. It is written to a temporary file and renamed.
+
+    Parameters
+    ----------
+    gltf_file : str or os.PathLike
+        A .glb, or a .gltf with its buffers embedded.
+    output : str or os.PathLike
+        The page, a .html file.
+
+    Returns
+    -------
+    Path
+        The page written.
+    """
     from .export import html
     from .files import check_folder
     source, path = Path(gltf_file), Path(output)
@@ -156,21 +238,66 @@ def bake_batch(gaits: str | os.PathLike | Iterable[str | os.PathLike] | None, ou
                ) -> list[batch.Outcome]:
     """Bake gaits and write them, as the command line does.
 
-    gaits: preset names, spec files or folders of them (None with a `speed`: the gait for it).
-    speed (m/s), turn (deg/s, left +), slope (deg, uphill +): each gait at that value, or at
-    each of several: a family of clips for a blend space, each named for its values
-    (`trot_turn_l30`), all starting at the same footfall with the same strides.
-    output: a file (its suffix picks the format; several gaits go into one glTF as one
-    animation each) or a folder ending in "/" (`<folder>/<gait>.<format>` for each format in
-    `formats`, default glb). tolerance_mm: glTF key reduction. report: measure each clip (the
-    Outcome's `reports`). plot: a PNG file or a folder for footfall diagrams. jobs: processes
-    (None: the machine's cores); the files are byte-identical either way. strict: a gait whose
-    bake measured a problem (its Outcome's `warnings`) writes nothing, its warnings its
-    errors. rig_map, rig_units: a rig file's map and length unit ("m", "cm", "mm"), as
-    load_skeleton takes them. on_outcome: called
-    as each job finishes, in order, with its Outcome, the jobs finished and the jobs in all
-    (one job per gait for a folder, one for a file). A failing gait or file is an error line
-    in its Outcome; the others are still written. Returns every Outcome, in order.
+    A failing gait or file is an error in its Outcome; the others are still written.
+
+    Parameters
+    ----------
+    gaits : str, os.PathLike, several, or None
+        Preset names, spec files or folders of them. None with a `speed`: the gait for it.
+    output : str
+        A file, whose suffix picks the format, or a folder ending in "/". Several gaits go
+        into one glTF file as one animation each. A folder gets `<gait>.<format>` each.
+    formats : list of str or None
+        The formats of a folder output (default glb), or the format of a file.
+    skeleton : str or None
+        As for `bake`, for every gait.
+    fps : int
+        As for `bake`.
+    cycles : int
+        As for `bake`.
+    seconds : float or None, in s
+        As for `bake`.
+    root_motion : str
+        As for `bake`.
+    speed : float, several, or None, in m/s
+        Each gait at this speed, or at each of several: a family of clips.
+    turn : float, several, or None, in deg/s
+        Each gait at this turning rate (left +), or at each of several.
+    slope : float, several, or None, in deg
+        Each gait on this slope (uphill +), or on each of several. A family's clips are named
+        for their values (`trot_turn_l30`) and start at the same footfall.
+    layers : bool
+        As for `bake`.
+    tolerance_mm : float or None, in mm
+        glTF key reduction: keep the keys that hold every joint within it.
+    bvh_units : str
+        The length unit of BVH files, "m" or "cm".
+    report : bool
+        Measure each clip into its Outcome's `reports`.
+    plot : str or None
+        A PNG file or a folder for footfall diagrams.
+    jobs : int or None
+        Processes. None: the machine's cores. The files are byte-identical either way.
+    strict : bool
+        A gait with warnings writes nothing; its warnings become its errors.
+    rig_map : str, os.PathLike, or None
+        As for `load_skeleton`.
+    godot_loop_names : bool
+        As for `bake`.
+    rig_units : str or None
+        As for `load_skeleton`.
+    on_outcome : callable or None
+        Called as each job ends, in order, with its Outcome, the jobs done and the jobs in all.
+
+    Returns
+    -------
+    list of Outcome
+        One a job, in order: one a gait for a folder, one for a file.
+
+    Raises
+    ------
+    QuadbakeError
+        A bad argument, before any bake. The error names the argument: `jobs: ...`.
     """
     settings = Settings(fps=fps, cycles=cycles, seconds=seconds, base_layer=layers,
                         root_motion=str(root_motion).replace("-", "_"),

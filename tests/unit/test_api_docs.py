@@ -94,3 +94,16 @@ def test_a_parameter_left_out_of_the_page_is_found():
     assert documented(arguments) != declared(quadbake.bake)
     assert "`rig_units`" not in body
 
+
+@pytest.mark.parametrize("name", ["bake", "bake_batch", "measure", "view", "load_gait",
+                                  "load_skeleton"])
+def test_each_api_function_lists_its_parameters_in_numpydoc_form(name):
+    # One entry a parameter, `name : type`, in the order of the signature; the reference page
+    # (docs/reference.md) is made from them.
+    function = getattr(quadbake, name)
+    doc = inspect.getdoc(function) or ""
+    assert "\nParameters\n----------\n" in doc, name
+    section = doc.split("\nParameters\n----------\n", 1)[1].split("\n\n", 1)[0]
+    listed = re.findall(r"^(\w+) : ", section, flags=re.M)
+    assert listed == [argument for argument, _ in declared(function)]
+    assert "\nReturns\n-------\n" in doc, name
