@@ -72,12 +72,12 @@ def expand_gaits(names: list[str], species: str = resources.HORSE) -> list[Path]
     species)."""
     paths: list[Path] = []
     for name in names:
-        resources.check_name(name, "gait")
+        resources.check_name(name, "gaits")
         path = Path(name)
         if path.is_dir():
             found = sorted(path.glob("*.yaml"))
             if not found:
-                raise QuadbakeError("holds no .yaml gait specs", file=name, argument="gait")
+                raise QuadbakeError("holds no .yaml gait specs", file=name, argument="gaits")
             paths.extend(found)
         else:
             paths.append(resources.find_gait(name, species))
@@ -207,7 +207,7 @@ def _outputs(gaits: list[Path], variants: tuple[Variant, ...], output: str,
         check_can_make(folder, output)
         if twice:
             raise QuadbakeError(f"two gaits would write the same files: {twice}",
-                                argument="gait")
+                                argument="gaits")
         chosen = chosen or ["glb"]
         jobs = [Job((gait,), (), variants=(variant,))
                 for gait, variant in product(gaits, variants)]
@@ -225,7 +225,7 @@ def _outputs(gaits: list[Path], variants: tuple[Variant, ...], output: str,
                             f"{clips} clips", file=output)
     if twice:
         raise QuadbakeError(f"two animations in one file would both be named {twice}",
-                            file=output, argument="gait")
+                            file=output, argument="gaits")
     check_folder(path)
     return [Job(tuple(gaits), ((path, name),), variants=variants)]
 

@@ -48,6 +48,12 @@ CASES = {
         lambda tmp: ["--gait", "gallop", "--fps", "8", "-o", tmp / "g.bvh"],
         "quadbake: warning: gallop: hooves stray up to 177.2 mm between its frames (BVH keys "
         "every frame and no more: a higher --fps holds them closer)"),
+    "one name twice in a file": (
+        lambda tmp: ["--gait", "walk", "--gait", "walk", "-o", tmp / "out.glb"],
+        "quadbake: error: {out}: --gait: two animations in one file would both be named walk"),
+    "one name twice in a folder": (
+        lambda tmp: ["--gait", "walk", "--gait", "walk", "-o", f"{tmp}/"],
+        "quadbake: error: --gait: two gaits would write the same files: walk"),
     "a tolerance without glTF": (
         lambda tmp: ["--gait", "trot", "--tolerance", "1", "-o", tmp / "o.bvh"],
         "quadbake: error: --tolerance: reduces glTF keys, and no output is glTF (USD and BVH "

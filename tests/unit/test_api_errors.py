@@ -60,6 +60,12 @@ CASES = {
         lambda tmp_path: quadbake.load_gait(spec_naming_a_rig(tmp_path)),
         "skeleton: 'fox.glb' is a rig; a spec names a skeleton template (a rig is given to "
         'the bake: `skeleton="FILE.glb"`)'),
+    "an empty folder of gaits": (
+        lambda tmp_path: quadbake.bake_batch([str(tmp_path)], str(tmp_path / "out.glb")),
+        "gaits: holds no .yaml gait specs"),
+    "one name twice in a file": (
+        lambda tmp_path: quadbake.bake_batch(["walk", "walk"], str(tmp_path / "out.glb")),
+        "gaits: two animations in one file would both be named walk"),
     "a bad fps": (lambda tmp_path: quadbake.bake("walk", fps=0), "fps: 0 is out of range"),
     "a bad tolerance": (lambda tmp_path: quadbake.bake_batch("walk", str(tmp_path / "o.bvh"),
                                                              tolerance_mm=1.0),
