@@ -75,10 +75,12 @@ docs: $(BIN)/quadbake
 
 # Draws the documentation's pictures: a side-view filmstrip of one stride of every steady moving
 # preset and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with
-# '.[dev]'), and the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
-figures: $(BIN)/quadbake $(VALIDATOR) chromium
+# '.[dev]'), the viewer page of each preset in headless chromium, docs/img/view_<gait>.png, and
+# each game rig of the tests baked and rendered by Blender, docs/img/rig_<kind>.png.
+figures: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
 	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img
+	$(BIN)/python tests/tools/rig_figures.py docs/img
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml
