@@ -592,7 +592,8 @@ def _roles(leg_name: str, chain: list[int], placed: np.ndarray, names: list[str]
         roles = FORE_CHAIN if is_fore else HIND_CHAIN
         most = MOST_JOINTS if is_fore else MOST_JOINTS - 1
         raise QuadbakeError(
-            f"legs.{leg_name} has {len(kept)} joints once its split bones are set aside"
+            f"legs.{leg_name} has {len(kept)} joint{'s' if len(kept) != 1 else ''} once its "
+            "split bones are set aside"
             + (", counting its shoulder blade" if has_blade else "")
             + f"; expected {FEWEST_JOINTS + has_blade} to {most} from the "
             f"{'shoulder blade or upper arm' if is_fore else 'thigh'} down "
@@ -612,11 +613,10 @@ PLANTIGRADE_SHARE = 0.12
 
 
 def _has_blade(kept: list[int], placed: np.ndarray, names: list[str]) -> bool:
-    """Does a fore leg's chain (split bones set aside) start with a shoulder blade? Always at
-    five joints or more (Rigify's and quadbake's own legs), else by its name, else by the way its
-    first bone runs in the placed rig (facing +Z)."""
-    if len(kept) >= 5:
-        return True
+    """Does a fore leg's chain (split bones set aside) start with a shoulder blade? By its first
+    joint's name; else always at five joints or more (Rigify's and quadbake's own legs); else by
+    the way its first bone runs in the placed rig (facing +Z). A chain of 5 from an upper arm
+    (upper arm, forearm, hand and two finger bones) has none."""
     if len(kept) < 3:
         return False
     name = names[kept[0]]
@@ -624,6 +624,8 @@ def _has_blade(kept: list[int], placed: np.ndarray, names: list[str]) -> bool:
         return True
     if _UPPER_ARM_NAME.search(name):
         return False
+    if len(kept) >= 5:
+        return True
     bone = placed[kept[1]] - placed[kept[0]]
     return bool(bone[2] > BLADE_FORWARD_SHARE * np.linalg.norm(bone) and bone[1] < 0.0)
 

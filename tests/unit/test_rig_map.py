@@ -174,3 +174,19 @@ def test_a_rigify_cat_missing_bones_is_mapped_by_names_and_shape(tmp_path):
     reasons = rig_file._map(path, None, rig_file._read(path)).reasons
     assert reasons["pelvis"] == "topology: where the hind legs meet"
     assert reasons["legs.front_left"] == "name: shoulder.L is a left shoulder"
+
+
+@pytest.mark.parametrize("first, count, blade", [
+    ("l_UpperArm", 5, False),      # upper arm, forearm, hand and two finger bones
+    ("front_scapula_l", 4, True),  # a blade by name at any length from three
+    ("Bip01 L Clavicle", 6, True),
+    ("upper_arm.L", 4, False),
+    ("front_leg_0", 5, True),      # no word for it: quadbake's and Rigify's legs of five or more
+])
+def test_a_fore_legs_first_joint_is_a_blade_by_its_name_before_its_length(first, count,
+                                                                          blade):
+    # A straight leg hanging down (its first bone runs down, not forward): the shape says no
+    # blade, so only the name or the length can say there is one.
+    names = [first] + [f"joint_{n}" for n in range(1, count)]
+    placed = np.array([[0.0, 1.0 - 0.2 * n, 0.0] for n in range(count)])
+    assert rig_file._has_blade(list(range(count)), placed, names) is blade
