@@ -164,9 +164,9 @@ def test_each_preset_bakes_onto_the_rig_with_its_mesh_planted(bakes, kind, name)
         for (_, lifted), (landed, _) in zip(stances, stances[1:]):
             quarter = (landed - lifted) // 4
             assert lowest[lifted + quarter:landed - quarter].min() > 0.0, (leg, times[lifted])
+    print(kind, name, f"sink {-1000 * heights.min():.2f} mm, slide {1000 * moved:.2f} mm")
     if not isinstance(spec, quadbake.GaitSpec) or not spec.is_steady or spec.speed == 0.0:
         return
-    print(kind, name, f"sink {-1000 * heights.min():.2f} mm, slide {1000 * moved:.2f} mm")
     _check_footfalls(kind, spec, times[on_grid], heights[on_grid])
 
 
