@@ -18,8 +18,10 @@ BPY := $(BLENDER_VENV)/.bpy-5.0.1
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
+# On both cores of CI's two, a test file to a worker: a file's module fixtures (a batch of bakes,
+# a Blender build) are made once.
 test: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The unit and command-line tests while working: no Blender, npm or chromium, no network, none
 # of the slow ones (pyproject.toml's markers say which).
