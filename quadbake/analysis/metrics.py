@@ -287,6 +287,24 @@ def hoof_events(clip: Clip, rig: Rig, positions: np.ndarray | None = None,
     return HoofEvents(period, strides, stride_period, speed, heights, stances, looping, slips)
 
 
+def leg_timings(events: HoofEvents) -> dict[str, dict]:
+    """Per leg name, what the report says of its stances: its duty factor, its first
+    touchdown's phase in the stride, its largest slip (m) and its toe's lowest height (m)."""
+    legs: dict[str, dict] = {}
+    for index, name in enumerate(LEG_NAMES):
+        found = events.stances[name]
+        first = min((touchdown % events.period for touchdown, _, _ in found), default=None)
+        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
+        stride = events.stride_period
+        legs[name] = {
+            "duty_factor": float(np.mean(durations)) / stride if durations else 0.0,
+            "touchdown_phase": None if first is None else (first % stride) / stride,
+            "max_stance_slip_m": events.slips[name],
+            "lowest_toe_height_m": float(events.heights[:, index].min()),
+        }
+    return legs
+
+
 def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
     """Everything the report says of a clip's gait; docs/measuring.md gives each figure. A clip
     that does not loop is measured over the stances and strides that lie wholly inside it."""
@@ -294,19 +312,8 @@ def measure(clip: Clip, rig: Rig, looping: bool = True) -> dict:
     positions, rotations = joint_world_transforms(clip, rig)
     events = hoof_events(clip, rig, positions, looping, rotations)
     period, strides, speed, stances = events.period, events.strides, events.speed, events.stances
-    heights = events.heights
-    stride_period = events.stride_period
-    legs: dict[str, dict] = {}
-    for index, name in enumerate(LEG_NAMES):
-        found = stances[name]
-        first = min((touchdown % period for touchdown, _, _ in found), default=None)
-        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
-        legs[name] = {
-            "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
-            "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
-            "max_stance_slip_m": events.slips[name],
-            "lowest_toe_height_m": float(heights[:, index].min()),
-        }
+    heights, stride_period = events.heights, events.stride_period
+    legs = leg_timings(events)
 
     leg_length = hip_height(rig)
     stride_frequency = 1.0 / stride_period

@@ -36,7 +36,8 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
 from ..rig.retarget import Retargeted
 from ..rig.skeleton import hip_height
-from .metrics import HoofEvents, _crossing, _footfalls, _suspension, contact_runs
+from .metrics import (HoofEvents, _crossing, _footfalls, _suspension, contact_runs,
+                      leg_timings)
 
 # A foot is down within this share of its own lift (its highest over the clip above the
 # ground). quadbake's walk on the fox holds its feet at 0 in stance, lifts them 22-34 mm, and
@@ -150,21 +151,12 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
 
     strides = max(1, len(stances["hind_left"]))
     stride_period = period / strides
-    legs: dict[str, dict] = {}
-    for index, name in enumerate(LEG_NAMES):
-        found = stances[name]
-        first = min((touchdown % period for touchdown, _, _ in found), default=None)
-        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
-        legs[name] = {
-            "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
-            "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
-            "max_stance_slip_m": max((slide for _, _, slide in found), default=0.0),
-            "lowest_toe_height_m": float(lowest[index].min()),
-            "contact_height_m": reach[index],
-        }
+    slips = {name: max((slide for _, _, slide in stances[name]), default=0.0)
+             for name in LEG_NAMES}
     events = HoofEvents(period, strides, stride_period, speed, np.stack(lowest, axis=1),
-                        stances, True, {name: legs[name]["max_stance_slip_m"]
-                                        for name in LEG_NAMES})
+                        stances, True, slips)
+    legs = {name: {**timing, "contact_height_m": height}
+            for (name, timing), height in zip(leg_timings(events).items(), reach)}
     stride_length = speed * stride_period
     phases = {name: legs[name]["touchdown_phase"] for name in LEG_NAMES}
     return {
