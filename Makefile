@@ -18,8 +18,10 @@ BPY := $(BLENDER_VENV)/.bpy-5.0.1
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
+# On both cores of CI's two, a test file to a worker: a file's module fixtures (a batch of bakes,
+# a Blender build) are made once.
 test: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The unit and command-line tests while working: no Blender, npm or chromium, no network, none
 # of the slow ones (pyproject.toml's markers say which).
@@ -76,10 +78,12 @@ docs: $(BIN)/quadbake
 
 # Draws the documentation's pictures: a side-view filmstrip of one stride of every steady moving
 # preset and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with
-# '.[dev]'), and the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
-figures: $(BIN)/quadbake $(VALIDATOR) chromium
+# '.[dev]'), the viewer page of each preset in headless chromium, docs/img/view_<gait>.png, and
+# each game rig of the tests baked and rendered by Blender, docs/img/rig_<kind>.png.
+figures: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
 	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img
+	$(BIN)/python tests/tools/rig_figures.py docs/img
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.
 $(BIN)/quadbake: pyproject.toml

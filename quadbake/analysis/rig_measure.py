@@ -36,7 +36,8 @@ from ..rig.kinematics import forward_kinematics
 from ..rig.legs import LEG_NAMES
 from ..rig.retarget import Retargeted
 from ..rig.skeleton import hip_height
-from .metrics import HoofEvents, _crossing, _footfalls, _suspension, contact_runs
+from .metrics import (HoofEvents, _crossing, _footfalls, _suspension, contact_runs,
+                      leg_timings)
 
 # A foot is down within this share of its own lift (its highest over the clip above the
 # ground). quadbake's walk on the fox holds its feet at 0 in stance, lifts them 22-34 mm, and
@@ -49,8 +50,9 @@ CONTACT_SHARE = 0.1
 # foot that never lifts, in an idle, is down wherever it stays this close to the ground.
 FLOOR_SHARE = 0.005
 # A foot's vertex within this share of the hip height of its lowest vertex touches the ground
-# (1.9 mm on the fox): a sole rolling 1.9 mm up off a 3 cm paw moves its edge 0.06 mm in plan.
-PLANTED_SHARE = 0.005
+# (0.76 mm on the fox). A rounder foot's side comes this close as it rolls: at 0.5 % the toy's
+# ball feet (0.30 m at the hip) measured 0.25 mm of slide in quadbake's trot, 0.1 mm at 0.2 %.
+PLANTED_SHARE = 0.002
 # A pelvis travelling less than this share of the hip height over the clip does not travel.
 IN_PLACE_SHARE = 0.1
 
@@ -149,21 +151,12 @@ def measure(skeleton: Retargeted, clip: Clip) -> dict:
 
     strides = max(1, len(stances["hind_left"]))
     stride_period = period / strides
-    legs: dict[str, dict] = {}
-    for index, name in enumerate(LEG_NAMES):
-        found = stances[name]
-        first = min((touchdown % period for touchdown, _, _ in found), default=None)
-        durations = [liftoff - touchdown for touchdown, liftoff, _ in found]
-        legs[name] = {
-            "duty_factor": float(np.mean(durations)) / stride_period if durations else 0.0,
-            "touchdown_phase": None if first is None else (first % stride_period) / stride_period,
-            "max_stance_slip_m": max((slide for _, _, slide in found), default=0.0),
-            "lowest_toe_height_m": float(lowest[index].min()),
-            "contact_height_m": reach[index],
-        }
+    slips = {name: max((slide for _, _, slide in stances[name]), default=0.0)
+             for name in LEG_NAMES}
     events = HoofEvents(period, strides, stride_period, speed, np.stack(lowest, axis=1),
-                        stances, True, {name: legs[name]["max_stance_slip_m"]
-                                        for name in LEG_NAMES})
+                        stances, True, slips)
+    legs = {name: {**timing, "contact_height_m": height}
+            for (name, timing), height in zip(leg_timings(events).items(), reach)}
     stride_length = speed * stride_period
     phases = {name: legs[name]["touchdown_phase"] for name in LEG_NAMES}
     return {
