@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from .. import pipeline
 from ..inputs import gait_file, resources, skeleton_file
+from ..model import reference
 from ..model.spec import GaitSpec
 from ..settings import Settings
-from . import reference
 
 # Columns: heading, the measured value (from a bake report), the published key.
 _FPS = 60

@@ -84,7 +84,7 @@ def first_stride(clip: Clip, frames_per_stride: int) -> Clip:
 def _published_duty(gait: str, species: str = "horse") -> dict[str, tuple[float, float]]:
     """Per leg, the published duty factor band of the species' gait of this name ({} for
     others): a single figure is its own band."""
-    from .reference import gait as published, species_gait
+    from ..model.reference import gait as published, species_gait
     duty = published(gait).get("duty_factor") if species == "horse" else \
         species_gait(species, gait).get("duty_factor", {}).get("bench_range")
     if duty is None:

@@ -95,7 +95,7 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
     published ranges for the horse (speed_m_s and stride_hz, carried to `hip_height` m by
     dynamic similarity) on the side `speed` lies, where given and within
     FREQUENCY_POWER_RANGE; else the stride law's."""
-    from ..analysis.reference import gait as published
+    from .reference import gait as published
     figures = published(spec.name)
     speeds, frequencies = figures.get("speed_m_s"), figures.get("stride_hz")
     power = FALLBACK_FREQUENCY_POWER

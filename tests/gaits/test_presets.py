@@ -6,7 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from quadbake.analysis import reference, metrics
+from quadbake.analysis import metrics
+from quadbake.model import reference
 
 from conftest import PRESETS, REFERENCE, baked, baked_spec, horse
 

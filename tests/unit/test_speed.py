@@ -8,7 +8,8 @@ import re
 
 import pytest
 
-from quadbake.analysis import metrics, reference
+from quadbake.analysis import metrics
+from quadbake.model import reference
 from quadbake.rig import skeleton
 from quadbake.model import speed
 
