@@ -22,6 +22,7 @@ from .model.spec import GaitSpec, Keys, Sequence
 from .model.timeline import Track, every_value, spun, stands_turning, track_of
 from .rig import quat
 from .rig.clip import Clip, frozen, loop_timing
+from .rig.compose import compose
 from .rig.kinematics import forward_kinematics, solve_legs, wrap
 from .rig.legs import LEG_NAMES, foot_carrier
 from .rig.ground import LEVEL
@@ -111,7 +112,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
 
     body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
                                          skeleton.layer_aliases)
-    layers.compose(body_layer, skeleton, translations, rotations)
+    compose(body_layer, skeleton, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
     rest_positions, _ = rest_model_transforms(skeleton)
     cycle = procedural.leg_cycle(track.events, times)
@@ -168,7 +169,7 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         leg_rotations, unreached = solved(rolled_toes)
     for joint, rotation in leg_rotations.items():
         rotations[:, joint] = rotation
-    layers.compose(leg_layer, skeleton, translations, rotations)
+    compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
 
 

@@ -26,6 +26,7 @@ import numpy as np
 from . import quat
 from .body import FootMesh
 from .clip import Clip, frozen
+from .compose import Alias, compose
 from .kinematics import forward_kinematics
 from .legs import FORE_CHAIN, HIND_CHAIN
 from .skeleton import LegChain, Skeleton, rest_model_transforms
@@ -154,7 +155,6 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         carried = int(rotation_from[parent]) if parent >= 0 else 0
         rotation_from[joint] = canonical_of.get(joint, carried)
         position_from[joint] = riding.get(joint, rotation_from[joint])
-    from ..model.layers import Alias
     carries = np.zeros(rig.joint_count, dtype=bool)  # has a driven joint below it
     for joint in range(rig.joint_count - 1, 0, -1):
         if joint in canonical_of or carries[joint]:
@@ -230,7 +230,6 @@ def to_rig(skeleton: Retargeted, clip: Clip,
     root = parents < 0
     local_rotations[:, root] = rotations[:, root]
     local_translations[:, root] = positions[:, root]
-    from ..model.layers import compose
     aliases = skeleton.canonical.layer_aliases
     compose([(skeleton.index(entry.joint), entry, weight, quat.IDENTITY, quat.IDENTITY)
              for entry, weight in layer if aliases[entry.joint].joint is None],

@@ -95,7 +95,7 @@ class Skeleton(Rig):
     tail: tuple[int, ...]
     legs: tuple[LegChain, ...]
     # Of the canonical skeleton of a retargeted template (rig/retarget.py): the template's joints
-    # by name, as the animator's layer names them (model/layers.py's Alias); else None.
+    # by name, as the animator's layer names them (rig/compose.py's Alias); else None.
     layer_aliases: dict | None = None
     # Of a rig file's canonical skeleton: per leg (LEG_NAMES order) how its foot's mesh rolls
     # on the ground as it turns with the joint that carries it (rig/soles.py, rig/legs.
