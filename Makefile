@@ -77,7 +77,7 @@ docs: $(BIN)/quadbake
 # preset and of the standing horse, docs/img/<gait>.png (committed; matplotlib comes with
 # '.[dev]'), and the viewer page of each preset in headless chromium, docs/img/view_<gait>.png.
 figures: $(BIN)/quadbake $(VALIDATOR) chromium
-	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
+	$(BIN)/python -m quadbake.showcase.figures docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img
 
 # The stamp is the console script itself: remade whenever the project's metadata changes.

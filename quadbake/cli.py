@@ -240,7 +240,7 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, rig_units, godot
         from .inputs import json_schema as schemas
         click.echo(schemas.text(json_schema), nl=False)
     elif mode == "preset_table_kind":
-        from .analysis import preset_table  # bakes every preset: imported only when asked
+        from .showcase import preset_table  # bakes every preset: imported only when asked
         tables = {"timing": preset_table.markdown, "kinematics": preset_table.kinematics_markdown,
                   "species": lambda: preset_table.markdown(preset_table.species_rows())}
         click.echo(tables[preset_table_kind](), nl=False)

@@ -4,16 +4,13 @@ The near (left) legs are drawn dark, the far (right) legs light; a planted hoof 
 time of each pose is written under it. matplotlib is an optional extra
 (`pip install 'quadbake[plot]'`), imported only when a strip is drawn.
 
-`python -m quadbake.analysis.filmstrip FOLDER` (`make figures`) draws every steady moving preset
-and the standing horse into FOLDER/<gait>.png, the pictures of docs/, and (STEERED) the
-walk and trot up and down a slope, side on, and turning, from above (write_plan).
+showcase/figures.py (`make figures`) draws the pictures of docs/ with it: every steady moving
+preset from the side, and turns from above (write_plan).
 """
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -207,52 +204,3 @@ def write_plan(path: Path, clip: Clip, skeleton: Rig, every_s: float = 0.5) -> N
     axes.set_xlim(high[0] + margin, low[0] - margin)
     axes.set_ylim(low[1] - margin, high[1] + margin)
     _save(pyplot, figure, axes, path)
-
-
-# Beyond the presets: (picture, gait, its steering, strides, side view or plan).
-# The steering is keyword arguments of quadbake.bake.
-STEERED: tuple[tuple[str, str, dict[str, Any], int, str], ...] = (
-    ("walk_slope_up8", "walk", {"slope": 8.0}, 1, "side"),
-           ("trot_slope_down8", "trot", {"slope": -8.0}, 1, "side"),
-           ("walk_turn_l30", "walk", {"turn": 30.0}, 3, "plan"),
-           ("trot_turn_r40", "trot", {"turn": -40.0}, 4, "plan"),
-           ("turn_on_haunches", "turn_on_haunches", {}, 5, "plan"))
-
-
-def presets() -> list[str]:
-    """The bundled steady gaits that move, and the standing horse: the pictures of docs/.
-    Other species' are named `<species>/<gait>`."""
-    import quadbake
-    from ..inputs import resources
-    from ..model.spec import GaitSpec
-    chosen = []
-    for species in resources.species_with_presets():
-        prefix = "" if species == resources.HORSE else f"{species}/"
-        for name in resources.names(resources.species_folder(species)):
-            spec = quadbake.load_gait(prefix + name)
-            if isinstance(spec, GaitSpec) and spec.is_steady and (spec.speed > 0
-                                                                   or name == "stand"):
-                chosen.append(prefix + name)
-    return chosen
-
-
-def main(argv: list[str] | None = None) -> int:
-    import quadbake
-    args = sys.argv[1:] if argv is None else argv
-    folder = Path(args[0] if args else "docs/img")
-    folder.mkdir(parents=True, exist_ok=True)
-    for name in presets():
-        result = quadbake.bake(name, fps=30)
-        target = folder / f"{name.replace('/', '_')}.png"
-        write(target, result.clip, result.skeleton)
-        print(f"{target} ({target.stat().st_size // 1024} KB)")
-    for picture, gait, steering, cycles, view in STEERED:
-        result = quadbake.bake(gait, fps=30, cycles=cycles, **steering)
-        target = folder / f"{picture}.png"
-        (write if view == "side" else write_plan)(target, result.clip, result.skeleton)
-        print(f"{target} ({target.stat().st_size // 1024} KB)")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -7,7 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from quadbake.analysis import kinematics, preset_table
+from quadbake.analysis import kinematics
+from quadbake.showcase import preset_table
 
 # A single published figure (no SD or range given) is met within this (deg, or mm for vertical
 # motion): about the spread between horses that the papers with SDs report.

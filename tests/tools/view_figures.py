@@ -1,4 +1,4 @@
-"""The viewer pictures of docs/: each preset the filmstrips show (quadbake.analysis.filmstrip's
+"""The viewer pictures of docs/: each preset the filmstrips show (quadbake.showcase.figures'
 presets) baked to a viewer page and photographed in headless chromium by view_page.mjs, paused
 a third of the way through its clip, as docs/img/view_<gait>.png (`make figures`).
 
@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 
 import quadbake
-from quadbake.analysis.filmstrip import presets
+from quadbake.showcase.figures import presets
 
 TOOLS = Path(__file__).resolve().parent
 SIZE = (800, 520)  # px: the view, its controls and the footfall diagram

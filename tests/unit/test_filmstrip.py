@@ -12,6 +12,7 @@ import pytest
 
 from quadbake import QuadbakeError
 from quadbake.analysis import filmstrip
+from quadbake.showcase import figures
 from quadbake.rig.clip import on_frames
 
 from conftest import PRESETS, SPECIES_STEADY, baked
@@ -53,7 +54,7 @@ def test_the_strip_is_a_png_of_a_sensible_size_and_the_same_every_time(tmp_path)
 
 
 def test_the_presets_drawn_are_the_steady_moving_gaits_and_the_stand():
-    assert filmstrip.presets() == sorted([*PRESETS, "stand"]) + SPECIES_STEADY
+    assert figures.presets() == sorted([*PRESETS, "stand"]) + SPECIES_STEADY
 
 
 def test_matplotlib_is_imported_only_to_draw(tmp_path, monkeypatch):

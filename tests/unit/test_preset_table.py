@@ -1,11 +1,11 @@
-"""The preset tables of the documentation (quadbake/analysis/preset_table.py) are the ones the
+"""The preset tables of the documentation (quadbake/showcase/preset_table.py) are the ones the
 code makes, wherever their markers stand (docs/gaits.md, docs/kinematics.md, docs/species.md)."""
 
 from __future__ import annotations
 
 import re
 
-from quadbake.analysis import preset_table
+from quadbake.showcase import preset_table
 
 from conftest import ROOT, documentation_pages
 
