@@ -129,7 +129,7 @@ def view(gltf_file: str | os.PathLike, output: str | os.PathLike) -> Path:
     any glTF file (a .glb, or a .gltf with its buffers embedded), with the hoof prints and
     footfall diagram where its joints carry quadbake's hoof or paw names and its animations
     quadbake's `extras.footfalls`. Written to a temporary file and renamed. Returns the path."""
-    from .export import html
+    from .formats import html
     from .files import check_folder
     source, path = Path(gltf_file), Path(output)
     resources.check_name(os.fspath(gltf_file), "gltf_file")

@@ -423,7 +423,7 @@ def measure_files(paths: list[Path], plot_to: str | None = None,
     quadbake's hoof or paw names, read as `--rig` reads it without a map. rig_units: the rig
     files' length unit (None: their map's, else metres)."""
     from .analysis import metrics
-    from .export import gltf
+    from .formats import gltf
     ours = [rig_map is None and _named_as_ours(path) for path in paths]
     if plot_to is not None and not all(ours):
         raise QuadbakeError("draws clips of quadbake's own joint names; expected no --plot "
@@ -453,7 +453,7 @@ def measure_files(paths: list[Path], plot_to: str | None = None,
 def _named_as_ours(path: Path) -> bool:
     """Whether a glTF file's skin names quadbake's four hoof or paw joints (a file that is
     not a skinned glTF is its reader's error)."""
-    from .export.gltf import open_document
+    from .formats.gltf import open_document
     from .rig.legs import HOOF_JOINTS, PAW_JOINTS
     document, _ = open_document(path)
     names = {document.nodes[joint].name for joint in document.skins[0].joints}

@@ -37,7 +37,7 @@ _PATHS = ("translation", "rotation")
 def read(skeleton: Retargeted) -> list[Clip]:
     """Every animation of the rig's file (skeleton.rig_file) as a Clip of `skeleton`, in file
     order, named as the file names them. A file with none is a QuadbakeError."""
-    from ..export.gltf import accessor_values, open_document
+    from ..formats.gltf import accessor_values, open_document
     from .rig_file import UserRig
     user = skeleton.rig_file
     assert isinstance(user, UserRig)  # read is called on rigs read from files only

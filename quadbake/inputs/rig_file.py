@@ -33,7 +33,7 @@ facing +Z (turned about Y from where its head points), the ground at its lowest 
 (the others keep their heights above it, and reach down to it in stance),
 a root joint of its own at the origin carrying the travel; its legs are solved in their sagittal
 planes. Its clips are carried back through the same placement onto its own nodes
-(export/gltf.write_onto); USD and BVH take them in quadbake's frame, USD with the rig's meshes
+(formats/gltf.write_onto); USD and BVH take them in quadbake's frame, USD with the rig's meshes
 read into a format-free body (`body`, rig/body.py).
 """
 
@@ -131,7 +131,7 @@ class _Read:
 
 def _read(path: Path) -> _Read:
     """The skeleton of a rig file as stored; a file quadbake cannot place is a QuadbakeError."""
-    from ..export.gltf import open_document
+    from ..formats.gltf import open_document
     document, blob = open_document(path)
     nodes = document.nodes
     if not document.skins:
@@ -195,7 +195,7 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
     frame (its `rig_file` the UserRig it came from). `units` (m, cm or mm; else the map's, else
     metres) is the file's length unit: the rig's scale is it times its nodes' scales. Every
     problem is a QuadbakeError naming the file (and the map's line and key)."""
-    from ..export.gltf import accessor_values
+    from ..formats.gltf import accessor_values
     read = _read(path)
     document, blob, skin, joints = read.document, read.blob, read.skin, read.joints
     names, parents, local = read.names, read.parents, read.local
@@ -761,7 +761,7 @@ def _skinned_primitives(document, skin):
 def _inverse_binds(document, blob: bytes, skin, path: Path) -> np.ndarray:
     """(S, 4, 4) the skin's inverse bind matrices, row-major (column vectors), file units:
     each takes a vertex from the mesh's bind space into its joint's frame."""
-    from ..export.gltf import accessor_values
+    from ..formats.gltf import accessor_values
     if skin.inverseBindMatrices is None:  # glTF's default: identity matrices
         return np.tile(np.eye(4), (len(skin.joints), 1, 1))
     matrices = accessor_values(document, blob, skin.inverseBindMatrices, path)
@@ -784,7 +784,7 @@ def body(skeleton: Retargeted) -> Body:
     Q @ inverse(S @ IBM(j)), so that rest(j) @ inverse(bind(j)) @ Q = rest(j) @ S @ IBM(j):
     each influence moves its vertices as it does in the file, in any pose (and bind(j) is the
     joint's placed rest transform where the file's rest pose is its bind pose)."""
-    from ..export.gltf import accessor_values, open_document
+    from ..formats.gltf import accessor_values, open_document
     user = skeleton.rig_file
     assert isinstance(user, UserRig)
     path = user.path
@@ -922,7 +922,7 @@ def _rest_hips(read: _Read, parts: dict, path: Path) -> float:
     """The hind legs' first joints' height (the scene's units) above the lowest joint or
     skinned vertex at rest, each vertex placed by its weightiest joint: the hip height as
     --print-rig-map judges it, before a bake places the rig."""
-    from ..export.gltf import accessor_values
+    from ..formats.gltf import accessor_values
     world = read.world()
     hind = [read.names.index(parts["legs"][leg][0]) for leg in LEG_NAMES[2:]]
     lowest = float(world[:, 1].min())

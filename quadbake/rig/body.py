@@ -1,7 +1,7 @@
 """A user's own character's body: the meshes of a rig file, skinned to the skeleton's joints
 with several influences a vertex, and their materials. Format-free: the rig's reader
 (inputs/rig_file.body) fills it from a glTF file, writers turn it into their own mesh types
-(export/usd.py). quadbake's own skeletons ship the proxy body of rig/proxy.py instead.
+(formats/usd.py). quadbake's own skeletons ship the proxy body of rig/proxy.py instead.
 
 Every position is in the skeleton's model space (m; +Y up, facing +Z: where the rig was placed
 in quadbake's frame), as the mesh stands in its bind pose: a vertex follows joint j by

@@ -50,7 +50,7 @@ class Retargeted(Skeleton):
     rotation_from: np.ndarray | None = None
     position_from: np.ndarray | None = None
     # A user's rig read from a glTF file (inputs/rig_file.UserRig): its clips are written back
-    # into that file (export/gltf.write_onto), not into a file of their own.
+    # into that file (formats/gltf.write_onto), not into a file of their own.
     rig_file: object | None = None
     # Of a user's rig: the mesh of each foot (LEG_NAMES order), which the bake's report and
     # warnings read for how low it goes (analysis/soles.py).

@@ -9,7 +9,7 @@ import pytest
 from quadbake import export
 from quadbake.rig import kinematics
 from quadbake.rig.clip import on_frames
-from quadbake.export.bvh import ROTATION_CHANNELS
+from quadbake.formats.bvh import ROTATION_CHANNELS
 
 from conftest import PRESETS, SPECIES_STEADY, baked, skeleton_for
 from readers import bvh_joint_paths, read_bvh

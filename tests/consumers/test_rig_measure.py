@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from quadbake import api
-from quadbake.export import gltf
+from quadbake.formats import gltf
 from quadbake.inputs import resources
 from quadbake.rig.clip import Clip
 

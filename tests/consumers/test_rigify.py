@@ -16,7 +16,7 @@ import pytest
 from pxr import Usd, UsdGeom, UsdShade, UsdSkel, UsdValidation
 
 from quadbake import api
-from quadbake.export import gltf
+from quadbake.formats import gltf
 from quadbake.rig import quat
 from quadbake.rig.clip import on_frames
 from quadbake.rig.kinematics import forward_kinematics

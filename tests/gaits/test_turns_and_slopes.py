@@ -12,7 +12,7 @@ import pytest
 
 import quadbake
 from quadbake.analysis import metrics
-from quadbake.export import gltf
+from quadbake.formats import gltf
 from quadbake.rig import playback, quat
 from quadbake.rig.clip import on_frames
 from quadbake.rig.kinematics import forward_kinematics

@@ -1,4 +1,4 @@
-"""The BVH writer (quadbake/export/bvh.py): joints depth first, and blocks of frames that join
+"""The BVH writer (quadbake/formats/bvh.py): joints depth first, and blocks of frames that join
 seamlessly. (Files read back by the format's grammar: consumers/test_bvh_grammar.py.)"""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from quadbake.rig import kinematics
-from quadbake.export import bvh
+from quadbake.formats import bvh
 from quadbake.rig.clip import on_frames
 
 from conftest import baked, horse
@@ -14,7 +14,7 @@ from readers import bvh_joint_paths, read_bvh
 
 
 def test_joints_are_depth_first():
-    from quadbake.export.bvh import depth_first
+    from quadbake.formats.bvh import depth_first
     order = depth_first(horse())
     parents = horse().parents
     seen = []

@@ -1,4 +1,4 @@
-"""The writers together (quadbake/export/): byte-identical files from bake to bake in every
+"""The writers together (quadbake/export.py): byte-identical files from bake to bake in every
 format, and usd-core imported only for USD."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The glTF writer and reader (quadbake/export/gltf.py): the document decoded independently of
+"""The glTF writer and reader (quadbake/formats/gltf.py): the document decoded independently of
 the writer (node TRS, skin, accessors), its keys replaying the clip, several clips as one
 animation each, and files read back at their own key spacing. (The Khronos validator over every
 preset: consumers/test_gltf_validator.py.)"""
@@ -14,7 +14,7 @@ from quadbake import export
 from quadbake.rig import kinematics
 from quadbake.rig.clip import on_frames
 from quadbake.analysis import metrics
-from quadbake.export import gltf
+from quadbake.formats import gltf
 
 from conftest import PRESETS, baked, horse, validate_gltf
 from readers import gltf_document, gltf_joint_paths, node_globals, trs_matrix

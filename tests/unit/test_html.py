@@ -1,4 +1,4 @@
-"""The viewer page writer (quadbake/export/html.py) without a browser: what the page holds, the
+"""The viewer page writer (quadbake/formats/html.py) without a browser: what the page holds, the
 three.js it ships against the pinned npm package, and its bad inputs. The page in a real
 browser is tests/consumers/test_viewer.py."""
 

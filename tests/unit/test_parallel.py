@@ -17,7 +17,7 @@ import pytest
 
 from quadbake import batch, parallel
 from quadbake.errors import QuadbakeError
-from quadbake.export import gltf, usd
+from quadbake.formats import gltf, usd
 
 from conftest import ROOT, SCRIPT
 

@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from quadbake import api, export
-from quadbake.export import gltf
+from quadbake.formats import gltf
 from quadbake.inputs.skeleton_file import fit
 from quadbake.rig import quat
 from quadbake.rig.clip import on_frames

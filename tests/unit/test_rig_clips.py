@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from quadbake import api, batch
-from quadbake.export import gltf
+from quadbake.formats import gltf
 from quadbake.inputs import rig_clips, rig_file
 from quadbake.inputs.rig_clips import _rate, played
 from quadbake.rig.clip import Clip

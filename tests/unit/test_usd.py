@@ -1,4 +1,4 @@
-"""The USD writer (quadbake/export/usd.py): one clip per file. (OpenUSD's validators and UsdSkel
+"""The USD writer (quadbake/formats/usd.py): one clip per file. (OpenUSD's validators and UsdSkel
 queries: consumers/test_openusd.py.)"""
 
 from __future__ import annotations

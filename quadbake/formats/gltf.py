@@ -1,4 +1,5 @@
-"""glTF 2.0 writer (.glb and .gltf), and a reader of skinned glTF clips for measuring them.
+"""glTF 2.0 (.glb and .gltf): the writer, and the reader of skinned glTF files (clips to measure,
+and a user's rig through inputs/rig_file.py).
 
 What makes the file import cleanly (DESIGN.md, "glTF"): a skinned proxy mesh at the scene root,
 untransformed; the joints under a named non-joint node; one skin listing every joint, root first,

@@ -1,6 +1,7 @@
-"""Writers, picked by format name (by default the output's suffix). Each knows its format, the
-Clip and the Skeleton, nothing else; a writer's module is imported only when that format is
-written, so a glTF or BVH bake never pays for usd-core's start-up."""
+"""Clips written in a format picked by name (by default the output's suffix). Each format's
+module in formats/ knows its format, the Clip and the Skeleton, nothing else. A module is
+imported only when its format is written, so a glTF or BVH bake never pays for usd-core's
+start-up."""
 
 from __future__ import annotations
 
@@ -10,12 +11,12 @@ from pathlib import Path
 from types import ModuleType
 from typing import TYPE_CHECKING
 
-from .. import interrupts
-from ..errors import QuadbakeError
+from . import interrupts
+from .errors import QuadbakeError
 
 if TYPE_CHECKING:  # numpy and the skeleton's YAML come with the writers, not with the formats
-    from ..rig.clip import Clip
-    from ..rig.skeleton import Skeleton
+    from .rig.clip import Clip
+    from .rig.skeleton import Skeleton
 
 
 @dataclass(frozen=True)
@@ -25,14 +26,14 @@ class Format:
 
 
 FORMATS = {
-    "glb": Format("quadbake.export.gltf", True),
-    "gltf": Format("quadbake.export.gltf", True),
-    "usda": Format("quadbake.export.usd", False),
-    "usdc": Format("quadbake.export.usd", False),
-    "usdz": Format("quadbake.export.usd", False),
-    "bvh": Format("quadbake.export.bvh", False),
+    "glb": Format("quadbake.formats.gltf", True),
+    "gltf": Format("quadbake.formats.gltf", True),
+    "usda": Format("quadbake.formats.usd", False),
+    "usdc": Format("quadbake.formats.usd", False),
+    "usdz": Format("quadbake.formats.usd", False),
+    "bvh": Format("quadbake.formats.bvh", False),
     # A viewer page: the glb, three.js and a player in one self-contained file.
-    "html": Format("quadbake.export.html", True),
+    "html": Format("quadbake.formats.html", True),
 }
 
 
@@ -98,7 +99,7 @@ def write(path: Path, skeleton: Skeleton, clips: list[Clip], format_name: str | 
     rig_file = getattr(skeleton, "rig_file", None)  # inputs/rig_file.UserRig, of a user's rig
     if rig_file is not None:
         if name in ("glb", "gltf"):  # into the rig's own file
-            from .gltf import write_onto
+            from .formats.gltf import write_onto
             write_onto(path, skeleton, clips, name)
             return
         if name == "html":  # the rig's own file, as glb, in a viewer page
