@@ -5,8 +5,8 @@ nearest value that makes one stride a whole number of frames at the chosen fps (
 Unreal resample at the frame rate; a fractional stride would leave a seam). Every frame k / fps
 for k = 0 ... N is a key, both ends included, so the last key repeats the first pose with the
 root moved on by whole strides. Between frames a clip may hold extra keys where linear
-interpolation would otherwise let a planted hoof drift or sink (pipeline.py); formats whose
-frames are even (BVH) and the measurements take the frames alone (`on_frames`).
+interpolation would otherwise let a planted hoof drift or sink (pipeline/between_keys.py);
+formats whose frames are even (BVH) and the measurements take the frames alone (`on_frames`).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Footfall events in the files (pipeline.footfalls): each animation states its legs' touchdown
+"""Footfall events in the files (pipeline/assembly.py): each animation states its legs' touchdown
 and lift-off times, as engines set footstep events and sync markers from; checked against the
 stances measured from the clip itself, in glTF and USD, for every preset and a sequence."""
 

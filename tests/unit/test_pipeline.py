@@ -1,4 +1,4 @@
-"""Bakes (quadbake/pipeline.py): invariants of every baked steady preset, measured from the clip
+"""Bakes (quadbake/pipeline/): invariants of every baked steady preset, measured from the clip
 by forward kinematics (key times, planted hooves, unit rotations, an exact loop), frames posed
 one at a time, in pieces or all at once, clip lengths and the root motion modes."""
 
@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from quadbake import pipeline
+from quadbake.pipeline import keying, posing
 from quadbake.settings import Settings
 from quadbake.rig import kinematics, playback
 from quadbake.rig.clip import on_frames
@@ -75,9 +76,9 @@ def quat_angle(a, b):
 def test_frames_computed_one_at_a_time_equal_all_at_once(preset):
     gait = gait_file.load(resources.find_gait(preset))
     track, times, _ = pipeline.sampling(gait, Settings(), horse().joint_count)
-    together = pipeline.pose(track, horse(), times)
+    together = posing.pose(track, horse(), times)
     for index in (0, 3, len(times) // 2, len(times) - 1):
-        alone = pipeline.pose(track, horse(), times[index:index + 1])
+        alone = posing.pose(track, horse(), times[index:index + 1])
         assert np.allclose(alone.local_rotations[0], together.local_rotations[index],
                            atol=1e-12)
         assert np.allclose(alone.local_translations[0], together.local_translations[index],
@@ -115,7 +116,7 @@ def test_a_clip_posed_in_pieces_equals_one_posed_at_once(monkeypatch):
     gait = gait_file.load(resources.find_gait("walk_trot_canter"))
     track, times, _ = pipeline.sampling(gait, Settings(), horse().joint_count)
     whole = pipeline.pose_in_chunks(track, horse(), times)
-    monkeypatch.setattr(pipeline, "CHUNK_FRAMES", 37)
+    monkeypatch.setattr(keying, "CHUNK_FRAMES", 37)
     pieces = pipeline.pose_in_chunks(track, horse(), times)
     assert np.allclose(pieces.local_translations, whole.local_translations, atol=1e-12)
     assert np.allclose(pieces.local_rotations, whole.local_rotations, atol=1e-12)

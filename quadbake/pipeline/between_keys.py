@@ -1,0 +1,118 @@
+"""Keys between frames where a planted hoof needs them.
+
+Engines play a clip linearly between its keys (slerp for rotations), and a chain interpolated
+joint by joint does not keep its end on the keyed path. Each span between keys is played as an
+engine plays it; where a hoof (or a point of a rig's sole) would stray from its spot or sink
+below the ground by more than BETWEEN_KEYS_M, the span is cut and the new keys posed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.timeline import Track
+from ..rig import quat
+from ..rig.ground import LEVEL
+from ..rig.legs import foot_carrier
+from ..rig.playback import hoof_strays
+from ..rig.skeleton import Skeleton, hip_height, rest_model_transforms
+from .posing import Pose, pose
+
+# As an engine plays a clip (linearly between keys), a planted hoof stays within this (m) of
+# its spot and above the ground by as much: spans that would let it stray further are cut, up
+# to SPLITS rounds. The limit promised is 1 mm; the check plays each span at CHECKED_AT, so it
+# keeps a margin (the tests play 19 points of every span).
+BETWEEN_KEYS_M = 0.5e-3
+# A sole's points are held within this share of the hip height between keys, where that is
+# closer than BETWEEN_KEYS_M: half the sink a foot's mesh is allowed (analysis/soles.py).
+SOLE_STRAY_SHARE = 0.001
+SPLITS = 4
+MOST_PARTS = 8  # a span cut at once into at most this many
+# Where a span is played to check it: a chord strays furthest near its middle, where these two
+# points see 8/9 of a parabola's peak (the margin below 1 mm covers the rest).
+CHECKED_AT = (1.0 / 3.0, 2.0 / 3.0)
+# A span in which a hoof lands or lifts is also played near its ends, where the toe can dip
+# below the ground beside the planted key.
+CHECKED_NEAR_LANDING = (0.1, 0.2, 0.8, 0.9)
+
+
+def _with_soles(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The parents, the points to watch, and the keys' local translations and rotations of a
+    skeleton for hoof_strays, and how far (m) each point may stray: its contacts,
+    BETWEEN_KEYS_M; where its feet roll on their soles (Skeleton.soles), each support point of
+    a sole too, as a joint of its own fixed on the joint that carries the foot, held within
+    SOLE_STRAY_SHARE of the hip height where that is closer, so that a sole that dips between
+    keys gets the keys it needs."""
+    hooves = skeleton.hoof_joints
+    if skeleton.soles is None:
+        return (skeleton.parents, hooves, translations, rotations,
+                np.full(len(hooves), BETWEEN_KEYS_M))
+    parents, offsets = [skeleton.parents], []
+    for leg, sole in zip(skeleton.legs, skeleton.soles):
+        carrier = leg.joint(foot_carrier(leg))
+        parents.append(np.full(len(sole.support), carrier))
+        # From the carrier to the contact (its rest offset, where they differ), then the point.
+        contact = rest_model_transforms(skeleton)[0]
+        offsets.append(sole.support + contact[leg.joint("hoof")] - contact[carrier])
+    points = np.concatenate(offsets)
+    count = skeleton.joint_count
+    keys = len(translations)
+    sole_tolerance = min(BETWEEN_KEYS_M, SOLE_STRAY_SHARE * hip_height(skeleton))
+    return (np.concatenate(parents), np.concatenate([hooves, count + np.arange(len(points))]),
+            np.concatenate([translations, np.broadcast_to(points, (keys,) + points.shape)],
+                           axis=1),
+            np.concatenate([rotations, np.broadcast_to(quat.IDENTITY,
+                                                       (keys, len(points), 4))], axis=1),
+            np.concatenate([np.full(len(hooves), BETWEEN_KEYS_M),
+                            np.full(len(points), sole_tolerance)]))
+
+
+def split_where_hooves_stray(track: Track, skeleton: Skeleton, times: np.ndarray, keyed: Pose,
+                              with_layer: bool
+                              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Key times, translations and rotations of one chunk, with the keys its hooves need, and
+    the most (m) any hoof strays between them where checked. A chord's error grows with the
+    square of its span, so a span that strays e is cut into ceil(sqrt(e / BETWEEN_KEYS_M))
+    equal parts at once; the new spans are checked again."""
+    translations, rotations = keyed.local_translations, keyed.local_rotations
+    ground = LEVEL if track.path is None else track.path.ground()
+    check = np.arange(len(times) - 1)
+    worst = 0.0  # of the spans that are kept
+    for round_ in range(SPLITS + 1):
+        parents, watched, keyed_translations, keyed_rotations, tolerance = _with_soles(
+            skeleton, translations, rotations)
+        drift, sink = hoof_strays(parents, watched, keyed_translations, keyed_rotations, check,
+                                  played_at=CHECKED_AT, also_where_landing=CHECKED_NEAR_LANDING,
+                                  ground=ground)
+        # Each watched point's stray in BETWEEN_KEYS_M, so that a small rig's soles are held
+        # closer (the spans' cuts follow it); the worst is kept in metres.
+        worse = np.maximum(drift, sink)
+        metres = np.max(worse, axis=1)
+        stray = np.max(worse * (BETWEEN_KEYS_M / tolerance), axis=1)
+        bad = stray > BETWEEN_KEYS_M
+        if round_ == SPLITS or not bad.any():  # the spans of the last cuts, checked, are kept
+            worst = max(worst, float(metres.max(initial=0.0)))
+            break
+        worst = max(worst, float(metres[~bad].max(initial=0.0)))
+        check, parts = check[bad], np.minimum(np.ceil(np.sqrt(stray[bad] / BETWEEN_KEYS_M)),
+                                              MOST_PARTS).astype(int)
+        span_of = np.repeat(np.arange(len(check)), parts - 1)
+        along = (np.arange(len(span_of)) - np.repeat(np.cumsum(parts - 1) - (parts - 1),
+                                                     parts - 1) + 1) / np.repeat(parts, parts - 1)
+        added_times = times[check[span_of]] + along * (times[check[span_of] + 1]
+                                                       - times[check[span_of]])
+        added = pose(track, skeleton, added_times, with_layer)
+        order = np.argsort(np.concatenate([times, added_times]), kind="stable")
+        times = np.concatenate([times, added_times])[order]
+        translations = np.concatenate([translations, added.local_translations])[order]
+        rotations = quat.hemisphere_continuous(
+            np.concatenate([rotations, added.local_rotations])[order])
+        # The new spans: each cut span's parts, at their new places (an added key is never
+        # the first or last). A mask, where np.unique's first call imports numpy.ma (10 ms).
+        placed = np.argsort(order)[len(order) - len(added_times):]
+        new_spans = np.zeros(len(times) - 1, dtype=bool)
+        new_spans[placed - 1] = True
+        new_spans[placed] = True
+        check = np.flatnonzero(new_spans)
+    return times, translations, rotations, worst

@@ -1,0 +1,291 @@
+"""The pose at any times: the body's oscillations (the paper's equations, model/procedural.py),
+the animator's layer, the body on its way (turns and slopes) and the legs solved to their
+targets. Each frame depends only on its own time.
+
+    track of values over time (model/timeline.py) -> stride phase, travel, oscillator cycles
+    -> body oscillations (model/procedural.py, eq. 1, 2, 4)
+    -> the animator's layer on the body (model/layers.py) -> body FK
+    -> leg cycle and toe targets (model/procedural.py) -> leg IK and hoof FK (rig/kinematics.py)
+    -> the animator's layer on the legs
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..model import layers, procedural
+from ..model.timeline import Track
+from ..rig import quat
+from ..rig.compose import compose
+from ..rig.kinematics import forward_kinematics, solve_legs, wrap
+from ..rig.legs import foot_carrier
+from ..rig.skeleton import Skeleton, rest_model_transforms
+from ..rig.soles import pitch_of, rolled
+
+
+@dataclass(frozen=True)
+class Pose:
+    """Local transforms over frames, plus what the IK could not reach.
+
+    local_translations (F, J, 3) m, local_rotations (F, J, 4), unreached (F, L) bool; the root
+    travels toward +Z.
+    """
+
+    local_translations: np.ndarray
+    local_rotations: np.ndarray
+    unreached: np.ndarray
+
+
+def trunk_length(skeleton: Skeleton) -> float:
+    """Metres from the sacrum (pelvis) forward to the withers (the last spine joint), at rest."""
+    positions, _ = rest_model_transforms(skeleton)
+    return float(positions[skeleton.spine[-1], 2] - positions[skeleton.pelvis, 2])
+
+
+def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool = True) -> Pose:
+    """The travelling pose at `times` (F,) s: each frame depends only on its own time."""
+    values = track.values(times)
+    stride_phase = track.stride_phase(times)
+    frames, joints = len(times), skeleton.joint_count
+    translations = np.broadcast_to(skeleton.rest_translations, (frames, joints, 3)).copy()
+    rotations = np.broadcast_to(skeleton.rest_rotations, (frames, joints, 4)).copy()
+
+    def turn(joint: int, rotation: np.ndarray) -> None:
+        rotations[:, joint] = quat.multiply(rotations[:, joint], rotation)
+
+    def cycles(harmonic: str) -> np.ndarray:
+        return track.cycles(harmonic, times)
+
+    travel = track.travel(times)
+    path = track.path
+    if path is None:
+        translations[:, 0, 2] += travel
+    else:  # the root on the way, heading along it
+        way_x, way_height, way_z, heading, slope = path.at(travel)
+        translations[:, 0] += np.stack([way_x, way_height, way_z], axis=-1)
+        rotations[:, 0] = quat.multiply(quat.about_y(heading), rotations[:, 0])
+    pitch = procedural.trunk_pitch(values, cycles("pitches_per_stride"))
+    # Pitching about a point `pitch_pivot` of the way from sacrum to withers: the pelvis rises
+    # as the nose goes down (positive pitch) by the pivot's distance times the sine. (The
+    # pivot's fore-aft shift, its distance times 1 - cos, is under a millimetre at these
+    # angles and left out, so the pelvis's own travel stays the body's.)
+    pivot = values.pitch_pivot * trunk_length(skeleton)
+    translations[:, skeleton.pelvis, 1] += values.trunk_height + procedural.trunk_bounce(
+        values, cycles("bounces_per_stride")) + pivot * np.sin(pitch)
+    turn(skeleton.pelvis, quat.about_x(pitch))
+    flex = quat.about_x(procedural.spine_flex(values, cycles("spine_flexes_per_stride")))
+    swing = procedural.spine_swing(values, cycles("spine_c_error"), len(skeleton.spine))
+    for joint, yaw in zip(skeleton.spine, swing.T):
+        turn(joint, quat.multiply(flex, quat.about_y(yaw)))
+    translations[:, skeleton.spine[-1], 2] += procedural.sternum_offset(
+        values, stride_phase) + procedural.spine_stretch(values, cycles("spine_flexes_per_stride"))
+    # Positive about X tips a joint's forward-pointing bone down: the neck rises by minus its
+    # angle, the tail (pointing back) by plus.
+    turn(skeleton.neck[0], quat.about_x(-(values.high + values.head_high)))
+    nod = procedural.head_nod(values, cycles("head_oscillation")) / len(skeleton.neck)
+    for joint in skeleton.neck:
+        turn(joint, quat.about_x(nod))
+    turn(skeleton.head, quat.about_x(-values.head_pos))
+    if skeleton.tail:  # a template may have none (a bobtail, a rig without one)
+        turn(skeleton.tail[0], quat.about_x(values.high + values.tail_carriage))
+    tail = procedural.tail_swing(values, cycles("tail_swing"), len(skeleton.tail))
+    for joint, yaw in zip(skeleton.tail, tail.T):
+        turn(joint, quat.about_y(yaw))
+
+    if path is not None:
+        curvature = procedural.body_curvature(values, trunk_length(skeleton))
+        # On the spot the body has no speed to lean with (its speed is its hooves' round it).
+        leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
+        crest = _crest_drop(skeleton, values, path, travel, way_height, slope)
+        body_yaw = _on_the_way(skeleton, values, curvature, slope, leaning, translations,
+                               rotations, crest)
+
+    body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
+                                         skeleton.layer_aliases)
+    compose(body_layer, skeleton, translations, rotations)
+    body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
+    rest_positions, _ = rest_model_transforms(skeleton)
+    cycle = procedural.leg_cycle(track.events, times)
+    is_fore = np.array([leg.is_fore for leg in skeleton.legs])
+    rest_toes = rest_positions[skeleton.hoof_joints]
+    toes = procedural.toe_targets(values, cycle, rest_toes)
+    hoof_pitch = procedural.hoof_pitch(values, cycle, is_fore)
+    coffin_flex = procedural.coffin_flex(values, cycle, is_fore)
+    if skeleton.soles is not None:  # a rig's feet roll on their soles, not about a point
+        toes = _on_soles(skeleton, toes, hoof_pitch + coffin_flex, None, pitched=True)
+    aimed_toes, aimed_pitch = procedural.blade_aim(
+        values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
+    hoof_yaw = aimed_yaw = twist = None
+    if path is not None:
+        # The straight way's hooves laid on the path: each keeps its spot, turned to the way's
+        # heading there and flat on its slope; each leg turns about its own length at the hip
+        # or shoulder by as much as its hoof's heading differs from its girdle's.
+        *_, hoof_yaw, toe_slope = path.at(toes[..., 2])
+        *_, aimed_yaw, aimed_slope = path.at(aimed_toes[..., 2])
+        rest_along = np.broadcast_to(rest_toes[:, 2] - rest_positions[0, 2], toes.shape[:2])
+        toes, aimed_toes = path.place(toes, rest_along), path.place(aimed_toes, rest_along)
+        hoof_pitch, aimed_pitch = hoof_pitch - toe_slope, aimed_pitch - aimed_slope
+        if skeleton.soles is not None:  # over a crest or a hollow, a sole's far end too
+            toes = _above_ground(skeleton, toes, quat.multiply(
+                quat.about_y(hoof_yaw), quat.about_x(hoof_pitch + coffin_flex)), path.ground(),
+                pitched=True)
+        girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
+                   for leg in skeleton.legs]
+        twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
+    def solved(toes: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
+        return solve_legs(
+            skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
+            blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
+            carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
+            coffin_flex=coffin_flex, hoof_yaw=hoof_yaw, leg_twist=twist,
+            hock_extension=procedural.hock_extension(values, cycle, is_fore))
+
+    leg_rotations, unreached = solved(toes)
+    rolling = skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs)
+    for _ in range(ROLL_SOLVES if rolling else 0):
+        # A 2-bone leg's foot turns with its lower bone, which the solve sets: rolled as far as
+        # it turned, the bone turns a little less (its target moves by millimetres against a
+        # bone of decimetres), and is solved again, the roll taken from the planted targets.
+        turns = world_turns = np.stack([
+            _world_turn(skeleton, body_rotations, leg_rotations, leg.joint(foot_carrier(leg)))
+            for leg in skeleton.legs], axis=1)
+        if path is not None and hoof_yaw is not None:  # relative to the ground under the foot
+            turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
+                quat.conjugate(quat.about_y(hoof_yaw)), turns))
+        rolled_toes = _on_soles(skeleton, toes, pitch_of(turns), hoof_yaw, pitched=False)
+        if path is not None:
+            rolled_toes = _above_ground(skeleton, rolled_toes, world_turns, path.ground(),
+                                        pitched=False)
+        leg_rotations, unreached = solved(rolled_toes)
+    for joint, rotation in leg_rotations.items():
+        rotations[:, joint] = rotation
+    compose(leg_layer, skeleton, translations, rotations)
+    return Pose(translations, quat.normalize(rotations), unreached)
+
+
+# Solves of a rig with 2-bone legs after its first, each rolling the feet as the last turned
+# them: on the test toy (hip 0.3 m, round feet) the third leaves 0.1 mm of sink at the keys.
+ROLL_SOLVES = 3
+
+
+def _on_soles(skeleton: Skeleton, toes: np.ndarray, pitch: np.ndarray,
+              heading: np.ndarray | None, pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) m moved so that each foot rolls on its sole (Skeleton.soles,
+    rig/soles.py) at `pitch` (F, L) rad relative to the ground: of the feet that turn with the
+    contact's joint (`pitched`), or of the 2-bone legs' feet. Raised above the ground, and
+    carried ahead along each hoof's heading (F, L) rad, left of +Z, or +Z (None). The height
+    above the ground is the targets' own y (before a path places them; after, on slopes of
+    some degrees, the ground's normal is within a per cent of it)."""
+    assert skeleton.soles is not None
+    moved = toes.copy()
+    for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
+        if leg.two_bone == pitched:
+            continue
+        lift, roll = rolled(sole, pitch[:, index])
+        yaw = 0.0 if heading is None else heading[:, index]
+        moved[:, index] += np.stack([roll * np.sin(yaw), lift, roll * np.cos(yaw)], axis=-1)
+    return moved
+
+
+def _above_ground(skeleton: Skeleton, toes: np.ndarray, turns: np.ndarray, ground,
+                  pitched: bool) -> np.ndarray:
+    """Toe targets (F, L, 3) world m raised where a point of a foot's sole, the foot turned by
+    `turns` (F, L, 4) world, would be below `ground` (a Ground or WindingGround): a sole
+    straddling a crest, which its pitch over the slope under the contact does not see. Of the
+    feet that turn with the contact's joint (`pitched`), or of the 2-bone legs' feet."""
+    assert skeleton.soles is not None
+    raised = toes.copy()
+    for index, (leg, sole) in enumerate(zip(skeleton.legs, skeleton.soles)):
+        if leg.two_bone == pitched or not len(sole.support):
+            continue
+        points = toes[:, index, None] + quat.rotate(turns[:, index, None], sole.support[None])
+        below = np.broadcast_to(ground.under(points), points.shape[:-1]) - points[..., 1]
+        raised[:, index, 1] += np.maximum(below.max(axis=1), 0.0)
+    return raised
+
+
+def _world_turn(skeleton: Skeleton, body_rotations: np.ndarray,
+                leg_rotations: dict[int, np.ndarray], joint: int) -> np.ndarray:
+    """(F, 4) the world rotation of a leg joint of a canonical skeleton (no rest rotations):
+    the body's above the leg, then each solved joint's down to it."""
+    chain = []
+    while joint in leg_rotations:
+        chain.append(joint)
+        joint = int(skeleton.parents[joint])
+    world = body_rotations[:, joint]
+    for below in reversed(chain):
+        world = quat.multiply(world, leg_rotations[below])
+    return world
+
+
+def _crest_drop(skeleton: Skeleton, values, path, travel: np.ndarray, height: np.ndarray,
+                slope: np.ndarray) -> np.ndarray:
+    """How far (F,) m the ground where the legs reach falls below the trunk's line over a
+    crest, where the way turns from uphill to down: the trunk pitches with the ground beneath
+    its root, so a hind hoof leaving behind on the climb, or a fore hoof landing ahead down
+    the far side, would be out of reach by that much. Read at each girdle's reach along the way
+    (its distance from the root and procedural.stance_reach, as slope_crouch); 0 on straight
+    slopes and in hollows. height, slope (F,): the way's at the root's `travel` (path.at)."""
+    rest_positions, _ = rest_model_transforms(skeleton)
+    girdles = [leg.joint("scapula" if leg.is_fore else "femur") for leg in skeleton.legs]
+    along = rest_positions[girdles, 2] - rest_positions[0, 2]
+    reach = procedural.stance_reach(values)
+    drops = [np.zeros(len(travel))]
+    for ahead in (along.max() + reach, along.min() - reach):
+        _, there, _, _, _ = path.at(travel + ahead)
+        drops.append(height + ahead * np.sin(slope) - there)
+    return np.max(drops, axis=0)
+
+
+def _on_the_way(skeleton: Skeleton, values, curvature: np.ndarray, slope: np.ndarray,
+                leaning: np.ndarray, translations: np.ndarray,
+                rotations: np.ndarray, crest: np.ndarray) -> np.ndarray:
+    """Bend the body along an arc of `curvature` (F,) 1/m through the root, lean it `leaning`
+    (F,) rad into the turn and pitch its trunk with the ground's `slope` (F,) rad, carried
+    `crest` (F,) m lower over a crest (_crest_drop), in place on the pose's
+    local (F, J, 3) translations and (F, J, 4) rotations. Returns each joint's yaw (F, J) rad
+    off the root's heading (0 off the body's midline): the body's heading at each girdle.
+
+    Each midline joint (pelvis, spine, neck, head, tail) turns to the arc's heading at the
+    middle of its bone, so the spine, neck and tail bend into the turn and the head looks along
+    it. The whole body leans about the line on the ground of its outside hooves; the trunk
+    pitches about its middle (above the root), so the legs stay upright and the hips and
+    withers keep their height over the ground beneath them; head and neck take back the slope's
+    pitch, half each, so the head is carried as on the level."""
+    rest_positions, _ = rest_model_transforms(skeleton)
+    along = rest_positions[:, 2] - rest_positions[0, 2]  # m ahead of the root, at rest
+    yaw = np.zeros((len(curvature), skeleton.joint_count))
+    # Forward from the pelvis to the head, and back along the tail: each joint takes the arc's
+    # heading at the middle of its bone (at the joint itself, for the head and the tail's tip).
+    for chain in ((skeleton.pelvis, *skeleton.spine, *skeleton.neck, skeleton.head),
+                  skeleton.tail):
+        for joint, after in zip(chain, chain[1:] + (None,)):
+            place = along[joint] if after is None else 0.5 * (along[joint] + along[after])
+            yaw[:, joint] = curvature * place
+            if joint != skeleton.pelvis:
+                rotations[:, joint] = quat.multiply(rotations[:, joint], quat.about_y(
+                    yaw[:, joint] - yaw[:, skeleton.parents[joint]]))
+    pelvis = skeleton.pelvis
+    translations[:, pelvis, 1] -= procedural.slope_crouch(values, slope) + crest
+    left, ahead = procedural.arc_point(curvature,
+                                       rest_positions[pelvis, 2] - rest_positions[0, 2])
+    offset = translations[:, pelvis] + np.stack([left, np.zeros_like(left), ahead], axis=-1)
+    behind = offset[:, 2].copy()
+    offset[:, 1] += behind * np.sin(slope)
+    offset[:, 2] = behind * np.cos(slope)
+    # About +Z by minus the lean tips the body's top toward +X, its left. It leans about the
+    # line of its outside hooves, which so keep their legs' length (about the middle, the
+    # outside legs would have to grow by the track's half-width times the lean's sine).
+    lean = quat.about_z(-leaning)
+    track_half_width = np.mean(np.abs(rest_positions[skeleton.hoof_joints, 0]))
+    pivot = np.zeros_like(offset)
+    pivot[:, 0] = -np.sign(leaning) * track_half_width
+    translations[:, pelvis] = quat.rotate(lean, offset - pivot) + pivot
+    rotations[:, pelvis] = quat.multiply(
+        quat.multiply(lean, quat.about_x(-slope)),
+        quat.multiply(quat.about_y(yaw[:, pelvis]), rotations[:, pelvis]))
+    for joint in (skeleton.neck[0], skeleton.head):
+        rotations[:, joint] = quat.multiply(rotations[:, joint], quat.about_x(0.5 * slope))
+    return yaw
