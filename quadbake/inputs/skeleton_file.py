@@ -9,6 +9,8 @@ drives. Its `species` (optional, default horse) picks the presets a bare gait na
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -55,6 +57,37 @@ def load(path: Path) -> Skeleton:
     """Read and validate a skeleton template; errors name file, line and key."""
     reader = Reader(str(path))
     top = reader.mapping(read_yaml(path), "", _TOP_KEYS)
+    name, species = _name_and_species(reader, top)
+    joints = _joints(reader, top["joints"])
+    pelvis, spine, neck, head, tail = _body(reader, top, joints)
+    legs, contacts, positional = _legs(reader, top, joints, pelvis, spine)
+    skeleton = Skeleton(
+        name=name, species=species, source=str(path), joint_names=tuple(joints.names),
+        parents=frozen(np.array(joints.parents, dtype=np.int64)),
+        rest_translations=frozen(np.array(joints.offsets, dtype=float)),
+        rest_rotations=frozen(quat.from_euler_xyz(np.radians(np.array(joints.rotations)))),
+        tips=frozen(_tips(joints)),
+        pelvis=pelvis, spine=spine, neck=neck, head=head, tail=tail, legs=tuple(legs))
+    try:
+        return _drivable(skeleton, joints, contacts, positional)
+    except Unfit as unfit:
+        raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
+
+
+@dataclass
+class _Joints:
+    """A template's joints as read, by index: names, parents (-1 for the root), rest offsets
+    (m), rest rotations (deg, about X, then Y, then Z) and the tips given."""
+
+    names: list[str]
+    parents: list[int]
+    offsets: list[tuple[float, ...]]
+    rotations: list[tuple[float, ...]]
+    tips: dict[int, tuple[float, ...]]
+
+
+def _name_and_species(reader: Reader, top: dict[str, Located]) -> tuple[str, str]:
+    """The required keys checked, and the template's name and species."""
     for key in _REQUIRED_KEYS:
         if key not in top:
             raise reader.fail("missing; every template needs name, joints, body and legs",
@@ -64,15 +97,15 @@ def load(path: Path) -> Skeleton:
     if not _NAME.match(species):
         raise reader.fail(f"{species!r} is not a species name; expected ASCII letters, digits "
                           "and '_' only", top["species"], "species")
-    joints_node = top["joints"]
+    return name, species
+
+
+def _joints(reader: Reader, joints_node: Located) -> _Joints:
+    """The joints list, parents first, `root` first and at the origin."""
     if not isinstance(joints_node.value, list) or not joints_node.value:
         raise reader.fail("expected a list of joints", joints_node, "joints")
-
-    names: list[str] = []
-    parents: list[int] = []
-    offsets: list[tuple[float, ...]] = []
-    rotations: list[tuple[float, ...]] = []
-    tips: dict[int, tuple[float, ...]] = {}
+    joints = _Joints([], [], [], [], {})
+    names = joints.names
     for index, joint_node in enumerate(joints_node.value):
         key = f"joints[{index}]"
         entries = reader.mapping(joint_node, key, _JOINT_KEYS)
@@ -93,49 +126,68 @@ def load(path: Path) -> Skeleton:
                               "expected parents first", parent_node or joint_node, f"{key}.parent")
         names.append(joint_name)
         # The root alone has no parent (checked above); every other's is listed before it.
-        parents.append(-1 if parent_name is None else names.index(parent_name))
-        offsets.append(reader.field(entries.get("offset"), _VECTOR, key, parent=joint_node))
-        rotations.append(reader.field(entries.get("rest_rotation_deg"), _ROTATION, key))
+        joints.parents.append(-1 if parent_name is None else names.index(parent_name))
+        joints.offsets.append(reader.field(entries.get("offset"), _VECTOR, key,
+                                           parent=joint_node))
+        joints.rotations.append(reader.field(entries.get("rest_rotation_deg"), _ROTATION, key))
         if "tip" in entries:
-            tips[index] = reader.field(entries["tip"], _TIP, key)
-
-    if any(offsets[0]):
+            joints.tips[index] = reader.field(entries["tip"], _TIP, key)
+    if any(joints.offsets[0]):
         raise reader.fail("root must sit at the origin; expected [0, 0, 0]",
                           joints_node.value[0], "joints[0].offset")
+    return joints
 
-    def joint_index(node: Located, key: str) -> int:
-        if node.value not in names:
-            raise reader.fail(f"{node.value!r} is not a joint of this template", node, key)
-        return names.index(node.value)
 
-    def chain(node: Located | None, key: str, parent: int | None) -> tuple[int, ...]:
-        if node is None or not isinstance(node.value, list) or not node.value:
-            raise reader.fail("expected a non-empty list of joint names", node or top["body"], key)
-        indices = tuple(joint_index(item, f"{key}[{i}]") for i, item in enumerate(node.value))
-        expected_parent = parent
-        for position, joint in enumerate(indices):
-            if expected_parent is not None and parents[joint] != expected_parent:
-                raise reader.fail(f"{names[joint]!r} is not a child of "
-                                  f"{names[expected_parent]!r}; a chain runs parent to child",
-                                  node.value[position], f"{key}[{position}]")
-            expected_parent = joint
-        return indices
+def _joint_index(reader: Reader, joints: _Joints, node: Located, key: str) -> int:
+    if node.value not in joints.names:
+        raise reader.fail(f"{node.value!r} is not a joint of this template", node, key)
+    return joints.names.index(node.value)
 
+
+def _chain(reader: Reader, joints: _Joints, node: Located | None, key: str, parent: int | None,
+           where: Located) -> tuple[int, ...]:
+    """A chain of joint names, each the child of the one before (the first, of `parent`);
+    `where` locates the error of a chain that is missing."""
+    if node is None or not isinstance(node.value, list) or not node.value:
+        raise reader.fail("expected a non-empty list of joint names", node or where, key)
+    indices = tuple(_joint_index(reader, joints, item, f"{key}[{i}]")
+                    for i, item in enumerate(node.value))
+    expected_parent = parent
+    for position, joint in enumerate(indices):
+        if expected_parent is not None and joints.parents[joint] != expected_parent:
+            raise reader.fail(f"{joints.names[joint]!r} is not a child of "
+                              f"{joints.names[expected_parent]!r}; a chain runs parent to child",
+                              node.value[position], f"{key}[{position}]")
+        expected_parent = joint
+    return indices
+
+
+def _body(reader: Reader, top: dict[str, Located], joints: _Joints
+          ) -> tuple[int, tuple[int, ...], tuple[int, ...], int, tuple[int, ...]]:
+    """The body's parts: pelvis, spine, neck, head and tail (none where the template has none)."""
     body = reader.mapping(top["body"], "body", _BODY_KEYS)
     for key in _BODY_KEYS:
         if key not in body and key not in OPTIONAL_PARTS:
             raise reader.fail("missing", top["body"], f"body.{key}")
-    pelvis = joint_index(body["pelvis"], "body.pelvis")
-    if parents[pelvis] != 0:
+    pelvis = _joint_index(reader, joints, body["pelvis"], "body.pelvis")
+    if joints.parents[pelvis] != 0:
         raise reader.fail("the pelvis must be a child of root", body["pelvis"], "body.pelvis")
-    spine = chain(body["spine"], "body.spine", pelvis)
-    neck = chain(body["neck"], "body.neck", spine[-1])
-    head = joint_index(body["head"], "body.head")
-    if parents[head] != neck[-1]:
+    spine = _chain(reader, joints, body["spine"], "body.spine", pelvis, top["body"])
+    neck = _chain(reader, joints, body["neck"], "body.neck", spine[-1], top["body"])
+    head = _joint_index(reader, joints, body["head"], "body.head")
+    if joints.parents[head] != neck[-1]:
         raise reader.fail("the head must be a child of the last neck joint", body["head"],
                           "body.head")
-    tail = chain(body["tail"], "body.tail", pelvis) if "tail" in body else ()
+    tail = _chain(reader, joints, body["tail"], "body.tail", pelvis, top["body"]) \
+        if "tail" in body else ()
+    return pelvis, spine, neck, head, tail
 
+
+def _legs(reader: Reader, top: dict[str, Located], joints: _Joints, pelvis: int,
+          spine: tuple[int, ...]) -> tuple[list[LegChain], np.ndarray, bool]:
+    """The four legs in LEG_NAMES order, each a list of exactly its roles' joints or a mapping
+    of roles to joints (_tagged_leg); their ground contacts (L, 3) m, in each last joint's
+    frame; and whether every leg is such a list."""
     legs_entries = reader.mapping(top["legs"], "legs", list(LEG_NAMES))
     legs = []
     contacts = np.zeros((len(LEG_NAMES), 3))
@@ -151,44 +203,48 @@ def load(path: Path) -> Skeleton:
         girdle = spine[-1] if is_fore else pelvis
         if isinstance(node.value, dict):
             positional = False
-            indices, contacts[leg_index] = _tagged_leg(reader, node, key, roles, girdle,
-                                                       names, parents, joint_index)
+            indices, contacts[leg_index] = _tagged_leg(
+                reader, node, key, roles, girdle, joints.names, joints.parents,
+                partial(_joint_index, reader, joints))
         else:
-            indices = chain(node, key, girdle)
+            indices = _chain(reader, joints, node, key, girdle, top["body"])
             if len(indices) != len(roles):
                 raise reader.fail(f"has {len(indices)} joints; expected {len(roles)}: "
                                   f"{', '.join(roles)} (or a mapping of roles to joints)",
                                   node, key)
         legs.append(LegChain(leg_name, is_fore, indices))
+    return legs, contacts, positional
 
-    rest_rotations = quat.from_euler_xyz(np.radians(np.array(rotations)))
-    tip_array = np.zeros((len(names), 3))
-    for joint in range(len(names)):
-        children = [child for child, parent in enumerate(parents) if parent == joint]
-        if joint in tips:
-            tip_array[joint] = tips[joint]
+
+def _tips(joints: _Joints) -> np.ndarray:
+    """(J, 3) m where each joint's bone ends, in its own space: the tip given, else its first
+    child's offset, else half its own offset."""
+    tips = np.zeros((len(joints.names), 3))
+    for joint in range(len(joints.names)):
+        children = [child for child, parent in enumerate(joints.parents) if parent == joint]
+        if joint in joints.tips:
+            tips[joint] = joints.tips[joint]
         elif children:
-            tip_array[joint] = offsets[children[0]]
+            tips[joint] = joints.offsets[children[0]]
         else:
-            tip_array[joint] = 0.5 * np.array(offsets[joint])
+            tips[joint] = 0.5 * np.array(joints.offsets[joint])
+    return tips
 
-    skeleton = Skeleton(
-        name=name, species=species, source=str(path), joint_names=tuple(names),
-        parents=frozen(np.array(parents, dtype=np.int64)),
-        rest_translations=frozen(np.array(offsets, dtype=float)),
-        rest_rotations=frozen(rest_rotations), tips=frozen(tip_array),
-        pelvis=pelvis, spine=spine, neck=neck, head=head, tail=tail, legs=tuple(legs))
 
-    driven = {pelvis, *spine, *neck, head, *tail, *(j for leg in legs for j in leg.joints)}
-    try:
-        if positional and not any(any(rotations[joint]) for joint in driven):
-            positions, _ = rest_model_transforms(skeleton)  # the model drives it as it stands
-            for leg in skeleton.legs:
-                check_leg(positions[list(leg.joints)], leg, skeleton.joint_names, np.zeros(3))
-            return skeleton
-        return retargeted(skeleton, contacts)
-    except Unfit as unfit:
-        raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
+def _drivable(skeleton: Skeleton, joints: _Joints, contacts: np.ndarray,
+              positional: bool) -> Skeleton:
+    """The skeleton as it stands, where the model drives it so (every leg exactly its roles,
+    no rest rotation on a joint the model drives), each leg checked; else the canonical
+    skeleton made from its rest pose (rig/retarget.py). Raises Unfit."""
+    legs = skeleton.legs
+    driven = {skeleton.pelvis, *skeleton.spine, *skeleton.neck, skeleton.head, *skeleton.tail,
+              *(j for leg in legs for j in leg.joints)}
+    if positional and not any(any(joints.rotations[joint]) for joint in driven):
+        positions, _ = rest_model_transforms(skeleton)  # the model drives it as it stands
+        for leg in skeleton.legs:
+            check_leg(positions[list(leg.joints)], leg, skeleton.joint_names, np.zeros(3))
+        return skeleton
+    return retargeted(skeleton, contacts)
 
 
 def _tagged_leg(reader: Reader, node: Located, key: str, roles: tuple[str, ...], girdle: int,
