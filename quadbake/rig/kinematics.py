@@ -167,24 +167,42 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
     Returns {joint: (F, 4) local rotation} for every leg joint (leg joints have no rest
     rotation, skeleton.load sees to that), and unreached (F, L) bool.
     """
-    offsets = skeleton.rest_translations
-    legs = skeleton.legs
-    frames = toe_targets.shape[0]
-    rest_positions, rest_rotations = rest_model_transforms(skeleton)
-    size = skeleton_size(skeleton)
-
-    def headed(pitch: np.ndarray, yaw: np.ndarray | None) -> np.ndarray:
-        return quat.about_x(pitch) if yaw is None else quat.multiply(quat.about_y(yaw),
-                                                                     quat.about_x(pitch))
-
-    pastern_world = headed(hoof_pitch, hoof_yaw)
-    hoof_offsets = np.stack([offsets[leg.joint("hoof")] for leg in legs])
+    pastern_world = _headed(hoof_pitch, hoof_yaw)
+    hoof_offsets = np.stack([skeleton.rest_translations[leg.joint("hoof")]
+                             for leg in skeleton.legs])
     fetlock_targets = toe_targets - quat.rotate(pastern_world, hoof_offsets)
     aimed_toes, aimed_pitch, aimed_yaw = blade_aim
-    aimed_fetlocks = aimed_toes - quat.rotate(headed(aimed_pitch, aimed_yaw), hoof_offsets)
-    bend_signs = rest_bend_signs(skeleton)
+    aimed_fetlocks = aimed_toes - quat.rotate(_headed(aimed_pitch, aimed_yaw), hoof_offsets)
+    local, parent_rotations, root_positions, carpus_flex = _leg_roots(
+        skeleton, body_positions, body_rotations, fetlock_targets, aimed_fetlocks, carpus_flex)
+    if hock_extension is None:
+        hock_extension = np.zeros(carpus_flex.shape)
+    root_rotations, bend, reached = _two_segments(
+        skeleton, parent_rotations, root_positions, fetlock_targets, carpus_flex,
+        hock_extension, leg_twist)
+    local.update(_chain_rotations(skeleton, parent_rotations, root_rotations, bend, carpus_flex,
+                                  hock_extension, pastern_world, coffin_flex))
+    return local, ~reached
 
-    # The frame each leg's IK root hangs from, and where the root is.
+
+def _headed(pitch: np.ndarray, yaw: np.ndarray | None) -> np.ndarray:
+    """(..., 4) a pitch (rad) about the lateral axis of a heading `yaw` (rad, left of +Z; none:
+    about X)."""
+    return quat.about_x(pitch) if yaw is None else quat.multiply(quat.about_y(yaw),
+                                                                 quat.about_x(pitch))
+
+
+def _leg_roots(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: np.ndarray,
+               fetlock_targets: np.ndarray, aimed_fetlocks: np.ndarray, carpus_flex: np.ndarray
+               ) -> tuple[dict[int, np.ndarray], np.ndarray, np.ndarray, np.ndarray]:
+    """Where each leg's IK root (humerus or femur) is, (F, L, 3) world m, and the frame it hangs
+    from, (F, L, 4): the hip's, or the shoulder's once the blade has swung (_blade). Returns
+    {scapula: (F, 4) local rotation} of the fore legs, those two, and carpus_flex (F, L) rad
+    lessened where a fore leg would otherwise fall short."""
+    legs = skeleton.legs
+    frames = fetlock_targets.shape[0]
+    rest = rest_model_transforms(skeleton)
+    size = skeleton_size(skeleton)
     parent_rotations = np.empty((frames, len(legs), 4))
     root_positions = np.empty((frames, len(legs), 3))
     # The leg below the blade as it stands, knee straight (straight in stance, and in swing the
@@ -199,65 +217,102 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
             parent_rotations[:, leg_index] = body_rotations[:, skeleton.parents[femur]]
             root_positions[:, leg_index] = body_positions[:, femur]
             continue
-        # The shoulder blade swings about its top so that the shoulder-to-fetlock distance
-        # stays what the leg has at rest, aimed at the blade's aim (the hoof in stance, a
-        # smooth path under the body in swing): the leg below the blade keeps its shape in
-        # stance and the blade takes the stride. Where the swinging hoof would be out of the
-        # leg's reach from the shoulder so placed, the blade turns toward the hoof itself.
         scapula = leg.joint("scapula")
         frame = body_rotations[:, skeleton.parents[scapula]]
         top = body_positions[:, scapula]
-        blade = in_plane(offsets[leg.joint("humerus")])
+        blade = in_plane(skeleton.rest_translations[leg.joint("humerus")])
         if abs(blade) <= NO_BLADE * size:  # a game rig's upper arm hangs from the chest
             local[scapula] = np.broadcast_to(quat.IDENTITY, (frames, 4))
             parent_rotations[:, leg_index], root_positions[:, leg_index] = frame, top
             continue
-        humerus, below = (np.abs(straight_upper[:, leg_index]),
-                          np.abs(straight_lower[:, leg_index]))
-        working = np.abs(straight_upper[:, leg_index] + straight_lower[:, leg_index])
-        # The longest the leg below the blade gets: the elbow all but straight.
-        longest = np.sqrt(humerus ** 2 + below ** 2 + 2.0 * humerus * below * np.cos(MIN_BEND))
-        rest_reach = in_plane(quat.rotate(
-            quat.conjugate(rest_rotations[skeleton.parents[scapula]]),
-            rest_positions[leg.joint("pastern")] - rest_positions[leg.joint("humerus")]))
-
-        def blade_swing(fetlocks: np.ndarray) -> np.ndarray:
-            reach = in_plane(quat.rotate(quat.conjugate(frame), fetlocks - top))
-            return _blade_swing(reach, blade, working, longest, rest_reach, size)
-
-        def shoulder(swing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            world = quat.multiply(frame, quat.about_x(swing))
-            return world, top + quat.rotate(world, offsets[leg.joint("humerus")])
-
-        swing = blade_swing(aimed_fetlocks[:, leg_index])
-        _, aimed_shoulder = shoulder(swing)
-        beyond = np.linalg.norm(fetlock_targets[:, leg_index] - aimed_shoulder, axis=-1) - longest
-        helping = smoothstep((beyond + BLADE_REACH_MARGIN) / (2.0 * BLADE_REACH_MARGIN))
-        if helping.any():
-            swing = swing + helping * wrap(blade_swing(fetlock_targets[:, leg_index]) - swing)
+        swing, parent_rotations[:, leg_index], root_positions[:, leg_index] = _blade(
+            skeleton, leg, frame, top, blade, fetlock_targets[:, leg_index],
+            aimed_fetlocks[:, leg_index], straight_upper[:, leg_index],
+            straight_lower[:, leg_index], rest, size)
         local[scapula] = quat.about_x(swing)
-        parent_rotations[:, leg_index], root_positions[:, leg_index] = shoulder(swing)
         shoulder_reach = np.linalg.norm(fetlock_targets[:, leg_index]
                                         - root_positions[:, leg_index], axis=-1)
         carpus_flex[:, leg_index] = _knee_within_reach(skeleton, leg, carpus_flex[:, leg_index],
                                                        shoulder_reach)
+    return local, parent_rotations, root_positions, carpus_flex
 
+
+def _blade(skeleton: Skeleton, leg, frame: np.ndarray, top: np.ndarray, blade: np.ndarray,
+           fetlocks: np.ndarray, aimed_fetlocks: np.ndarray, straight_upper: np.ndarray,
+           straight_lower: np.ndarray, rest: tuple[np.ndarray, np.ndarray], size: float
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A fore leg's shoulder blade swing (F,) rad, and the shoulder's world rotation (F, 4) and
+    position (F, 3) m. frame (F, 4), top (F, 3): the blade's parent frame and its top, in the
+    world; blade: the blade's in-plane offset (in_plane); fetlocks, aimed_fetlocks (F, 3): the
+    fetlock's target and the blade's aim; straight_upper, straight_lower (F,): the leg below
+    the blade, knee straight (_segments); rest: rest_model_transforms; size: skeleton's size.
+
+    The shoulder blade swings about its top so that the shoulder-to-fetlock distance stays what
+    the leg has at rest, aimed at the blade's aim (the hoof in stance, a smooth path under the
+    body in swing): the leg below the blade keeps its shape in stance and the blade takes the
+    stride. Where the swinging hoof would be out of the leg's reach from the shoulder so placed,
+    the blade turns toward the hoof itself."""
+    offsets = skeleton.rest_translations
+    rest_positions, rest_rotations = rest
+    scapula = leg.joint("scapula")
+    humerus, below = np.abs(straight_upper), np.abs(straight_lower)
+    working = np.abs(straight_upper + straight_lower)
+    # The longest the leg below the blade gets: the elbow all but straight.
+    longest = np.sqrt(humerus ** 2 + below ** 2 + 2.0 * humerus * below * np.cos(MIN_BEND))
+    rest_reach = in_plane(quat.rotate(
+        quat.conjugate(rest_rotations[skeleton.parents[scapula]]),
+        rest_positions[leg.joint("pastern")] - rest_positions[leg.joint("humerus")]))
+
+    def blade_swing(fetlocks: np.ndarray) -> np.ndarray:
+        reach = in_plane(quat.rotate(quat.conjugate(frame), fetlocks - top))
+        return _blade_swing(reach, blade, working, longest, rest_reach, size)
+
+    def shoulder(swing: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        world = quat.multiply(frame, quat.about_x(swing))
+        return world, top + quat.rotate(world, offsets[leg.joint("humerus")])
+
+    swing = blade_swing(aimed_fetlocks)
+    _, aimed_shoulder = shoulder(swing)
+    beyond = np.linalg.norm(fetlocks - aimed_shoulder, axis=-1) - longest
+    helping = smoothstep((beyond + BLADE_REACH_MARGIN) / (2.0 * BLADE_REACH_MARGIN))
+    if helping.any():
+        swing = swing + helping * wrap(blade_swing(fetlocks) - swing)
+    world, position = shoulder(swing)
+    return swing, world, position
+
+
+def _two_segments(skeleton: Skeleton, parent_rotations: np.ndarray, root_positions: np.ndarray,
+                  fetlock_targets: np.ndarray, carpus_flex: np.ndarray,
+                  hock_extension: np.ndarray, leg_twist: np.ndarray | None
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each leg solved as two segments from its IK root to its fetlock target, in the root's
+    frame (twisted by leg_twist (F, L) rad where given): the root's local rotation (F, L, 4),
+    abducted toward the target and swung; the bend (F, L) rad; reached (F, L) bool."""
     twisted = parent_rotations if leg_twist is None else quat.multiply(
         parent_rotations, quat.about_y(leg_twist))
     reach = quat.rotate(quat.conjugate(twisted), fetlock_targets - root_positions)
     abduction = np.arctan2(reach[..., 0], -reach[..., 1])
     target = -np.hypot(reach[..., 0], reach[..., 1]) + 1j * reach[..., 2]
-    if hock_extension is None:
-        hock_extension = np.zeros(carpus_flex.shape)
     upper, lower = _segments(skeleton, carpus_flex, hock_extension)
-    swing, bend, reached = solve_two_segment(upper, lower, target, bend_signs)
-
+    swing, bend, reached = solve_two_segment(upper, lower, target, rest_bend_signs(skeleton))
     root_rotations = quat.multiply(quat.about_z(abduction), quat.about_x(swing))
     if leg_twist is not None:
         root_rotations = quat.multiply(quat.about_y(leg_twist), root_rotations)
+    return root_rotations, bend, reached
+
+
+def _chain_rotations(skeleton: Skeleton, parent_rotations: np.ndarray,
+                     root_rotations: np.ndarray, bend: np.ndarray, carpus_flex: np.ndarray,
+                     hock_extension: np.ndarray, pastern_world: np.ndarray,
+                     coffin_flex: np.ndarray) -> dict[int, np.ndarray]:
+    """{joint: (F, 4) local rotation} of each leg joint from its IK root down: the root's
+    rotation, the bend, the carpus or hock, the cannon; the pastern at its world pitch
+    `pastern_world` (F, L, 4) whatever the leg above did, and the hoof's coffin_flex."""
+    frames = bend.shape[0]
     bend_rotations = quat.about_x(bend)
     identity = np.broadcast_to(quat.IDENTITY, (frames, 4))
-    for leg_index, leg in enumerate(legs):
+    local: dict[int, np.ndarray] = {}
+    for leg_index, leg in enumerate(skeleton.legs):
         if leg.is_fore:
             chain = [(leg.joint("humerus"), root_rotations[:, leg_index]),
                      (leg.joint("radius"), bend_rotations[:, leg_index]),
@@ -277,7 +332,7 @@ def solve_legs(skeleton: Skeleton, body_positions: np.ndarray, body_rotations: n
         local[leg.joint("pastern")] = quat.multiply(quat.conjugate(world),
                                                     pastern_world[:, leg_index])
         local[leg.joint("hoof")] = quat.about_x(coffin_flex[:, leg_index])
-    return local, ~reached
+    return local
 
 
 def _blade_swing(reach: np.ndarray, blade: complex | np.ndarray, working: np.ndarray,
