@@ -12,6 +12,7 @@ targets. Each frame depends only on its own time.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -47,10 +48,65 @@ def trunk_length(skeleton: Skeleton) -> float:
 def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool = True) -> Pose:
     """The travelling pose at `times` (F,) s: each frame depends only on its own time."""
     values = track.values(times)
-    stride_phase = track.stride_phase(times)
     frames, joints = len(times), skeleton.joint_count
     translations = np.broadcast_to(skeleton.rest_translations, (frames, joints, 3)).copy()
     rotations = np.broadcast_to(skeleton.rest_rotations, (frames, joints, 4)).copy()
+    travel = track.travel(times)
+    way = _root(track, travel, translations, rotations)
+    _oscillations(track, skeleton, times, values, translations, rotations)
+    body_yaw = None
+    if way is not None:
+        assert track.path is not None  # a way is where there is a path
+        curvature = procedural.body_curvature(values, trunk_length(skeleton))
+        # On the spot the body has no speed to lean with (its speed is its hooves' round it).
+        leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
+        crest = _crest_drop(skeleton, values, track.path, travel, way.height, way.slope)
+        body_yaw = _on_the_way(skeleton, values, curvature, way.slope, leaning, translations,
+                               rotations, crest)
+    body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
+                                         skeleton.layer_aliases)
+    compose(body_layer, skeleton, translations, rotations)
+    body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
+    targets = _leg_targets(track, skeleton, times, values, travel, way, body_yaw)
+    leg_rotations, unreached = _solved_legs(skeleton, track, body_positions, body_rotations,
+                                            targets)
+    for joint, rotation in leg_rotations.items():
+        rotations[:, joint] = rotation
+    compose(leg_layer, skeleton, translations, rotations)
+    return Pose(translations, quat.normalize(rotations), unreached)
+
+
+class _Way(NamedTuple):
+    """The way under the root (F,) each: its height m, heading rad (left of +Z) and slope rad
+    (uphill +), as path.at gives them."""
+
+    height: np.ndarray
+    heading: np.ndarray
+    slope: np.ndarray
+
+
+def _root(track: Track, travel: np.ndarray, translations: np.ndarray,
+          rotations: np.ndarray) -> _Way | None:
+    """Carry the root `travel` (F,) m along +Z, or along the track's way (turned to its
+    heading), in place on the local (F, J, 3) translations and (F, J, 4) rotations. Returns the
+    way under the root, or None off a path."""
+    path = track.path
+    if path is None:
+        translations[:, 0, 2] += travel
+        return None
+    # The root on the way, heading along it.
+    way_x, way_height, way_z, heading, slope = path.at(travel)
+    translations[:, 0] += np.stack([way_x, way_height, way_z], axis=-1)
+    rotations[:, 0] = quat.multiply(quat.about_y(heading), rotations[:, 0])
+    return _Way(way_height, heading, slope)
+
+
+def _oscillations(track: Track, skeleton: Skeleton, times: np.ndarray, values,
+                  translations: np.ndarray, rotations: np.ndarray) -> None:
+    """The body's oscillations (model/procedural.py, eq. 1, 2, 4) at `times` (F,) s, in place
+    on the local (F, J, 3) translations and (F, J, 4) rotations: the trunk's height, bounce and
+    pitch; the spine's flex, swing and stretch; the neck, the head's nod and the tail."""
+    stride_phase = track.stride_phase(times)
 
     def turn(joint: int, rotation: np.ndarray) -> None:
         rotations[:, joint] = quat.multiply(rotations[:, joint], rotation)
@@ -58,14 +114,6 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     def cycles(harmonic: str) -> np.ndarray:
         return track.cycles(harmonic, times)
 
-    travel = track.travel(times)
-    path = track.path
-    if path is None:
-        translations[:, 0, 2] += travel
-    else:  # the root on the way, heading along it
-        way_x, way_height, way_z, heading, slope = path.at(travel)
-        translations[:, 0] += np.stack([way_x, way_height, way_z], axis=-1)
-        rotations[:, 0] = quat.multiply(quat.about_y(heading), rotations[:, 0])
     pitch = procedural.trunk_pitch(values, cycles("pitches_per_stride"))
     # Pitching about a point `pitch_pivot` of the way from sacrum to withers: the pelvis rises
     # as the nose goes down (positive pitch) by the pivot's distance times the sine. (The
@@ -94,18 +142,34 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
     for joint, yaw in zip(skeleton.tail, tail.T):
         turn(joint, quat.about_y(yaw))
 
-    if path is not None:
-        curvature = procedural.body_curvature(values, trunk_length(skeleton))
-        # On the spot the body has no speed to lean with (its speed is its hooves' round it).
-        leaning = np.zeros(len(times)) if track.pivot else procedural.turn_lean(values)
-        crest = _crest_drop(skeleton, values, path, travel, way_height, slope)
-        body_yaw = _on_the_way(skeleton, values, curvature, slope, leaning, translations,
-                               rotations, crest)
 
-    body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
-                                         skeleton.layer_aliases)
-    compose(body_layer, skeleton, translations, rotations)
-    body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
+@dataclass(frozen=True)
+class _LegTargets:
+    """What the leg IK is asked (rig/kinematics.solve_legs), per frame and leg: toes (F, L, 3)
+    world m; hoof_pitch, coffin_flex, carpus_flex, hock_extension (F, L) rad; blade_aim (the
+    shoulder blades' aim: toes, pitch, yaw); and on a path, each hoof's heading hoof_yaw, the
+    legs' twist at their roots and the ground's slope under each toe (F, L) rad (None off one).
+    """
+
+    toes: np.ndarray
+    hoof_pitch: np.ndarray
+    coffin_flex: np.ndarray
+    carpus_flex: np.ndarray
+    hock_extension: np.ndarray
+    blade_aim: tuple[np.ndarray, np.ndarray, np.ndarray | None]
+    hoof_yaw: np.ndarray | None
+    twist: np.ndarray | None
+    toe_slope: np.ndarray | None
+
+
+def _leg_targets(track: Track, skeleton: Skeleton, times: np.ndarray, values,
+                 travel: np.ndarray, way: _Way | None, body_yaw: np.ndarray | None
+                 ) -> _LegTargets:
+    """The leg cycle's targets at `times` (F,) s (model/procedural.py): planted in the world in
+    stance, arcing in swing, rolled on a rig's soles; on a path, laid on the way and turned to
+    its heading, each leg twisted by as much as its hoof's heading differs from its girdle's
+    (body_yaw (F, J) rad, _on_the_way)."""
+    path = track.path
     rest_positions, _ = rest_model_transforms(skeleton)
     cycle = procedural.leg_cycle(track.events, times)
     is_fore = np.array([leg.is_fore for leg in skeleton.legs])
@@ -117,8 +181,9 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
         toes = _on_soles(skeleton, toes, hoof_pitch + coffin_flex, None, pitched=True)
     aimed_toes, aimed_pitch = procedural.blade_aim(
         values, cycle, rest_toes, skeleton.rest_translations[0, 2] + travel, toes, hoof_pitch)
-    hoof_yaw = aimed_yaw = twist = None
+    hoof_yaw = aimed_yaw = twist = toe_slope = None
     if path is not None:
+        assert way is not None and body_yaw is not None  # both come with a path
         # The straight way's hooves laid on the path: each keeps its spot, turned to the way's
         # heading there and flat on its slope; each leg turns about its own length at the hip
         # or shoulder by as much as its hoof's heading differs from its girdle's.
@@ -133,16 +198,30 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
                 pitched=True)
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
-        twist = wrap(hoof_yaw - heading[:, None] - body_yaw[:, girdles])
+        twist = wrap(hoof_yaw - way.heading[:, None] - body_yaw[:, girdles])
+    return _LegTargets(toes, hoof_pitch, coffin_flex,
+                       procedural.carpus_flex(values, cycle, is_fore),
+                       procedural.hock_extension(values, cycle, is_fore),
+                       (aimed_toes, aimed_pitch, aimed_yaw), hoof_yaw, twist, toe_slope)
+
+
+def _solved_legs(skeleton: Skeleton, track: Track, body_positions: np.ndarray,
+                 body_rotations: np.ndarray, targets: _LegTargets
+                 ) -> tuple[dict[int, np.ndarray], np.ndarray]:
+    """The legs solved to their targets (rig/kinematics.solve_legs): {joint: (F, 4) local
+    rotation} and unreached (F, L) bool. A rig's 2-bone legs are solved ROLL_SOLVES times more,
+    each time their feet rolled on their soles as the last solve turned them."""
+    path = track.path
+    hoof_yaw = targets.hoof_yaw
+
     def solved(toes: np.ndarray) -> tuple[dict[int, np.ndarray], np.ndarray]:
         return solve_legs(
-            skeleton, body_positions, body_rotations, toe_targets=toes, hoof_pitch=hoof_pitch,
-            blade_aim=(aimed_toes, aimed_pitch, aimed_yaw),
-            carpus_flex=procedural.carpus_flex(values, cycle, is_fore),
-            coffin_flex=coffin_flex, hoof_yaw=hoof_yaw, leg_twist=twist,
-            hock_extension=procedural.hock_extension(values, cycle, is_fore))
+            skeleton, body_positions, body_rotations, toe_targets=toes,
+            hoof_pitch=targets.hoof_pitch, blade_aim=targets.blade_aim,
+            carpus_flex=targets.carpus_flex, coffin_flex=targets.coffin_flex,
+            hoof_yaw=hoof_yaw, leg_twist=targets.twist, hock_extension=targets.hock_extension)
 
-    leg_rotations, unreached = solved(toes)
+    leg_rotations, unreached = solved(targets.toes)
     rolling = skeleton.soles is not None and any(leg.two_bone for leg in skeleton.legs)
     for _ in range(ROLL_SOLVES if rolling else 0):
         # A 2-bone leg's foot turns with its lower bone, which the solve sets: rolled as far as
@@ -152,17 +231,16 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
             _world_turn(skeleton, body_rotations, leg_rotations, leg.joint(foot_carrier(leg)))
             for leg in skeleton.legs], axis=1)
         if path is not None and hoof_yaw is not None:  # relative to the ground under the foot
-            turns = quat.multiply(quat.about_x(toe_slope), quat.multiply(
+            assert targets.toe_slope is not None
+            turns = quat.multiply(quat.about_x(targets.toe_slope), quat.multiply(
                 quat.conjugate(quat.about_y(hoof_yaw)), turns))
-        rolled_toes = _on_soles(skeleton, toes, pitch_of(turns), hoof_yaw, pitched=False)
+        rolled_toes = _on_soles(skeleton, targets.toes, pitch_of(turns), hoof_yaw,
+                                pitched=False)
         if path is not None:
             rolled_toes = _above_ground(skeleton, rolled_toes, world_turns, path.ground(),
                                         pitched=False)
         leg_rotations, unreached = solved(rolled_toes)
-    for joint, rotation in leg_rotations.items():
-        rotations[:, joint] = rotation
-    compose(leg_layer, skeleton, translations, rotations)
-    return Pose(translations, quat.normalize(rotations), unreached)
+    return leg_rotations, unreached
 
 
 # Solves of a rig with 2-bone legs after its first, each rolling the feet as the last turned
