@@ -67,7 +67,8 @@ def pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool =
                                          skeleton.layer_aliases)
     compose(body_layer, skeleton, translations, rotations)
     body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
-    targets = _leg_targets(track, skeleton, times, values, travel, way, body_yaw)
+    targets = _leg_targets(track, skeleton, times, values, travel, way, body_yaw,
+                           body_rotations)
     leg_rotations, unreached = _solved_legs(skeleton, track, body_positions, body_rotations,
                                             targets)
     for joint, rotation in leg_rotations.items():
@@ -163,12 +164,13 @@ class _LegTargets:
 
 
 def _leg_targets(track: Track, skeleton: Skeleton, times: np.ndarray, values,
-                 travel: np.ndarray, way: _Way | None, body_yaw: np.ndarray | None
-                 ) -> _LegTargets:
+                 travel: np.ndarray, way: _Way | None, body_yaw: np.ndarray | None,
+                 body_rotations: np.ndarray) -> _LegTargets:
     """The leg cycle's targets at `times` (F,) s (model/procedural.py): planted in the world in
     stance, arcing in swing, rolled on a rig's soles; on a path, laid on the way and turned to
     its heading, each leg twisted by as much as its hoof's heading differs from its girdle's
-    (body_yaw (F, J) rad, _on_the_way)."""
+    (body_yaw (F, J) rad, _on_the_way); on a straight way, a 2-bone leg twisted to hinge
+    across it (_two_bone_twist, from the body's world rotations (F, J, 4))."""
     path = track.path
     rest_positions, _ = rest_model_transforms(skeleton)
     cycle = procedural.leg_cycle(track.events, times)
@@ -199,10 +201,27 @@ def _leg_targets(track: Track, skeleton: Skeleton, times: np.ndarray, values,
         girdles = [skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
                    for leg in skeleton.legs]
         twist = wrap(hoof_yaw - way.heading[:, None] - body_yaw[:, girdles])
+    elif any(leg.two_bone for leg in skeleton.legs):
+        twist = _two_bone_twist(skeleton, body_rotations)
     return _LegTargets(toes, hoof_pitch, coffin_flex,
                        procedural.carpus_flex(values, cycle, is_fore),
                        procedural.hock_extension(values, cycle, is_fore),
                        (aimed_toes, aimed_pitch, aimed_yaw), hoof_yaw, twist, toe_slope)
+
+
+def _two_bone_twist(skeleton: Skeleton, body_rotations: np.ndarray) -> np.ndarray:
+    """(F, L) rad: on a straight way, how far each 2-bone leg turns about its girdle's vertical
+    axis to hinge across the way (0 for the other legs). Its foot rides on its lower bone, so
+    without the turn it yaws with the trunk's swing and a planted foot twists on the ground (a
+    toy's walk: 2 degrees a stance, 1.1 mm at a vertex 3 cm behind the contact). Longer legs
+    set their foot's heading at the pastern."""
+    twist = np.zeros((len(body_rotations), len(skeleton.legs)))
+    for index, leg in enumerate(skeleton.legs):
+        if leg.two_bone:
+            girdle = skeleton.parents[leg.joint("scapula" if leg.is_fore else "femur")]
+            forward = quat.rotate(body_rotations[:, girdle], np.array([0.0, 0.0, 1.0]))
+            twist[:, index] = -np.arctan2(forward[:, 0], forward[:, 2])
+    return twist
 
 
 def _solved_legs(skeleton: Skeleton, track: Track, body_positions: np.ndarray,
