@@ -80,65 +80,111 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
     leg reaches down by that much); None: every contact on the ground. soles: per leg the
     points of its foot's mesh near the ground (Skeleton.soles), for the canonical skeleton."""
     positions, rotations = rest_model_transforms(rig)
-    names, parents, offsets = ["root"], [-1], [positions[0] - positions[0]]
-    own = np.full(rig.joint_count, -1)
-    own[0] = 0
-    at: list[np.ndarray] = [positions[0]]
+    built = _Built(positions[0], rig.joint_count)
+    pelvis, spine, neck, head, tail = _canonical_body(built, rig, positions)
+    grounds = np.zeros(len(rig.legs)) if heights is None else np.asarray(heights, float)
+    legs = [_canonical_leg(built, rig, leg, contact, ground, spine[-1] if leg.is_fore else pelvis,
+                           positions, rotations, in_plane, heights is not None)
+            for leg, contact, ground in zip(rig.legs, contacts, grounds)]
+    canonical_of = _canonical_of(rig, legs, built.own, in_plane)
+    rotation_from, position_from = _carried_from(rig, legs, canonical_of)
+    tips = np.zeros((len(built.names), 3))
+    tips[head] = quat.rotate(rotations[rig.head], rig.tips[rig.head])
+    canonical = Skeleton(
+        name=rig.name, species=rig.species, source=rig.source, joint_names=tuple(built.names),
+        parents=frozen(np.array(built.parents, dtype=np.int64)),
+        rest_translations=frozen(np.array(built.offsets, dtype=float)),
+        rest_rotations=frozen(np.tile(quat.IDENTITY, (len(built.names), 1))),
+        tips=frozen(tips), pelvis=pelvis, spine=spine, neck=neck, head=head, tail=tail,
+        legs=tuple(legs), layer_aliases=_aliases(rig, canonical_of, rotations), soles=soles)
+    return Retargeted(**{field: getattr(rig, field) for field in rig.__dataclass_fields__},
+                      canonical=canonical, rotation_from=frozen(rotation_from),
+                      position_from=frozen(position_from))
 
-    def add(name: str, parent: int, point: np.ndarray, joint: int | None) -> int:
-        names.append(name)
-        parents.append(parent)
-        offsets.append(point - at[parent])
-        at.append(point)
-        if joint is not None and own[joint] < 0:
-            own[joint] = len(names) - 1
-        return len(names) - 1
 
-    pelvis = add("pelvis", 0, positions[rig.pelvis], rig.pelvis)
+class _Built:
+    """The canonical skeleton as it is built, joint by joint from `root` (at `origin`, model
+    space m): its names, parents, offsets and model positions; `own` (J,): the canonical joint
+    that stands for each of the template's J joints (-1: none yet)."""
+
+    def __init__(self, origin: np.ndarray, joint_count: int):
+        self.names, self.parents = ["root"], [-1]
+        self.offsets: list[np.ndarray] = [origin - origin]
+        self.at: list[np.ndarray] = [origin]
+        self.own = np.full(joint_count, -1)
+        self.own[0] = 0
+
+    def add(self, name: str, parent: int, point: np.ndarray, joint: int | None) -> int:
+        """A joint `name` at `point` below `parent`, standing for the template's `joint`
+        (where none does yet); returns its index."""
+        self.names.append(name)
+        self.parents.append(parent)
+        self.offsets.append(point - self.at[parent])
+        self.at.append(point)
+        if joint is not None and self.own[joint] < 0:
+            self.own[joint] = len(self.names) - 1
+        return len(self.names) - 1
+
+
+def _canonical_body(built: _Built, rig: Skeleton, positions: np.ndarray
+                    ) -> tuple[int, tuple[int, ...], tuple[int, ...], int, tuple[int, ...]]:
+    """The canonical pelvis, spine (its last joint the chest), neck, head and tail, each at its
+    template joint's rest position (J, 3) m."""
+    pelvis = built.add("pelvis", 0, positions[rig.pelvis], rig.pelvis)
     spine, previous = [], pelvis
     for index, joint in enumerate(rig.spine):
         name = "chest" if index == len(rig.spine) - 1 else f"spine_{index + 1}"
-        previous = add(name, previous, positions[joint], joint)
+        previous = built.add(name, previous, positions[joint], joint)
         spine.append(previous)
     neck = []
     for index, joint in enumerate(rig.neck):
-        previous = add(f"neck_{index + 1}", previous, positions[joint], joint)
+        previous = built.add(f"neck_{index + 1}", previous, positions[joint], joint)
         neck.append(previous)
-    head = add("head", previous, positions[rig.head], rig.head)
+    head = built.add("head", previous, positions[rig.head], rig.head)
     tail, previous = [], pelvis
     for index, joint in enumerate(rig.tail):
-        previous = add(f"tail_{index + 1}", previous, positions[joint], joint)
+        previous = built.add(f"tail_{index + 1}", previous, positions[joint], joint)
         tail.append(previous)
-    legs = []
-    grounds = np.zeros(len(rig.legs)) if heights is None else np.asarray(heights, float)
-    for leg, contact, ground in zip(rig.legs, contacts, grounds):
-        roles = FORE_CHAIN if leg.is_fore else HIND_CHAIN
-        side = "l" if leg.name.endswith("left") else "r"
-        prefix = "front" if leg.is_fore else "hind"
-        previous = spine[-1] if leg.is_fore else pelvis
-        chain = []
-        plane = positions[leg.joints[1 if leg.is_fore else 0], 0]
-        # A 2-bone leg's roles below its knee stand at its contact: the lower bone is solved.
-        at_contact = roles.index("carpus" if leg.is_fore else "hock") if leg.two_bone \
-            else roles.index("hoof")
-        for position, (role, joint) in enumerate(zip(roles, leg.joints)):
-            on_ground = position >= at_contact
-            if on_ground:  # the contact, on the last joint
-                point = positions[joint] + quat.rotate(rotations[joint], np.asarray(contact))
-            else:
-                point = positions[joint].copy()
-            if not in_plane and position > (1 if leg.is_fore else 0):
-                point[0] = plane
-            if on_ground and heights is not None:  # a file's float32 leaves it off by 1e-7
-                point[1] = ground
-            previous = add(f"{prefix}_{role}_{side}", previous, point,
-                           None if on_ground or not in_plane else joint)
-            chain.append(previous)
-        legs.append(LegChain(leg.name, leg.is_fore, tuple(chain), leg.two_bone))
-        check_leg(np.array(at)[list(chain)], leg, rig.joint_names, contact, ground)
+    return pelvis, tuple(spine), tuple(neck), head, tuple(tail)
 
-    rotation_from = np.zeros(rig.joint_count, dtype=np.int64)
-    position_from = np.zeros(rig.joint_count, dtype=np.int64)
+
+def _canonical_leg(built: _Built, rig: Skeleton, leg: LegChain, contact: np.ndarray,
+                   ground: float, girdle: int, positions: np.ndarray, rotations: np.ndarray,
+                   in_plane: bool, levelled: bool) -> LegChain:
+    """A leg's canonical chain below its `girdle`, a joint per role, checked (check_leg): each
+    at its template joint, those at and below the contact at the ground contact (`contact` m
+    in the last joint's frame; `ground` m its height, where `levelled`). Without `in_plane`,
+    the joints below the IK root are moved into the root's sagittal plane."""
+    roles = FORE_CHAIN if leg.is_fore else HIND_CHAIN
+    side = "l" if leg.name.endswith("left") else "r"
+    prefix = "front" if leg.is_fore else "hind"
+    previous = girdle
+    chain = []
+    plane = positions[leg.joints[1 if leg.is_fore else 0], 0]
+    # A 2-bone leg's roles below its knee stand at its contact: the lower bone is solved.
+    at_contact = roles.index("carpus" if leg.is_fore else "hock") if leg.two_bone \
+        else roles.index("hoof")
+    for position, (role, joint) in enumerate(zip(roles, leg.joints)):
+        on_ground = position >= at_contact
+        if on_ground:  # the contact, on the last joint
+            point = positions[joint] + quat.rotate(rotations[joint], np.asarray(contact))
+        else:
+            point = positions[joint].copy()
+        if not in_plane and position > (1 if leg.is_fore else 0):
+            point[0] = plane
+        if on_ground and levelled:  # a file's float32 leaves it off by 1e-7
+            point[1] = ground
+        previous = built.add(f"{prefix}_{role}_{side}", previous, point,
+                             None if on_ground or not in_plane else joint)
+        chain.append(previous)
+    check_leg(np.array(built.at)[list(chain)], leg, rig.joint_names, contact, ground)
+    return LegChain(leg.name, leg.is_fore, tuple(chain), leg.two_bone)
+
+
+def _canonical_of(rig: Skeleton, legs: list[LegChain], own: np.ndarray,
+                  in_plane: bool) -> dict[int, int]:
+    """The canonical joint each driven template joint turns with: its own (`own`), a leg's
+    joints their roles' (without `in_plane`), and a leg's last joint the contact's joint."""
     canonical_of = {joint: int(own[joint]) for joint in range(rig.joint_count) if own[joint] >= 0}
     for leg, chain in zip(rig.legs, legs):
         if not in_plane:
@@ -148,6 +194,16 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         # in the knee's lower bone, turns with and stands on the bone's own joint).
         last = "radius" if leg.is_fore else "tibia"
         canonical_of[leg.joint("hoof")] = chain.joint(last if leg.two_bone else "hoof")
+    return canonical_of
+
+
+def _carried_from(rig: Skeleton, legs: list[LegChain], canonical_of: dict[int, int]
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """Retargeted.rotation_from and position_from (J,): each template joint's canonical joint,
+    or its parent's; a leg's last joint keeps its offset from the pastern (or the knee's lower
+    bone)."""
+    rotation_from = np.zeros(rig.joint_count, dtype=np.int64)
+    position_from = np.zeros(rig.joint_count, dtype=np.int64)
     riding = {leg.joint("hoof"): chain.joint(("radius" if leg.is_fore else "tibia")
                                              if leg.two_bone else "pastern")
               for leg, chain in zip(rig.legs, legs)}
@@ -155,6 +211,14 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
         carried = int(rotation_from[parent]) if parent >= 0 else 0
         rotation_from[joint] = canonical_of.get(joint, carried)
         position_from[joint] = riding.get(joint, rotation_from[joint])
+    return rotation_from, position_from
+
+
+def _aliases(rig: Skeleton, canonical_of: dict[int, int], rotations: np.ndarray
+             ) -> dict[str, Alias]:
+    """Each template joint by name as the animator's layer may name it (rig/compose.py): its
+    canonical joint (None where the model drives none), its rest orientation and its parent's
+    in model space (J, 4), and the driven joint it rides on where it carries driven joints."""
     carries = np.zeros(rig.joint_count, dtype=bool)  # has a driven joint below it
     for joint in range(rig.joint_count - 1, 0, -1):
         if joint in canonical_of or carries[joint]:
@@ -170,19 +234,7 @@ def retargeted(rig: Skeleton, contacts: np.ndarray, in_plane: bool = True,
             rides_on = rig.joint_names[above]
         aliases[name] = Alias(canonical_of.get(joint), rotations[joint],
                               rotations[parent] if parent >= 0 else quat.IDENTITY, rides_on)
-    head_tip = quat.rotate(rotations[rig.head], rig.tips[rig.head])
-    tips = np.zeros((len(names), 3))
-    tips[head] = head_tip
-    canonical = Skeleton(
-        name=rig.name, species=rig.species, source=rig.source, joint_names=tuple(names),
-        parents=frozen(np.array(parents, dtype=np.int64)),
-        rest_translations=frozen(np.array(offsets, dtype=float)),
-        rest_rotations=frozen(np.tile(quat.IDENTITY, (len(names), 1))), tips=frozen(tips),
-        pelvis=pelvis, spine=tuple(spine), neck=tuple(neck), head=head, tail=tuple(tail),
-        legs=tuple(legs), layer_aliases=aliases, soles=soles)
-    return Retargeted(**{field: getattr(rig, field) for field in rig.__dataclass_fields__},
-                      canonical=canonical, rotation_from=frozen(rotation_from),
-                      position_from=frozen(position_from))
+    return aliases
 
 
 def check_leg(points: np.ndarray, leg: LegChain, names: tuple[str, ...],
