@@ -197,24 +197,57 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
     problem is a QuadbakeError naming the file (and the map's line and key)."""
     from ..formats.gltf import accessor_values
     read = _read(path)
-    document, blob, skin, joints = read.document, read.blob, read.skin, read.joints
-    names, parents, local = read.names, read.parents, read.local
-    model_positions, model_rotations = read.model_positions, read.model_rotations
-    turn, move = read.turn, read.move
     found = _map(path, map_path, read)
     unit = _unit(units, found)
     found = _with_species(found, read, path, unit)
-    parts, contact, species, reader = found.parts, found.contact, found.species, found.reader
+    parts, contact = found.parts, found.contact
     scale = read.scale * UNITS[unit]
-    index = {name: names.index(name) for name in names}
-    world = scale * quat.rotate(turn, model_positions) + move
+    index = {name: read.names.index(name) for name in read.names}
+    turn, placed, placed_rotations = _facing(read, parts, index, scale)
+    legs = _legs(path, parts, index, placed, read.names, found.reader)
+    vertices = _rest_vertices(read.document, read.blob, read.skin, read.joints, placed,
+                              placed_rotations, scale, path, accessor_values)
+    contacts_placed, ground, hips = _standing(path, legs, contact, placed, placed_rotations,
+                                              vertices, read)
+    notes = _size_notes(path, hips, unit, units is not None or found.units is not None)
+    origin = np.array([placed[index[parts["pelvis"]], 0], ground, 0.0])
+    placed = placed - origin
+    contacts_placed = contacts_placed - origin
+    shift = -origin  # the armature's own translation stays on its node in the file
+    rig, contacts = _placed_rig(path, found.species, read, parts, index, legs, placed,
+                                placed_rotations, scale, contacts_placed)
+    feet = tuple(_foot(leg, vertices, read.skin, read.joints, read.parents) for leg in legs)
+    soles = None if not isinstance(contact, str) else tuple(
+        sole_of(_sole(foot, point + origin, hips)) for foot, point in zip(feet, contacts_placed))
+    # The feet in the placed skeleton's model space, where its clips put them.
+    feet = tuple(replace(foot, rest=frozen(foot.rest - origin)) for foot in feet)
+    try:
+        skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1],
+                              soles=soles)
+    except Unfit as unfit:
+        raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
+    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + read.joints), scale, turn,
+                                              shift, notes), feet=feet)
+
+
+def _facing(read: _Read, parts: dict, index: dict[str, int], scale: float
+            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The rig turned about +Y to face +Z (its pelvis to its head): the turn from the
+    armature's model space (4,), and the joints' rest positions (J, 3) m and rotations (J, 4)
+    so turned and scaled."""
+    world = scale * quat.rotate(read.turn, read.model_positions) + read.move
     pelvis, head = index[parts["pelvis"]], index[parts["head"]]
     facing = world[head] - world[pelvis]
     face = quat.about_y(-math.atan2(facing[0], facing[2]))
-    turn = quat.multiply(face, turn)
-    placed = scale * quat.rotate(turn, model_positions)
-    placed_rotations = quat.multiply(turn, model_rotations)
+    turn = quat.multiply(face, read.turn)
+    placed = scale * quat.rotate(turn, read.model_positions)
+    placed_rotations = quat.multiply(turn, read.model_rotations)
+    return turn, placed, placed_rotations
 
+
+def _legs(path: Path, parts: dict, index: dict[str, int], placed: np.ndarray,
+          names: list[str], reader) -> list[LegChain]:
+    """Each leg of the map (LEG_NAMES order) as the chain of its roles (_roles)."""
     legs = []
     for leg_name in LEG_NAMES:
         chain = [index[name] for name in parts["legs"][leg_name]]
@@ -225,10 +258,17 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
                 raise
             # A rig read without a map: the error is the rig file's.
             raise QuadbakeError(error.message, file=str(path), key=error.key) from None
-    vertices = _rest_vertices(document, blob, skin, joints, placed, placed_rotations, scale,
-                              path, accessor_values)
+    return legs
+
+
+def _standing(path: Path, legs: list[LegChain], contact, placed: np.ndarray,
+              placed_rotations: np.ndarray, vertices: _Vertices, read: _Read
+              ) -> tuple[np.ndarray, float, float]:
+    """Each leg's ground contact (L, 3) m as placed, the ground's height (the lowest contact)
+    and the hip height above it; a rig not standing on its four feet at rest is an error."""
     contacts_placed = np.array([_contact_point(
-        leg, contact, placed, placed_rotations, vertices, skin, joints, path) for leg in legs])
+        leg, contact, placed, placed_rotations, vertices, read.skin, read.joints, path)
+        for leg in legs])
     # The ground at the lowest contact: the others keep their heights above it (Rigify's hind
     # soles stand 3 mm above the fore ones at rest), and the legs reach down to it in stance.
     ground = float(contacts_placed[:, 1].min())
@@ -239,13 +279,15 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
                             f"{abs(contacts_placed[LEG_NAMES.index(worst), 1] - ground):.3g} m "
                             "above the lowest; expected the rig standing on its four feet in "
                             "its rest pose", file=str(path))
-    notes = _size_notes(path, hips, unit, units is not None or found.units is not None)
-    origin = np.array([placed[pelvis, 0], ground, 0.0])
-    placed = placed - origin
-    contacts_placed = contacts_placed - origin
-    shift = -origin  # the armature's own translation stays on its node in the file
+    return contacts_placed, ground, hips
 
-    # The placed rig: a root of its own at the origin, the rig's joints below it.
+
+def _placed_rig(path: Path, species: str, read: _Read, parts: dict, index: dict[str, int],
+                legs: list[LegChain], placed: np.ndarray, placed_rotations: np.ndarray,
+                scale: float, contacts_placed: np.ndarray) -> tuple[Skeleton, np.ndarray]:
+    """The placed rig as a Skeleton: a root of its own at the origin, the rig's joints below
+    it; and each leg's contact (L, 3) m in its last joint's frame."""
+    joints, parents, local = read.joints, read.parents, read.local
     count = len(joints) + 1
     offsets, rests = np.zeros((count, 3)), np.tile(quat.IDENTITY, (count, 1))
     all_parents = [-1] + [parent + 1 if parent >= 0 else 0 for parent in parents]
@@ -267,24 +309,13 @@ def load(path: Path, map_path: Path | None = None, units: str | None = None) -> 
     tips[[leg.joints[-1] for leg in shifted]] = contacts
     rig = Skeleton(
         name=path.stem, species=species, source=str(path),
-        joint_names=tuple([ROOT_NAME] + names), parents=frozen(np.array(all_parents)),
+        joint_names=tuple([ROOT_NAME] + read.names), parents=frozen(np.array(all_parents)),
         rest_translations=frozen(offsets), rest_rotations=frozen(quat.normalize(rests)),
-        tips=frozen(tips), pelvis=pelvis + 1,
+        tips=frozen(tips), pelvis=index[parts["pelvis"]] + 1,
         spine=tuple(index[name] + 1 for name in parts["spine"]),
-        neck=tuple(index[name] + 1 for name in parts["neck"]), head=head + 1,
+        neck=tuple(index[name] + 1 for name in parts["neck"]), head=index[parts["head"]] + 1,
         tail=tuple(index[name] + 1 for name in parts.get("tail") or ()), legs=tuple(shifted))
-    feet = tuple(_foot(leg, vertices, skin, joints, parents) for leg in legs)
-    soles = None if not isinstance(contact, str) else tuple(
-        sole_of(_sole(foot, point + origin, hips)) for foot, point in zip(feet, contacts_placed))
-    # The feet in the placed skeleton's model space, where its clips put them.
-    feet = tuple(replace(foot, rest=frozen(foot.rest - origin)) for foot in feet)
-    try:
-        skeleton = retargeted(rig, contacts, in_plane=False, heights=contacts_placed[:, 1],
-                              soles=soles)
-    except Unfit as unfit:
-        raise QuadbakeError(unfit.message, file=str(path), key=unfit.key) from None
-    return replace(skeleton, rig_file=UserRig(path, tuple([-1] + joints), scale, turn, shift,
-                                              notes), feet=feet)
+    return rig, contacts
 
 
 # A hip higher than this (m) or lower, once the file's nodes scale it, is almost certainly in
