@@ -20,8 +20,8 @@ LAYERS is the one place the order is written. Why it runs so:
 - pipeline: a gait, a skeleton and settings baked into a clip (and measured by analysis).
 - batch: many gaits into many files, over processes.
 - api: the Python API (quadbake/__init__.py and api.py).
-- top: what is built on the API: the preset tables and pictures of the docs (showcase/)
-  and the command line.
+- top: what is built on the API: the preset tables and pictures of the docs (showcase/),
+  the local studio server (studio/, on its way from another branch) and the command line.
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ LAYERS = (
     ("pipeline", ("pipeline",)),
     ("batch", ("batch", "parallel")),
     ("api", ("api", "quadbake")),
-    ("top", ("showcase", "cli", "__main__")),
+    ("top", ("showcase", "studio", "cli", "__main__")),
 )
 
 
