@@ -81,7 +81,7 @@ docs: $(BIN)/quadbake
 # '.[dev]'), the viewer page of each preset in headless chromium, docs/img/view_<gait>.png, and
 # each game rig of the tests baked and rendered by Blender, docs/img/rig_<kind>.png.
 figures: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
-	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
+	$(BIN)/python -m quadbake.showcase.figures docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img
 	$(BIN)/python tests/tools/rig_figures.py docs/img
 

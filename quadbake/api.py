@@ -211,7 +211,7 @@ def view(gltf_file: str | os.PathLike, output: str | os.PathLike) -> Path:
     Path
         The page written.
     """
-    from .export import html
+    from .formats import html
     from .files import check_folder
     source, path = Path(gltf_file), Path(output)
     resources.check_name(os.fspath(gltf_file), "gltf_file")
