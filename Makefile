@@ -37,8 +37,9 @@ chromium:
 
 # Regenerates the three.js the viewer page embeds (quadbake/viewer/three.min.js and its licence)
 # from the pinned npm packages of tests/tools: three's core, GLTFLoader and OrbitControls
-# (tests/tools/three_bundle.js), bundled by esbuild (a test checks the shipped files equal what
-# this makes).
+# (tests/tools/three_bundle.js), bundled by esbuild, and the lil-gui of quadbake studio's panel
+# from three's examples (tests/tools/gui_bundle.js: quadbake/viewer/lil-gui.min.js). A test
+# checks the shipped files equal what this makes.
 viewer: $(VALIDATOR)
 	node tests/tools/bundle_three.mjs quadbake/viewer
 

@@ -73,9 +73,18 @@ def test_the_shipped_three_is_what_the_pinned_npm_package_bundles(tmp_path):
     installed = json.loads((TOOLS / "node_modules" / "three" / "package.json").read_text())
     assert installed["version"] == pinned["three"]
     subprocess.run([node, str(TOOLS / "bundle_three.mjs"), str(tmp_path)], check=True)
-    for name in ("three.min.js", "three.LICENSE"):
+    for name in ("three.min.js", "three.LICENSE", "lil-gui.min.js"):
         assert (tmp_path / name).read_bytes() == (VIEWER / name).read_bytes(), \
             f"quadbake/viewer/{name} is stale: run `make viewer`"
+
+
+def test_the_shipped_lil_gui_names_its_version_and_licence():
+    """quadbake studio's panel: lil-gui as three's examples ship it, an IIFE (its first line
+    says which and under what licence; the bundle test above checks the bytes)."""
+    text = (VIEWER / "lil-gui.min.js").read_text(encoding="utf-8")
+    first = text.split("\n", 1)[0]
+    assert first.startswith("// lil-gui 0.") and "MIT licence" in first and "Brower" in first
+    assert "var QUADBAKE_GUI=" in text and "</script" not in text.lower()
 
 
 def test_a_rigs_page_points_at_its_own_hoof_nodes(tmp_path):
