@@ -40,9 +40,7 @@ def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
     follow: the glTF node indices the camera may follow, by preference (each clip follows the
     first that travels in it); start: the animation the page opens on."""
     parts = _parts()
-    data = {"title": title, "follow": list(follow), "start": int(start),
-            "contacts": {leg: {"node": node, "offset": [float(v) for v in offset]}
-                         for leg, (node, offset) in contacts.items()}}
+    data = page_data(title, contacts, follow, start)
     # In a <script> element only "</" could end it early: JSON may spell it "<\/".
     page_json = json.dumps(data, sort_keys=True).replace("</", "<\\/")
     for name in ("three", "viewer"):
@@ -59,6 +57,15 @@ def page(gltf: bytes, title: str, contacts: dict[str, tuple[int, list[float]]],
                   parts["template"])
 
 
+def page_data(title: str, contacts: dict[str, tuple[int, list[float]]], follow: list[int],
+              start: int = 0) -> dict:
+    """What the viewer script is told beside the glTF (the page's JSON; the studio sends it
+    with each bake): see `page`."""
+    return {"title": title, "follow": list(follow), "start": int(start),
+            "contacts": {leg: {"node": node, "offset": [float(v) for v in offset]}
+                         for leg, (node, offset) in contacts.items()}}
+
+
 def _escape(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace(
         "--", "&#45;&#45;")
@@ -71,6 +78,20 @@ def _write_page(path: Path, text: str) -> None:
 def write(path: Path, skeleton, clips, format_name: str = "html", options=None) -> None:
     """A bake's page: the .glb of gltf.write, its contacts the skeleton's hoof or paw joints,
     the camera following its root (or its pelvis, where that carries the travel)."""
+    glb, title, contacts, follow, start = _baked(skeleton, clips)
+    _write_page(path, page(glb, title, contacts, follow, start))
+
+
+def baked_page(skeleton, clips) -> tuple[bytes, dict]:
+    """The glb of a bake and the page's JSON for it (page_data), as the page of `write` (or,
+    for a user's rig, of `write_onto`) holds them: what the studio sends the page."""
+    glb, title, contacts, follow, start = _baked(skeleton, clips)
+    return glb, page_data(title, contacts, follow, start)
+
+
+def _baked(skeleton, clips) -> tuple[bytes, str, dict, list[int], int]:
+    if getattr(skeleton, "rig_file", None) is not None:
+        return _onto(skeleton, clips)
     from . import gltf
     document, parts, length = gltf.build(skeleton, clips)
     nodes = {node["name"]: index for index, node in enumerate(document["nodes"])}
@@ -80,12 +101,17 @@ def write(path: Path, skeleton, clips, format_name: str = "html", options=None) 
     title = f"{', '.join(clip.name for clip in clips)} ({skeleton.name}), quadbake"
     # The root carries the travel; with --root-motion pelvis, the pelvis does.
     follow = [joint[skeleton.joint_names[0]], joint[skeleton.joint_names[skeleton.pelvis]]]
-    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts, follow))
+    return gltf.glb_bytes(document, parts, length), title, contacts, follow, 0
 
 
 def write_onto(path: Path, skeleton, clips) -> None:
     """A user's rig's page: the rig's file as gltf.write_onto writes it, its contacts where the
     bake put them, the camera following its pelvis."""
+    glb, title, contacts, follow, start = _onto(skeleton, clips)
+    _write_page(path, page(glb, title, contacts, follow, start))
+
+
+def _onto(skeleton, clips) -> tuple[bytes, str, dict, list[int], int]:
     import numpy as np
 
     from . import gltf
@@ -107,8 +133,8 @@ def write_onto(path: Path, skeleton, clips) -> None:
     # The baked clips follow the rig's own animations (kept in the file): the page opens on
     # the first baked.
     start = len(document["animations"]) - len(clips)
-    _write_page(path, page(gltf.glb_bytes(document, parts, length), title, contacts,
-                           [user.nodes[skeleton.pelvis]], start))
+    return (gltf.glb_bytes(document, parts, length), title, contacts,
+            [user.nodes[skeleton.pelvis]], start)
 
 
 def write_view(source: Path, path: Path) -> None:
