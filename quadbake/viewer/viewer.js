@@ -9,13 +9,15 @@
 //             pelvis carries the motion of `--root-motion pelvis`);
 //   title:    the page's heading;
 //   start:    the animation the page opens on (a rig's baked clip after its own).
+// A page whose glTF element is empty (quadbake studio's) waits for window.quadbakeViewer.load
+// (bytes, pageJson), which also swaps one file for the next at the same phase of the clip.
 // Footfalls come from each animation's extras.footfalls: {leg: [[down_s, up_s], ...]}, times
 // from the clip's start; a stance across a looping clip's seam lifts off before it lands.
 // Units are the file's (metres for quadbake's own), +Y up, the animal facing +Z.
 (() => {
   "use strict";
   const T = QUADBAKE_THREE;
-  const page = JSON.parse(document.getElementById("quadbake-page").textContent);
+  let page = JSON.parse(document.getElementById("quadbake-page").textContent);
   // Hildebrand's order, top to bottom: left hind, left fore, right fore, right hind.
   const LEGS = [["hind_left", "LH", 0xd0803a], ["front_left", "LF", 0xe0c050],
                 ["front_right", "RF", 0x58b8d8], ["hind_right", "RH", 0x6a78e0]];
@@ -189,7 +191,7 @@
     lastFollow = followPoint();
   }
 
-  function select(index) {
+  function select(index, keepView = false, time = 0) {
     api.clip = index;
     ui.clip.value = String(index);
     const clip = gltf.animations[index];
@@ -199,9 +201,14 @@
     action.setLoop(T.LoopRepeat, Infinity);
     action.play();
     ui.scrub.max = String(clip.duration);
-    api.time = 0;
+    api.time = time;
     buildDecor(index);
-    frame();
+    if (keepView) {
+      pose(api.time);
+      lastFollow = followPoint();
+    } else {
+      frame();
+    }
     show();
   }
 
@@ -320,7 +327,15 @@
     },
   });
 
-  function loaded(result) {
+  // `swap`: the file replaces one already shown, at the same phase of its clip, the camera
+  // where the user left it.
+  function loaded(result, swap = null) {
+    if (gltf) {
+      mixer.stopAllAction();
+      scene.remove(gltf.scene);
+      body = [];
+      ui.clip.textContent = "";
+    }
     gltf = result;
     scene.add(gltf.scene);
     gltf.scene.traverse((object) => { if (object.isMesh) body.push(object); });
@@ -353,16 +368,45 @@
       mixer.clipAction(gltf.animations[start]).play();
       pose(0);
       size = Math.max(1e-6, boundsNow().getSize(new T.Vector3()).y);
-      select(start);
+      if (swap) {
+        const duration = gltf.animations[start].duration;
+        select(start, true, duration > 0 ? (swap.phase * duration) % duration : 0);
+      } else {
+        select(start);
+      }
       api.ready = true;
+      api.loads += 1;
     });
   }
 
+  function parse(bytes, swap) {
+    return new Promise((resolve, reject) => {
+      new T.GLTFLoader().parse(bytes.buffer, "", (result) => {
+        loaded(result, swap).then(resolve, reject);
+      }, (error) => reject(new Error("cannot read the glTF file: " +
+                                     (error && error.message || error))));
+    });
+  }
+
+  // A new file in place of the one shown (quadbake studio): the same phase of the clip, the
+  // camera where it is. bytes: a Uint8Array of a .glb; data: its page JSON (html.page_data).
+  api.loads = 0;
+  api.load = (bytes, data) => {
+    const phase = gltf && api.duration > 0 ? api.time / api.duration : 0;
+    const swap = gltf ? { phase } : null;
+    page = data || page;
+    return parse(bytes, swap).catch((error) => {
+      fail(String(error && error.message || error));
+      throw error;
+    });
+  };
+
   try {
-    const bytes = base64Bytes(document.getElementById("quadbake-gltf").textContent);
-    new T.GLTFLoader().parse(bytes.buffer, "", (result) => {
-      loaded(result).catch((error) => fail(String(error && error.message || error)));
-    }, (error) => fail("cannot read the glTF file: " + (error && error.message || error)));
+    const text = document.getElementById("quadbake-gltf").textContent;
+    if (text.trim()) {
+      parse(base64Bytes(text), null).catch((error) => fail(String(error && error.message ||
+                                                                   error)));
+    }
   } catch (error) {
     fail(String(error && error.message || error));
   }
