@@ -39,6 +39,8 @@ FLAGS = {"gait": "--gait", "gaits": "--gait", "skeleton": "--skeleton",
          "godot_loop_names": "--godot-loop-names",
          "paths": "--measure", "rig_map": "--rig-map", "rig_units": "--rig-units",
          "gltf_file": "--view"}
+# `quadbake studio`'s own options beside them.
+STUDIO_FLAGS = {**FLAGS, "port": "--port", "out": "--out"}
 
 EXAMPLES = """
 \b
@@ -58,6 +60,19 @@ Examples:
   quadbake --view horse.glb -o horse_view.html           (a viewer page for any glTF file)
   quadbake --print-spec-reference > my_gait.yaml
   quadbake --print-json-schema > gait.schema.json        (editor completion and checking)
+  quadbake studio --gait trot                            (tune a gait live in a browser page)
+"""
+
+STUDIO_EXAMPLES = """
+\b
+Examples:
+  quadbake studio                                (the trot on the horse, saved into .)
+  quadbake studio --gait walk --out tuned/       (Save and Export write into tuned/)
+  quadbake studio --gait dog/trot --port 8765 --no-browser
+  quadbake studio --gait trot --rig my_horse.glb (your character)
+\b
+It prints its address first, `quadbake studio: http://127.0.0.1:PORT/?token=TOKEN`, and
+serves until Ctrl-C. See docs/studio.md.
 """
 
 
@@ -69,13 +84,16 @@ class _OneLineErrors(click.Command):
     """
 
     def main(self, args=None, prog_name=None, **extra):
+        args = sys.argv[1:] if args is None else list(args)
+        if self is main and args[:1] == ["studio"]:  # `quadbake studio ...`: its own options
+            return studio.main(args[1:], prog_name=f"{prog_name or 'quadbake'} studio", **extra)
         try:
             super().main(args=args, prog_name=prog_name or "quadbake", standalone_mode=False,
                          **extra)
         except click.exceptions.Exit as done:
             sys.exit(done.exit_code)
         except QuadbakeError as error:
-            _fail(_spoken(error))
+            _fail(_spoken(error, STUDIO_FLAGS if self is studio else FLAGS))
         except click.ClickException as error:
             _fail(error.format_message())
         except click.exceptions.Abort:
@@ -115,12 +133,14 @@ def _let_stops_in(start_mask: set | None) -> None:
         signal.pthread_sigmask(signal.SIG_SETMASK, start_mask)
 
 
-def _spoken(said: QuadbakeError | str) -> str:
+def _spoken(said: QuadbakeError | str, flags: dict[str, str] | None = None) -> str:
     """What the library said, in this command's words: the arguments an error or a text names
-    become their flags (FLAGS). The one place FLAGS is read."""
+    become their flags (FLAGS, or `quadbake studio`'s STUDIO_FLAGS). The one place they are
+    read."""
+    flags = FLAGS if flags is None else flags
     if isinstance(said, QuadbakeError):
-        return said.one_line(FLAGS)
-    return renamed(said, FLAGS)
+        return said.one_line(flags)
+    return renamed(said, flags)
 
 
 def _fail(message: str) -> None:
@@ -426,3 +446,46 @@ def _write_report(path: Path | None, clips: list[dict]) -> None:
         click.echo(text, nl=False)
         return
     write_bytes(path, text.encode("utf-8"))
+
+
+@click.command(cls=_OneLineErrors, epilog=STUDIO_EXAMPLES,
+               context_settings={"help_option_names": ["-h", "--help"]})
+@click.option("--gait", "gait_name", metavar="NAME|FILE", default="trot", show_default=True,
+              help="The gait the page opens on: a bundled preset or a spec file.")
+@click.option("--skeleton", "skeleton_name", metavar="NAME|FILE",
+              help="The skeleton the page opens on: a bundled name or a template file. "
+                   "Default: the one the spec names.")
+@click.option("--rig", "rig_path", metavar="FILE.glb",
+              help="Bake onto this skinned glTF file (.glb, .gltf) instead.")
+@click.option("--rig-map", "rig_map", metavar="FILE.yaml",
+              help="With --rig: which of its joints is which.")
+@click.option("--rig-units", "rig_units", type=click.Choice(["m", "cm", "mm"]),
+              help="With --rig: its length unit, where it is not metres.")
+@click.option("--out", "out", metavar="FOLDER", default=".", show_default=True,
+              help="The folder Save and Export write in (it must exist).")
+@click.option("--port", type=click.IntRange(1, 65535), metavar="N",
+              help="The port on 127.0.0.1 (default: a free one).")
+@click.option("--no-browser", is_flag=True, help="Do not open the page in the default browser.")
+@click.pass_context
+def studio(context, gait_name, skeleton_name, rig_path, rig_map, rig_units, out, port,
+           no_browser):
+    """Serve quadbake studio: a local page to tune a gait live, re-baked as you drag."""
+    if rig_path is not None and skeleton_name is not None:
+        raise click.UsageError("--rig and --skeleton name two skeletons; give one")
+    if rig_map is not None and rig_path is None:
+        raise click.UsageError("--rig-map maps a rig's joints; expected --rig FILE.glb")
+    if rig_units is not None and rig_path is None:
+        raise click.UsageError("--rig-units is a rig file's unit; expected --rig FILE.glb")
+    if rig_path is not None and not resources.is_rig(rig_path):
+        raise click.UsageError(f"--rig {rig_path}: expected a .glb or .gltf file")
+    resources.check_name(out, "out")
+    if not Path(out).is_dir():
+        raise click.UsageError(f"--out {out}: expected a folder that exists")
+    from .studio import page, server
+    config = server.Config(gait=gait_name, skeleton=skeleton_name, rig=rig_path,
+                           rig_map=rig_map, rig_units=rig_units, out=out, port=port or 0,
+                           flags=STUDIO_FLAGS)
+    page.check(config)  # the gait and skeleton read, before the address is printed
+    stopped = server.serve(config, open_browser=not no_browser,
+                           echo=lambda line: click.echo(line) or sys.stdout.flush())
+    click.echo(f"quadbake studio: stopped ({stopped})")

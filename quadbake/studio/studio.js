@@ -1,0 +1,394 @@
+// quadbake studio's panel: every key of the gait JSON Schema (GET /api/schema) as a control,
+// with its unit, bounds, default and description, grouped as the spec reference groups them.
+// Each change re-bakes (POST /api/bake) and the viewer (viewer.js) swaps the clip at the same
+// phase of the stride. Save and Export post the same spec. The page talks to its own server
+// alone, with the run's token in the header X-Quadbake-Token (docs/studio.md).
+(() => {
+  "use strict";
+  const data = JSON.parse(document.getElementById("quadbake-studio").textContent);
+  const viewer = window.quadbakeViewer;
+  const GUI = QUADBAKE_GUI.GUI;
+  const $ = (id) => document.getElementById(id);
+  const ui = {
+    preset: $("preset"), skeleton: $("skeleton"), fps: $("fps"), cycles: $("cycles"),
+    status: $("status"), problem: $("problem"), warnings: $("warnings"), panel: $("panel"),
+    report: document.querySelector("#report table"), bands: document.querySelector("#bands table"),
+    saveName: $("save-name"), save: $("save"), exportName: $("export-name"),
+    exportButton: $("export"), written: $("written"),
+  };
+  // What the tests (tests/tools/studio_page.mjs) and a curious user can read from the console.
+  const studio = {
+    ready: false, bakes: 0, failures: 0, error: null, warnings: [], report: null, clip: null,
+    kinematics: [], written: null, spec: () => JSON.parse(JSON.stringify(spec)),
+    settled: () => !inFlight && !queued,
+  };
+  window.quadbakeStudio = studio;
+
+  let spec = JSON.parse(JSON.stringify(data.spec));
+  let schema = null, gui = null, controllers = {};
+  let inFlight = false, queued = false;
+
+  function post(path, body) {
+    return fetch(path, {
+      method: "POST", body: JSON.stringify(body),
+      headers: { "Content-Type": "application/json", "X-Quadbake-Token": data.token },
+    }).then((answer) => answer.json().then((json) => ({ status: answer.status, json })));
+  }
+
+  function base64Bytes(text) {
+    const raw = atob(text);
+    const bytes = new Uint8Array(raw.length);
+    for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
+    return bytes;
+  }
+
+  // The schema of a key, read for the panel: kind, unit, bounds, default, description.
+  function describe(property, cycle) {
+    const plain = property.anyOf ? property.anyOf[0] : property;
+    const description = property.description || plain.description || "";
+    const unitMatch = description.match(/\(([^()]*)\)$/);
+    let unit = unitMatch && !/^[-0-9.e, inf]+$/.test(unitMatch[1]) ? unitMatch[1] : "";
+    if (unit === "cycle units") unit = "cycle";
+    const low = plain.minimum !== undefined ? plain.minimum : plain.exclusiveMinimum;
+    let high = plain.maximum !== undefined ? plain.maximum : plain.exclusiveMaximum;
+    if (high === undefined && unit === "cycle") high = cycle;
+    const kind = plain.enum ? "choice" : plain.type;
+    return { kind, unit, low, high, description, default: plain.default, choices: plain.enum,
+             animated: Boolean(property.anyOf) };
+  }
+
+  function niceStep(span, integer) {
+    if (integer) return 1;
+    const power = Math.pow(10, Math.floor(Math.log10(span / 200)));
+    return power;
+  }
+
+  function get(path) {
+    let value = spec;
+    for (const key of path) value = value && typeof value === "object" ? value[key] : undefined;
+    return value;
+  }
+
+  function set(path, value) {
+    let holder = spec;
+    for (const key of path.slice(0, -1)) {
+      if (!holder[key] || typeof holder[key] !== "object") holder[key] = {};
+      holder = holder[key];
+    }
+    holder[path[path.length - 1]] = value;
+  }
+
+  function control(folder, path, property) {
+    const key = path[path.length - 1];
+    const about = describe(property, Number(spec.cycle) || 1);
+    const given = get(path);
+    const holder = { [key]: given === undefined ? about.default : given };
+    const label = about.unit ? `${key} (${about.unit})` : key;
+    let controller;
+    if (given !== null && typeof given === "object") {  // keys over time: edit them in YAML
+      holder[key] = "keys over time (edit the YAML)";
+      controller = folder.add(holder, key).name(label).disable();
+    } else if (about.kind === "number" || about.kind === "integer") {
+      if (holder[key] === undefined) holder[key] = about.low !== undefined ? about.low : 0;
+      const bounded = about.low !== undefined && about.high !== undefined;
+      if (bounded) {
+        const step = niceStep(about.high - about.low, about.kind === "integer");
+        controller = folder.add(holder, key, about.low, about.high, step);
+        // The slider stays within the bounds; a typed number is sent as typed, and the bake
+        // says where it is out of range.
+        const clamp = (value) => Math.min(Math.max(value, about.low), about.high);
+        controller._clamp = (value) => value;
+        controller._snapClampSetValue = (value) => controller.setValue(
+          clamp(controller._snap(value)));
+      } else {
+        controller = folder.add(holder, key);
+      }
+      controller.name(label);
+    } else if (about.kind === "choice") {
+      controller = folder.add(holder, key, about.choices).name(label);
+    } else if (about.kind === "boolean") {
+      if (holder[key] === undefined) holder[key] = false;
+      controller = folder.add(holder, key).name(label);
+    } else {
+      if (holder[key] === undefined || holder[key] === null) holder[key] = "";
+      controller = folder.add(holder, key).name(label);
+    }
+    const bounds = about.low !== undefined || about.high !== undefined
+      ? ` Bounds: ${about.low === undefined ? "-inf" : about.low} to ` +
+        `${about.high === undefined ? "inf" : about.high}${about.unit ? " " + about.unit : ""}.`
+      : "";
+    const fallback = about.default === undefined ? "" : ` Default: ${about.default}.`;
+    controller.domElement.title = `${path.join(".")}: ${about.description}.${bounds}${fallback}`;
+    controller.domElement.dataset.key = path.join(".");
+    controller.onChange((value) => {
+      if (typeof value === "string" && value === "" && about.kind === "string") return;
+      set(path, value);
+      if (key === "cycle") rebuild();
+      schedule();
+    });
+    controllers[path.join(".")] = controller;
+    return controller;
+  }
+
+  function build() {
+    if (gui) gui.destroy();
+    controllers = {};
+    gui = new GUI({ container: ui.panel, title: spec.name || "gait", width: 320 });
+    const gait = schema.$defs.gait;
+    // Two keys for one number (stride_frequency_hz, paper_motion_frequency): the one given.
+    const alternatives = new Set();
+    for (const rule of gait.allOf || []) {
+      const keys = rule.oneOf.map((option) => option.required[0]);
+      const given = keys.find((key) => key in spec) || keys[0];
+      for (const key of keys) if (key !== given) alternatives.add(key);
+    }
+    for (const [key, property] of Object.entries(gait.properties)) {
+      if (alternatives.has(key) || key === "skeleton" || key === "user_layer") continue;
+      if (property.type === "object" && property.properties) {
+        const folder = gui.addFolder(key);
+        folder.domElement.title = property.description || "";
+        for (const [inner, innerProperty] of Object.entries(property.properties)) {
+          if (innerProperty.type === "object" && innerProperty.properties) {
+            const legFolder = folder.addFolder(inner);
+            for (const [leaf, leafProperty] of Object.entries(innerProperty.properties)) {
+              control(legFolder, [key, inner, leaf], leafProperty);
+            }
+          } else {
+            control(folder, [key, inner], innerProperty);
+          }
+        }
+        if (key !== "legs") folder.close();
+      } else {
+        control(gui, [key], property);
+      }
+    }
+  }
+
+  function rebuild() {
+    const open = gui ? gui.folders.filter((f) => !f._closed).map((f) => f._title) : [];
+    build();
+    for (const folder of gui.folders) if (open.includes(folder._title)) folder.open();
+  }
+
+  function schedule() {
+    if (inFlight) {
+      queued = true;
+      return;
+    }
+    bake();
+  }
+
+  function settings() {
+    return { fps: Math.round(Number(ui.fps.value)) || 30,
+             cycles: Math.round(Number(ui.cycles.value)) || 1 };
+  }
+
+  function bake() {
+    inFlight = true;
+    queued = false;
+    ui.status.textContent = "baking…";
+    const started = performance.now();
+    return post("/api/bake", { spec, ...settings() }).then(({ status, json }) => {
+      if (status !== 200) {
+        problem(json.error || `the server answered ${status}`);
+        studio.failures += 1;
+        return null;
+      }
+      return viewer.load(base64Bytes(json.glb), json.page).then(() => {
+        problem(null);
+        studio.report = json.report;
+        studio.warnings = json.warnings;
+        studio.kinematics = json.kinematics;
+        studio.clip = json.clip;
+        showReport(json.report, json.clip);
+        showBands(json.kinematics);
+        showWarnings(json.warnings);
+        ui.status.textContent = `${json.clip.name}: ${json.clip.frames} frames, ` +
+          `${json.clip.duration_s.toFixed(3)} s; baked in ` +
+          `${Math.round(performance.now() - started)} ms`;
+      });
+    }).catch((error) => {
+      problem(String(error && error.message || error));
+      studio.failures += 1;
+    }).finally(() => {
+      inFlight = false;
+      studio.bakes += 1;
+      studio.ready = true;
+      if (queued) bake();
+    });
+  }
+
+  function problem(text) {
+    studio.error = text;
+    ui.problem.textContent = text || "";
+    for (const controller of Object.values(controllers)) {
+      controller.domElement.style.outline = "";
+    }
+    if (text) {
+      ui.status.textContent = "not baked: the clip shown is the last good one";
+      // The control of the key the message names, the longest match first.
+      const named = Object.keys(controllers).filter((key) => text.includes(`${key}:`))
+        .sort((a, b) => b.length - a.length)[0];
+      if (named) controllers[named].domElement.style.outline = "1px solid #ff7060";
+    }
+  }
+
+  function cell(row, text, kind) {
+    const td = document.createElement("td");
+    td.textContent = text;
+    if (kind) td.className = kind;
+    row.appendChild(td);
+  }
+
+  function table(element, rows) {
+    element.textContent = "";
+    for (const cells of rows) {
+      const row = document.createElement("tr");
+      for (const [text, kind] of cells) cell(row, text, kind);
+      element.appendChild(row);
+    }
+  }
+
+  const fixed = (value, digits) => (typeof value === "number" ? value.toFixed(digits) : "-");
+
+  function showReport(report, clip) {
+    const legs = report.legs || {};
+    const unreached = Object.values(legs).reduce((sum, leg) => sum +
+                                                 (leg.unreached_ik_frames || 0), 0);
+    const rows = [
+      [["clip"], [`${clip.frames} frames, ${fixed(clip.duration_s, 3)} s`]],
+      [["stride"], [`${fixed(report.stride_frequency_hz, 3)} Hz, ` +
+                    `${fixed(report.stride_length_m, 3)} m`]],
+      [["speed"], [`${fixed(report.speed_m_s, 3)} m/s, Froude ${fixed(report.froude, 2)}`]],
+      [["duty factor"], [`fore ${fixed((report.duty_factor || {}).fore, 3)}, ` +
+                         `hind ${fixed((report.duty_factor || {}).hind, 3)}`]],
+      ...Object.entries(legs).map(([leg, figures]) => [
+        [`  ${leg}`], [`duty ${fixed(figures.duty_factor, 3)}, lands at ` +
+                      `${fixed(figures.touchdown_phase, 3)}`]]),
+      [["lateral phase"], [fixed(report.lateral_phase, 3)]],
+      [["footfalls"], [(report.footfall_order || []).map((beat) => beat.join("+"))
+        .join(", ") + ` (${report.beats} beats)`]],
+      [["suspension"], [`${fixed(report.suspension_share, 3)} of the stride`]],
+      [["stance slip"], [`${fixed(1000 * report.max_stance_slip_m, 2)} mm`]],
+      [["lowest hoof"], [`${fixed(1000 * report.lowest_hoof_height_m, 2)} mm`]],
+      [["unreached IK"], [`${unreached} frames`, unreached ? "out" : ""]],
+    ];
+    table(ui.report, rows);
+  }
+
+  function showBands(rows) {
+    if (!rows.length) {
+      table(ui.bands, [[["no published bands for this gait (the horse's walk, trot, " +
+                         "canter and gallop have them)"]]]);
+      return;
+    }
+    table(ui.bands, [[["figure"], ["measured"], ["published"], [""]]].concat(rows.map((row) => [
+      [row.figure], [String(row.measured)], [row.published || "-"],
+      [row.in === null ? "" : row.in ? "in" : "out", row.in === null ? "" : row.in ? "in" :
+        "out"]])));
+  }
+
+  function showWarnings(lines) {
+    ui.warnings.textContent = "";
+    for (const line of lines.length ? lines : ["none"]) {
+      const item = document.createElement("li");
+      item.textContent = line;
+      ui.warnings.appendChild(item);
+    }
+  }
+
+  // Save and Export: names typed by the user, inside --out; an existing file only replaced
+  // after the user says so.
+  function write(path, name, extra) {
+    const body = { name, spec, ...extra };
+    return post(path, body).then(({ status, json }) => {
+      if (status === 409 && window.confirm(`${json.error}\nReplace it?`)) {
+        return post(path, { ...body, overwrite: true });
+      }
+      return { status, json };
+    }).then(({ status, json }) => {
+      if (status === 200) {
+        studio.written = json.path;
+        ui.written.textContent = `wrote ${json.path}` + (json.command ?
+          `; the command line writes the same: ${json.command}` : "");
+        problem(null);
+      } else {
+        problem(json.error);
+      }
+      return { status, json };
+    });
+  }
+  studio.save = (name) => write("/api/save", name || ui.saveName.value, {});
+  studio.export = (name) => write("/api/export", name || ui.exportName.value, settings());
+  ui.save.addEventListener("click", () => studio.save());
+  ui.exportButton.addEventListener("click", () => studio.export());
+
+  // The pickers: a bundled preset replaces the spec; a skeleton is the spec's `skeleton`.
+  function fillPickers() {
+    const names = Object.keys(data.presets);
+    if (!names.includes(data.opening)) names.unshift(data.opening);
+    for (const name of names) {
+      const option = document.createElement("option");
+      option.value = option.textContent = name;
+      ui.preset.appendChild(option);
+    }
+    ui.preset.value = data.opening;
+    const skeletons = data.rig ? [data.rig] : ["(the spec's)"].concat(data.skeletons);
+    for (const name of skeletons) {
+      const option = document.createElement("option");
+      option.value = option.textContent = name;
+      ui.skeleton.appendChild(option);
+    }
+    ui.skeleton.value = data.rig || (data.skeletons.includes(spec.skeleton) ? spec.skeleton :
+                                     "(the spec's)");
+    ui.skeleton.disabled = Boolean(data.rig);
+    ui.fps.value = String(data.fps);
+    ui.cycles.value = String(data.cycles);
+    names2();
+  }
+
+  function names2() {
+    const stem = String(spec.name || "gait").replace(/[^A-Za-z0-9_-]/g, "_");
+    ui.saveName.value = `${stem}.yaml`;
+    ui.exportName.value = `${stem}.glb`;
+  }
+
+  ui.preset.addEventListener("change", () => {
+    const chosen = data.presets[ui.preset.value] || data.spec;
+    spec = JSON.parse(JSON.stringify(chosen));
+    if (!spec.name) spec.name = ui.preset.value.split("/").pop();
+    ui.skeleton.value = data.rig || (data.skeletons.includes(spec.skeleton) ? spec.skeleton :
+                                     "(the spec's)");
+    names2();
+    build();
+    schedule();
+  });
+  ui.skeleton.addEventListener("change", () => {
+    if (ui.skeleton.value === "(the spec's)") delete spec.skeleton;
+    else spec.skeleton = ui.skeleton.value;
+    schedule();
+  });
+  ui.fps.addEventListener("change", schedule);
+  ui.cycles.addEventListener("change", schedule);
+
+  // Set a key from the console or a test: studio.set("legs.hind_left.impact_duration", 0.3).
+  studio.set = (dotted, value) => {
+    const controller = controllers[dotted];
+    if (controller) {
+      controller.setValue(value);
+    } else {
+      set(dotted.split("."), value);
+      schedule();
+    }
+  };
+
+  fetch("/api/schema", { headers: { "X-Quadbake-Token": data.token } })
+    .then((answer) => answer.json())
+    .then((json) => {
+      schema = json;
+      fillPickers();
+      build();
+      schedule();
+    })
+    .catch((error) => problem("cannot read the schema: " + (error && error.message || error)));
+})();

@@ -1,0 +1,343 @@
+"""quadbake studio's server at the HTTP level (quadbake/studio/server.py, docs/studio.md): the
+address it prints, how it stops, and every refusal of its interface: no token, a wrong one, a
+foreign Host or Origin, an oversize body, unknown paths, names that leave --out, files that
+exist. The page in a browser is tests/consumers/test_studio_page.py."""
+
+from __future__ import annotations
+
+import base64
+import http.client
+import json
+import re
+import signal
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import pytest
+import yaml
+
+from quadbake import cli
+from quadbake.studio import server, spec_text
+
+from conftest import ROOT
+
+ADDRESS = re.compile(r"quadbake studio: http://127\.0\.0\.1:([0-9]+)/\?token=([A-Za-z0-9_-]+)")
+
+
+class Client:
+    """Requests to a studio served in a thread of this process."""
+
+    def __init__(self, config: server.Config):
+        self.config = config
+        self.port = config.port
+        self.token = config.token
+
+    def ask(self, method: str, path: str, body=None, *, token: str | None = "own",
+            host: str | None = None, origin: str | None = None, raw: bytes | None = None,
+            headers: dict | None = None) -> tuple[int, dict | bytes]:
+        connection = http.client.HTTPConnection("127.0.0.1", self.port, timeout=60)
+        sent = {"Host": host or f"127.0.0.1:{self.port}", **(headers or {})}
+        if token is not None:
+            sent["X-Quadbake-Token"] = self.token if token == "own" else token
+        if origin is not None:
+            sent["Origin"] = origin
+        data = raw if raw is not None else None if body is None else json.dumps(body).encode()
+        if data is not None:
+            sent["Content-Type"] = "application/json"
+        try:
+            connection.putrequest(method, path, skip_host=True)
+            for key, value in sent.items():
+                connection.putheader(key, value)
+            if data is not None and "Content-Length" not in sent:
+                connection.putheader("Content-Length", str(len(data)))
+            connection.endheaders()
+            if data is not None:
+                try:
+                    connection.send(data)
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # refused before it was read
+            answer = connection.getresponse()
+            content = answer.read()
+        finally:
+            connection.close()
+        kind = answer.getheader("Content-Type", "")
+        return answer.status, json.loads(content) if kind.startswith("application/json") \
+            else content
+
+    def bake(self, spec, **extra):
+        return self.ask("POST", "/api/bake", {"spec": spec, **extra})
+
+
+@pytest.fixture
+def studio(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    config = server.Config(out=str(out), flags=cli.STUDIO_FLAGS)
+    http_server, state = server.make_server(config)
+    thread = threading.Thread(target=http_server.serve_forever, kwargs={"poll_interval": 0.05},
+                              daemon=True)
+    thread.start()
+    yield Client(config)
+    http_server.shutdown()
+    http_server.server_close()
+    state.close()
+
+
+def trot() -> dict:
+    return yaml.safe_load((ROOT / "gaits" / "trot.yaml").read_text())
+
+
+def test_the_page_needs_the_token_of_the_address(studio):
+    status, page = studio.ask("GET", f"/?token={studio.token}", token=None)
+    assert status == 200 and b"quadbake studio" in page
+    assert studio.ask("GET", "/", token=None)[0] == 403
+    assert studio.ask("GET", "/?token=guessed", token=None)[0] == 403
+
+
+@pytest.mark.parametrize("path, method", [("/api/schema", "GET"), ("/api/bake", "POST"),
+                                          ("/api/save", "POST"), ("/api/export", "POST"),
+                                          ("/api/nothing", "GET")])
+@pytest.mark.parametrize("token", [None, "wrong", ""])
+def test_every_api_request_without_the_token_is_refused(studio, path, method, token):
+    body = {"spec": trot(), "name": "x.yaml"} if method == "POST" else None
+    status, answer = studio.ask(method, path, body, token=token)
+    assert status == 403 and "X-Quadbake-Token" in answer["error"]
+    assert list(Path(studio.config.out).iterdir()) == []
+
+
+@pytest.mark.parametrize("host", ["evil.example:{port}", "127.0.0.1", "localhost:1",
+                                  "127.0.0.1:{port}.evil.example", "[::1]:{port}", ""])
+def test_a_foreign_host_is_refused_even_with_the_token(studio, host):
+    """DNS rebinding: a page of another site that resolves its name to 127.0.0.1 sends its own
+    name as Host."""
+    host = host.format(port=studio.port)
+    for method, path, body in (("GET", f"/?token={studio.token}", None),
+                               ("GET", "/api/schema", None),
+                               ("POST", "/api/save", {"name": "x.yaml", "spec": trot()})):
+        status, answer = studio.ask(method, path, body, host=host or " ")
+        assert status == 403, (host, path)
+    assert list(Path(studio.config.out).iterdir()) == []
+
+
+def test_localhost_is_this_servers_name_too(studio):
+    assert studio.ask("GET", "/api/schema", host=f"localhost:{studio.port}")[0] == 200
+
+
+@pytest.mark.parametrize("origin", ["http://evil.example", "http://127.0.0.1:1",
+                                    "https://127.0.0.1:{port}", "null",
+                                    "http://127.0.0.1:{port}.evil.example"])
+def test_a_foreign_origin_is_refused_and_nothing_happens(studio, origin):
+    origin = origin.format(port=studio.port)
+    status, answer = studio.ask("POST", "/api/save", {"name": "x.yaml", "spec": trot()},
+                                origin=origin)
+    assert status == 403 and "Origin" in answer["error"]
+    assert list(Path(studio.config.out).iterdir()) == []
+
+
+def test_the_pages_own_origin_is_let_in(studio):
+    for origin in (f"http://127.0.0.1:{studio.port}", f"http://localhost:{studio.port}"):
+        assert studio.ask("GET", "/api/schema", origin=origin)[0] == 200
+
+
+def test_a_body_over_a_megabyte_is_refused_unread(studio):
+    status, answer = studio.ask("POST", "/api/bake", raw=b" " * 1_000_001)
+    assert status == 413 and "1000000" in answer["error"]
+    # Said, not sent: refused by its Content-Length alone.
+    status, _ = studio.ask("POST", "/api/save", raw=b"{}",
+                           headers={"Content-Length": str(50_000_000)})
+    assert status == 413
+    # A megabyte is still a body.
+    spec = {**trot(), "name": "trot"}
+    padded = json.dumps({"spec": spec, "pad": " " * 10}).encode()
+    assert studio.ask("POST", "/api/bake", raw=padded)[0] == 200
+
+
+def test_unknown_paths_are_404_and_wrong_methods_405(studio):
+    assert studio.ask("GET", "/api/nothing")[0] == 404
+    assert studio.ask("GET", "/favicon.ico")[0] == 404
+    assert studio.ask("GET", "/../../etc/passwd")[0] == 404
+    assert studio.ask("GET", "/api/bake")[0] == 405
+    assert studio.ask("DELETE", "/api/schema")[0] == 405
+
+
+def test_the_schema_is_the_gait_json_schema(studio):
+    status, schema = studio.ask("GET", "/api/schema")
+    assert status == 200
+    assert schema == json.loads((ROOT / "quadbake" / "schemas" / "gait.schema.json").read_text())
+
+
+def test_a_bake_answers_a_glb_its_report_and_warnings(studio):
+    status, answer = studio.bake(trot(), fps=30, cycles=2)
+    assert status == 200, answer
+    glb = base64.b64decode(answer["glb"])
+    assert glb[:4] == b"glTF"
+    assert answer["report"]["strides"] == 2 and answer["report"]["gait"] == "trot"
+    assert answer["report"]["duty_factor"]["fore"] == pytest.approx(0.43, abs=0.01)
+    assert answer["warnings"] == []
+    assert answer["clip"]["duration_s"] == pytest.approx(2 / 1.5)
+    assert set(answer["page"]["contacts"]) == {"front_left", "front_right", "hind_left",
+                                              "hind_right"}
+    assert [row for row in answer["kinematics"] if row["in"] is not None]
+
+
+def test_a_preset_by_name_bakes_as_gait_does(studio):
+    status, answer = studio.bake({"gait": "dog/trot"}, cycles=1)
+    assert status == 200 and answer["report"]["skeleton"] == "dog"
+    status, answer = studio.bake({"gait": "trot", "speed_m_s": 3})
+    assert status == 400 and "speed_m_s" in answer["error"]
+
+
+def test_a_warning_of_the_bake_is_answered(studio):
+    spec = trot()
+    spec["legs"]["front_left"]["impact_duration"] = 0.2
+    status, answer = studio.bake(spec)
+    assert status == 200 and answer["warnings"]
+    assert all(line.startswith("quadbake: warning: ") for line in answer["warnings"])
+
+
+@pytest.mark.parametrize("change, expected", [
+    (lambda spec: spec["legs"]["hind_left"].update(impact_duration=1.5), "out of range"),
+    (lambda spec: spec.update(speed_m_s="fast"), "is not a number"),
+    (lambda spec: spec.update(bounce_m=0.1), "unknown key"),
+    (lambda spec: spec["body"].update(bounse_m=0.1), "did you mean 'bounce_m'"),
+    (lambda spec: spec.pop("legs"), "legs"),
+    (lambda spec: spec.update(skeleton="nowhere"), "nowhere"),
+])
+def test_a_bad_spec_is_the_command_lines_own_line(studio, cli_run, change, expected):
+    """400 with the line `quadbake --gait` prints for the same spec saved where Save puts it."""
+    spec = trot()
+    change(spec)
+    status, answer = studio.bake(spec)
+    assert status == 400, answer
+    assert expected in answer["error"]
+    saved = Path(studio.config.out) / "trot.yaml"
+    saved.write_text(spec_text.text(spec, server._header("trot")))
+    result = cli_run("--gait", saved, "-o", Path(studio.config.out) / "trot.glb")
+    assert result.exit_code == 2
+    assert result.stderr.splitlines() == [answer["error"]]
+
+
+@pytest.mark.parametrize("body", [b"{", b"[1, 2]", b'{"spec": NaN}', b"\xff\xfe",
+                                  b"[" * 100_000 + b"]" * 100_000])
+def test_a_body_that_is_not_a_json_object_is_400(studio, body):
+    status, answer = studio.ask("POST", "/api/bake", raw=body)
+    assert status == 400 and answer["error"]
+
+
+@pytest.mark.parametrize("spec", [None, [], "trot", {"legs": {"a": {"b": {"c": [[[[[[[[[[[[
+    [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]}}}}])
+def test_a_spec_that_is_no_mapping_or_nests_too_deep_is_400(studio, spec):
+    status, answer = studio.bake(spec)
+    assert status == 400 and answer["error"].startswith("quadbake: error: ")
+
+
+@pytest.mark.parametrize("fps, cycles", [(0, 2), (30, 0), ("30", 2), (30, 1.5), (True, 2)])
+def test_bad_settings_are_400(studio, fps, cycles):
+    status, answer = studio.bake(trot(), fps=fps, cycles=cycles)
+    assert status == 400 and answer["error"].startswith("quadbake: error: ")
+
+
+def test_save_writes_inside_out_and_never_over_a_file(studio):
+    out = Path(studio.config.out)
+    status, answer = studio.ask("POST", "/api/save", {"name": "my_trot.yaml", "spec": trot()})
+    assert status == 200 and Path(answer["path"]) == out / "my_trot.yaml"
+    text = (out / "my_trot.yaml").read_text()
+    assert "bounce_m: 0.036  # m, 0 to 0.3" in text
+    status, answer = studio.ask("POST", "/api/save", {"name": "my_trot.yaml", "spec": {
+        **trot(), "speed_m_s": 4.0}})
+    assert status == 409 and "exists" in answer["error"]
+    assert (out / "my_trot.yaml").read_text() == text
+    status, _ = studio.ask("POST", "/api/save", {"name": "my_trot.yaml", "overwrite": True,
+                                                 "spec": {**trot(), "speed_m_s": 4.0}})
+    assert status == 200 and "speed_m_s: 4.0" in (out / "my_trot.yaml").read_text()
+    assert sorted(path.name for path in out.iterdir()) == ["my_trot.yaml"]
+
+
+@pytest.mark.parametrize("name", ["sub/my.yaml", "../my.yaml", "..", "/tmp/my.yaml",
+                                  "my.json", "my.yaml.txt", ".yaml", ".hidden.yaml",
+                                  "a\\b.yaml", "my..yaml", "-rf.yaml", "my\n.yaml", "",
+                                  None, 7, "C:my.yaml", "x" * 300 + ".yaml"])
+def test_save_refuses_names_that_leave_out_or_are_not_yaml(studio, name, tmp_path):
+    status, answer = studio.ask("POST", "/api/save", {"name": name, "spec": trot()})
+    assert status == 400 and "name" in answer["error"], (name, answer)
+    assert list(Path(studio.config.out).iterdir()) == []
+    assert not (tmp_path / "my.yaml").exists()
+
+
+def test_save_refuses_a_spec_that_would_not_bake(studio):
+    spec = trot()
+    spec["legs"]["hind_left"]["impact_duration"] = 2
+    status, answer = studio.ask("POST", "/api/save", {"name": "bad.yaml", "spec": spec})
+    assert status == 400 and "bad.yaml:" in answer["error"]
+    assert list(Path(studio.config.out).iterdir()) == []
+
+
+def test_export_refuses_other_suffixes_and_existing_files(studio):
+    out = Path(studio.config.out)
+    for name in ("trot.fbx", "../trot.glb", "sub/trot.glb"):
+        status, _ = studio.ask("POST", "/api/export", {"name": name, "spec": trot()})
+        assert status == 400, name
+    (out / "trot.glb").write_bytes(b"mine")
+    status, _ = studio.ask("POST", "/api/export", {"name": "trot.glb", "spec": trot()})
+    assert status == 409 and (out / "trot.glb").read_bytes() == b"mine"
+    assert sorted(path.name for path in out.iterdir()) == ["trot.glb"]
+
+
+def start(tmp_path, *args) -> tuple[subprocess.Popen, str]:
+    process = subprocess.Popen(
+        [sys.executable, "-m", "quadbake", "studio", "--no-browser", "--out", str(tmp_path),
+         *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    return process, process.stdout.readline()
+
+
+@pytest.mark.parametrize("how, said", [(signal.SIGINT, "Ctrl-C"), (signal.SIGTERM, "SIGTERM")])
+def test_the_command_prints_its_address_first_and_stops_with_status_0(tmp_path, how, said):
+    process, first = start(tmp_path)
+    try:
+        match = ADDRESS.fullmatch(first.rstrip("\n"))
+        assert match, first
+        port, token = int(match.group(1)), match.group(2)
+        client = Client(server.Config(port=port, token=token))
+        assert client.ask("GET", "/api/schema")[0] == 200
+        assert client.ask("GET", "/api/schema", token="x")[0] == 403
+    finally:
+        process.send_signal(how)
+        out, err = process.communicate(timeout=30)
+    assert process.returncode == 0, err
+    assert out.splitlines() == [f"quadbake studio: stopped ({said})"] and err == ""
+
+
+def test_two_runs_draw_two_tokens_and_a_taken_port_is_one_line(tmp_path):
+    first, line = start(tmp_path)
+    try:
+        port, token = ADDRESS.fullmatch(line.strip()).groups()
+        second, other = start(tmp_path)
+        second.send_signal(signal.SIGTERM)
+        second.communicate(timeout=30)
+        assert ADDRESS.fullmatch(other.strip()).group(2) != token
+        taken = subprocess.run([sys.executable, "-m", "quadbake", "studio", "--no-browser",
+                                "--port", port], capture_output=True, text=True, timeout=60)
+        assert taken.returncode == 2 and taken.stdout == ""
+        assert taken.stderr.startswith("quadbake: error: --port: ") and \
+            len(taken.stderr.splitlines()) == 1
+    finally:
+        first.send_signal(signal.SIGTERM)
+        first.communicate(timeout=30)
+
+
+@pytest.mark.parametrize("args, expected", [
+    (["--gait", "trott"], "trott"),
+    (["--gait", "walk_trot_canter"], "is a sequence"),
+    (["--out", "/nowhere/at/all"], "--out /nowhere/at/all: expected a folder that exists"),
+    (["--rig", "x.glb", "--skeleton", "dog"], "--rig and --skeleton"),
+    (["--rig-map", "m.yaml"], "--rig-map"),
+    (["--port", "0"], "--port"),
+    (["--fps", "60"], "--fps"),
+])
+def test_bad_options_are_one_line_before_any_address(cli_run, args, expected):
+    result = cli_run("studio", "--no-browser", *args)
+    assert result.exit_code == 2, result.output
+    assert result.stdout == ""
+    assert len(result.stderr.splitlines()) == 1 and expected in result.stderr, result.stderr
