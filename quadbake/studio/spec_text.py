@@ -65,7 +65,12 @@ def _scalar(value: Any) -> str:
         return "null"
     if isinstance(value, bool):
         return "true" if value else "false"
-    if isinstance(value, (int, float)):
+    if isinstance(value, float):
+        text = json.dumps(value)
+        mantissa, _, exponent = text.partition("e")
+        # 1e-05 as 1.0e-05: YAML 1.1 readers (PyYAML) take a float only with a dot.
+        return text if not exponent or "." in mantissa else f"{mantissa}.0e{exponent}"
+    if isinstance(value, int):
         return json.dumps(value)
     if isinstance(value, str):
         return json.dumps(value)
