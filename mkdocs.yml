@@ -51,6 +51,7 @@ nav:
   - Formats: formats.md
   - Engines: engines.md
   - The viewer page: viewer.md
+  - The studio: studio.md
   - The report: measuring.md
   - Kinematics: kinematics.md
   - The Python API: api.md

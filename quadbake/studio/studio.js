@@ -371,6 +371,12 @@
   ui.fps.addEventListener("change", schedule);
   ui.cycles.addEventListener("change", schedule);
 
+  // Pause a third of the way through the clip (the pictures of the docs).
+  studio.pause = () => {
+    viewer.pause();
+    viewer.seek(viewer.duration / 3);
+  };
+
   // Set a key from the console or a test: studio.set("legs.hind_left.impact_duration", 0.3).
   studio.set = (dotted, value) => {
     const controller = controllers[dotted];

@@ -79,7 +79,7 @@ try {
       await page.evaluate(({ name, arg }) => window.quadbakeStudio[name](arg), step);
     } else if (step.do === "shot") {
       const path = `${out}/${step.name}.png`;
-      await page.evaluate(() => window.quadbakeViewer.pause());
+      await page.evaluate(() => window.quadbakeViewer.pause());  // the clock stops there
       if (step.selector) await page.locator(step.selector).screenshot({ path });
       else await page.screenshot({ path });
       seen.shots[step.name] = path;
