@@ -211,6 +211,55 @@ def amdahl_bound(jobs_1: float, start_up: float, ceiling: float) -> float:
     return jobs_1 / (start_up + (jobs_1 - start_up) / ceiling)
 
 
+def studio_round_trip(out: Path, rig: Path | None, repeats: int = 20) -> dict:
+    """`quadbake studio`'s POST /api/bake of a two-stride trot at 30 fps, request to answer,
+    each with a slightly different stride frequency (nothing cached): the median of `repeats`
+    after two warm-up bakes (the first imports numpy and the model)."""
+    import http.client
+    import re
+    import signal
+    import subprocess
+    import yaml
+    command = [QUADBAKE, "studio", "--no-browser", "--out", str(out)]
+    if rig is not None:
+        command += ["--rig", str(rig)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
+    try:
+        port, token = re.fullmatch(r"quadbake studio: http://127\.0\.0\.1:([0-9]+)/\?token=(.+)",
+                                   process.stdout.readline().strip()).groups()
+        spec = yaml.safe_load((ROOT / "gaits" / "trot.yaml").read_text())
+        times, size = [], 0
+        for turn in range(repeats + 2):
+            spec["stride_frequency_hz"] = 1.4 + 0.01 * turn
+            body = json.dumps({"spec": spec, "fps": 30, "cycles": 2}).encode()
+            connection = http.client.HTTPConnection("127.0.0.1", int(port), timeout=120)
+            start = time.perf_counter()
+            connection.request("POST", "/api/bake", body, {"X-Quadbake-Token": token})
+            answer = connection.getresponse()
+            size = len(answer.read())
+            times.append(time.perf_counter() - start)
+            connection.close()
+            assert answer.status == 200, answer.status
+    finally:
+        process.send_signal(signal.SIGTERM)
+        process.communicate(timeout=60)
+    return {"median_s": statistics.median(times[2:]), "first_s": times[0],
+            "answer_bytes": size, "bakes": repeats}
+
+
+def rigify_horse(out: Path) -> Path | None:
+    """Rigify's horse, deform bones only, as tests/consumers/test_rigify.py builds it (needs
+    Blender's bpy in .venv-blender); None without it."""
+    import subprocess
+    blender = ROOT / ".venv-blender" / "bin" / "python"
+    if not blender.is_file():
+        return None
+    paths = out / "horse_metarig.glb", out / "horse_deform.glb"
+    subprocess.run([str(blender), str(ROOT / "tests" / "tools" / "rigify_rig.py"), "horse",
+                    *map(str, paths)], check=True, capture_output=True, timeout=900)
+    return paths[1]
+
+
 def main() -> None:
     repeats = int(os.environ.get("BENCH_REPEATS", "7"))
     results: dict = {"machine": {"python": platform.python_version(), "cores": os.cpu_count(),
@@ -277,6 +326,10 @@ def main() -> None:
                 row["per_clip_second_ms"] = (row["seconds"] - one) / (int(length) - 1) * 1000
         results["scaling_60fps"] = scaling
         results["key_reduction_10s_trot_60fps"] = key_reduction(out)
+        rigify = rigify_horse(out)
+        results["studio_bake_round_trip"] = {
+            "horse": studio_round_trip(out, None),
+            **({"rigify_horse": studio_round_trip(out, rigify)} if rigify else {})}
     # Last: this process grows with what it imports, and every process it starts afterwards would
     # count that in its peak resident set.
     results["stages_s"] = in_process_stages(repeats)
@@ -311,6 +364,14 @@ def markdown(results: dict) -> str:
     lines += ["", "## Stages inside the process (10 s, 60 fps trot)", "",
               "| stage | milliseconds |", "|---|---|"]
     lines += [f"| {name} | {seconds * 1000:.1f} |" for name, seconds in results["stages_s"].items()]
+    studio = results.get("studio_bake_round_trip", {})
+    if studio:
+        lines += ["", "## quadbake studio: POST /api/bake, a two-stride trot at 30 fps", "",
+                  "| skeleton | median of 20 (ms) | first bake (ms) | answer (bytes) |",
+                  "|---|---|---|---|"]
+        for name, row in studio.items():
+            lines.append(f"| {name.replace('_', ' ')} | {row['median_s'] * 1000:.0f} | "
+                         f"{row['first_s'] * 1000:.0f} | {row['answer_bytes']} |")
     batch = results["batch_every_preset"]
     lines += ["", "## Batch: every preset x glb, usdc, bvh at 60 fps, one call", "",
               "| clip (s) | --jobs 1 (s) | --jobs 2 (s) | speed-up | two --jobs 1 batches at "
