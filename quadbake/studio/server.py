@@ -134,7 +134,11 @@ class Studio:
                 path = self.spec_file(spec, stem)
                 gait = str(path)
             try:
+                # A spec with an animator's layer bakes the procedural base beside it: the
+                # page's "base only".
+                layered = isinstance(spec, dict) and bool(spec.get("user_layer"))
                 result = api.bake(gait, skeleton=skeleton, fps=fps, cycles=cycles,
+                                  layers=layered,
                                   rig_map=self.config.rig_map if self.config.rig else None,
                                   rig_units=self.config.rig_units if self.config.rig else None)
                 glb, page = html.baked_page(result.skeleton, result.clips)
@@ -152,7 +156,8 @@ class Studio:
                 "warnings": ["quadbake: warning: " + _spoken(QuadbakeError(line),
                                                               self.config.flags)
                              for line in warnings],
-                "page": page,
+                "page": page, "joints": list(result.skeleton.joint_names),
+                "base": result.base is not None,
                 "kinematics": _bands(report, spec),
                 "clip": {"name": clip.name, "frames": int(clip.frame_count), "fps": fps,
                          "duration_s": float(clip.times[-1] - clip.times[0])}}

@@ -14,7 +14,8 @@
     status: $("status"), problem: $("problem"), warnings: $("warnings"), panel: $("panel"),
     report: document.querySelector("#report table"), bands: document.querySelector("#bands table"),
     saveName: $("save-name"), save: $("save"), exportName: $("export-name"),
-    exportButton: $("export"), written: $("written"),
+    exportButton: $("export"), written: $("written"), layerJoint: $("layer-joint"),
+    layerAdd: $("layer-add"), baseOnly: $("base-only"), layerPanel: $("layer-panel"),
   };
   // What the tests (tests/tools/studio_page.mjs) and a curious user can read from the console.
   const studio = {
@@ -25,7 +26,7 @@
   window.quadbakeStudio = studio;
 
   let spec = JSON.parse(JSON.stringify(data.spec));
-  let schema = null, gui = null, controllers = {};
+  let schema = null, gui = null, layerGui = null, controllers = {}, joints = [];
   let inFlight = false, queued = false;
 
   function post(path, body) {
@@ -195,6 +196,13 @@
         return null;
       }
       return viewer.load(base64Bytes(json.glb), json.page).then(() => {
+        if (json.base && ui.baseOnly.checked) viewer.select(1, true, viewer.time);
+        ui.baseOnly.disabled = !json.base;
+        if (json.joints.join() !== joints.join()) {
+          joints = json.joints;
+          fillJoints();
+          buildLayer();
+        }
         problem(null);
         studio.report = json.report;
         studio.warnings = json.warnings;
@@ -297,6 +305,79 @@
     }
   }
 
+  // The animator's layer (the spec's user_layer): an offset per entry on a joint, over the
+  // procedural pose; "base only" shows the procedural layer alone (the bake's <name>_base).
+  function fillJoints() {
+    const chosen = ui.layerJoint.value;
+    ui.layerJoint.textContent = "";
+    for (const name of joints) {
+      const option = document.createElement("option");
+      option.value = option.textContent = name;
+      ui.layerJoint.appendChild(option);
+    }
+    ui.layerJoint.value = joints.includes(chosen) ? chosen : joints.includes("head") ? "head" :
+      joints[0];
+  }
+
+  function layerEntries() {
+    return Array.isArray(spec.user_layer) ? spec.user_layer : [];
+  }
+
+  function buildLayer() {
+    if (layerGui) layerGui.destroy();
+    layerGui = new GUI({ container: ui.layerPanel, title: "offsets", width: 320 });
+    const fields = schema.$defs.user_layer.items.properties;
+    const about = (key) => (fields[key] || {}).description || "";
+    layerEntries().forEach((entry, number) => {
+      const folder = layerGui.addFolder(`${number}: ${entry.joint}`);
+      const rotation = entry.rotate_deg || [0, 0, 0];
+      const holder = { joint: entry.joint, rotate_x: rotation[0], rotate_y: rotation[1],
+                       rotate_z: rotation[2], mode: entry.mode || "add",
+                       weight: typeof entry.weight === "number" ? entry.weight : 1,
+                       remove: () => {
+                         spec.user_layer.splice(number, 1);
+                         if (!spec.user_layer.length) delete spec.user_layer;
+                         buildLayer();
+                         schedule();
+                       } };
+      const changed = () => {
+        entry.joint = holder.joint;
+        entry.rotate_deg = [holder.rotate_x, holder.rotate_y, holder.rotate_z];
+        entry.mode = holder.mode;
+        entry.weight = holder.weight;
+        schedule();
+      };
+      const add = (key, ...range) => {
+        const controller = folder.add(holder, key, ...range);
+        controller.domElement.dataset.key = `user_layer.${number}.${key}`;
+        controller.onChange(changed);
+        return controller;
+      };
+      add("joint", joints).domElement.title = about("joint");
+      for (const axis of ["x", "y", "z"]) {
+        const controller = add(`rotate_${axis}`, -180, 180, 0.5).name(`rotate_${axis} (deg)`);
+        controller.domElement.title = `rotate_deg[${"xyz".indexOf(axis)}]: ${about("rotate_deg")}`;
+      }
+      add("mode", ["add", "replace"]).domElement.title = about("mode");
+      add("weight", 0, 1, 0.01).domElement.title = about("weight");
+      folder.add(holder, "remove").name("remove this offset");
+      if (typeof entry.weight === "object") {  // keys over time: kept as they are, not shown
+        folder.controllers.find((c) => c.property === "weight").disable();
+      }
+    });
+  }
+
+  ui.layerAdd.addEventListener("click", () => {
+    if (!ui.layerJoint.value) return;
+    spec.user_layer = layerEntries().concat([{ joint: ui.layerJoint.value,
+                                               rotate_deg: [0, 0, 0], mode: "add", weight: 1 }]);
+    buildLayer();
+    schedule();
+  });
+  ui.baseOnly.addEventListener("change", () => {
+    if (viewer.clips.length > 1) viewer.select(ui.baseOnly.checked ? 1 : 0, true, viewer.time);
+  });
+
   // Save and Export: names typed by the user, inside --out; an existing file only replaced
   // after the user says so.
   function write(path, name, extra) {
@@ -361,6 +442,7 @@
                                      "(the spec's)");
     names2();
     build();
+    buildLayer();
     schedule();
   });
   ui.skeleton.addEventListener("change", () => {

@@ -316,6 +316,14 @@
     select, seek,
     camera: () => camera.position.toArray(),
     following: () => (follow ? follow.name : null),
+    // Where a point of a node of the file is at the time shown, in its world: [x, y, z]
+    // (null: no such node); `offset` in the node's frame, file units (default: its origin).
+    worldOf: (name, offset = [0, 0, 0]) => {
+      const node = gltf && gltf.scene.getObjectByName(name);
+      if (!node) return null;
+      pose(api.time);
+      return node.localToWorld(new T.Vector3(...offset)).toArray();
+    },
     play: () => setPlaying(true),
     pause: () => setPlaying(false),
     // What is drawn: the body (the file's meshes) and the grid, ground and prints.

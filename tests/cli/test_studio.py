@@ -341,3 +341,17 @@ def test_bad_options_are_one_line_before_any_address(cli_run, args, expected):
     assert result.exit_code == 2, result.output
     assert result.stdout == ""
     assert len(result.stderr.splitlines()) == 1 and expected in result.stderr, result.stderr
+
+
+def test_a_spec_with_a_top_layer_bakes_its_base_beside_it(studio):
+    spec = {**trot(), "user_layer": [{"joint": "head", "rotate_deg": [20, 0, 0]}]}
+    status, answer = studio.bake(spec)
+    assert status == 200 and answer["base"] is True
+    assert "head" in answer["joints"] and answer["joints"][0] == "root"
+    glb = base64.b64decode(answer["glb"])
+    document = json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])
+    assert [animation["name"] for animation in document["animations"]] == ["trot", "trot_base"]
+    status, answer = studio.bake(trot())
+    assert status == 200 and answer["base"] is False
+    status, answer = studio.bake({**trot(), "user_layer": [{"joint": "nose"}]})
+    assert status == 400 and "nose" in answer["error"]

@@ -161,3 +161,30 @@ def test_a_preset_picked_bakes_at_once(studio, tmp_path):
                                      "state": "dog"}])
     assert seen["states"]["gallop"]["clip"]["name"] == "gallop"
     assert seen["states"]["dog"]["report"]["skeleton"] == "dog"
+
+
+def test_a_head_offset_on_the_top_layer_moves_the_head_and_base_only_shows_the_base(
+        studio, tmp_path):
+    seen = drive(studio, tmp_path, [
+        {"do": "call", "name": "pause", "state": "before"},
+        {"do": "pick", "id": "layer-joint", "value": "head"},
+        {"do": "click", "selector": "#layer-add"},
+        {"do": "type", "key": "user_layer.0.rotate_x", "value": "30", "state": "layered"},
+        {"do": "click", "selector": "#base-only", "state": "base"},
+        {"do": "click", "selector": "#base-only", "state": "again"}])
+    before, layered, base, again = (seen["states"][name] for name in
+                                    ("before", "layered", "base", "again"))
+    assert layered["error"] is None
+    assert layered["spec"]["user_layer"] == [{"joint": "head", "rotate_deg": [30, 0, 0],
+                                              "mode": "add", "weight": 1}]
+    assert layered["clips"] == ["trot", "trot_base"] and layered["shown"] == 0
+    assert layered["time"] == pytest.approx(before["time"], abs=1e-6)
+    # The head turns on its joint: a point 40 cm along it (toward the muzzle) moves, by
+    # 2 sin(15 deg) x 0.4 m, about 0.2 m, where the joint itself stays.
+    assert np.linalg.norm(np.subtract(layered["head"], before["head"])) < 1e-4
+    moved = np.linalg.norm(np.subtract(layered["muzzle"], before["muzzle"]))
+    assert moved == pytest.approx(2 * np.sin(np.radians(15)) * 0.4, abs=0.01), moved
+    # Base only: the procedural layer alone, the head where it was before the offset.
+    assert base["shown"] == 1
+    assert np.linalg.norm(np.subtract(base["muzzle"], before["muzzle"])) < 1e-4
+    assert again["shown"] == 0 and again["muzzle"] == pytest.approx(layered["muzzle"])

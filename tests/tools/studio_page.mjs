@@ -6,6 +6,7 @@
 // STEPS_JSON: [{"do": "drag", "key": "stride_frequency_hz", "to": 0.8}   (the slider, 0..1)
 //              {"do": "type", "key": "legs.hind_left.impact_duration", "value": "0.6"}
 //              {"do": "pick", "id": "preset", "value": "walk"}            (a <select>)
+//              {"do": "click", "selector": "#layer-add"}
 //              {"do": "call", "name": "save", "arg": "tuned.yaml"}       (quadbakeStudio.save)
 //              {"do": "shot", "name": "diagram", "selector": "#footfalls"}
 //              {"do": "state", "name": "after_drag"}, ...]
@@ -46,6 +47,7 @@ try {
       report: studio.report, warnings: studio.warnings, spec: studio.spec(),
       kinematics: studio.kinematics, written: studio.written, name: gltfClip,
       written_text: document.querySelector("#written").textContent,
+      head: viewer.worldOf("head"), muzzle: viewer.worldOf("head", [0, 0, 0.4]), shown: viewer.clip, clips: viewer.clips,
       controls: [...document.querySelectorAll("#panel [data-key]")].map((element) => ({
         key: element.dataset.key, label: element.querySelector(".name").textContent,
         title: element.title })) };
@@ -73,6 +75,8 @@ try {
       const input = page.locator(`[data-key="${step.key}"] input`);
       await input.fill(String(step.value));
       await input.press("Enter");
+    } else if (step.do === "click") {
+      await page.click(step.selector);
     } else if (step.do === "pick") {
       await page.selectOption(`#${step.id}`, step.value);
     } else if (step.do === "call") {
