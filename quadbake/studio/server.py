@@ -82,6 +82,7 @@ class Studio:
         self.scratch = Path(tempfile.mkdtemp(prefix="quadbake-studio-"))
         self.lock = threading.Lock()  # one bake at a time: two cores, and the page waits anyway
         self._page: bytes | None = None
+        self._skeletons: dict[tuple, tuple[int | None, Any]] = {}
 
     def close(self) -> None:
         shutil.rmtree(self.scratch, ignore_errors=True)
@@ -137,10 +138,16 @@ class Studio:
                 # A spec with an animator's layer bakes the procedural base beside it: the
                 # page's "base only".
                 layered = isinstance(spec, dict) and bool(spec.get("user_layer"))
-                result = api.bake(gait, skeleton=skeleton, fps=fps, cycles=cycles,
-                                  layers=layered,
-                                  rig_map=self.config.rig_map if self.config.rig else None,
-                                  rig_units=self.config.rig_units if self.config.rig else None)
+                if path is None:
+                    result = api.bake(gait, skeleton=skeleton, fps=fps, cycles=cycles,
+                                      layers=layered,
+                                      rig_map=self.config.rig_map if self.config.rig else None,
+                                      rig_units=self.config.rig_units if self.config.rig
+                                      else None)
+                else:
+                    read = api.load_gait(path)
+                    result = api.bake(read, skeleton=self.skeleton(read.skeleton), fps=fps,
+                                      cycles=cycles, layers=layered)
                 glb, page = html.baked_page(result.skeleton, result.clips)
                 report = result.report
                 if path is not None:  # the file it would be saved as, not the scratch one
@@ -161,6 +168,24 @@ class Studio:
                 "kinematics": _bands(report, spec),
                 "clip": {"name": clip.name, "frames": int(clip.frame_count), "fps": fps,
                          "duration_s": float(clip.times[-1] - clip.times[0])}}
+
+    def skeleton(self, named: str | None):
+        """The skeleton a spec names (or the --rig), read once while its file stays as it was:
+        a bake reads it in 10 ms or more, a rig's file longer."""
+        from .. import api
+        rig = self.config.rig
+        source = rig or named or "horse"
+        try:
+            stamp = os.stat(source).st_mtime_ns
+        except (OSError, ValueError):
+            stamp = None
+        key = (source, self.config.rig_map, self.config.rig_units) if rig else (source,)
+        cached = self._skeletons.get(key)
+        if cached is None or cached[0] != stamp:
+            loaded = api.load_skeleton(source, self.config.rig_map if rig else None,
+                                       self.config.rig_units if rig else None)
+            cached = self._skeletons[key] = (stamp, loaded)
+        return cached[1]
 
     def save(self, body: dict) -> dict:
         """POST /api/save: {"name": "my_trot.yaml", "spec": {...}} -> the path written."""
@@ -210,8 +235,10 @@ class Studio:
             _place(target, lambda temporary: os.replace(made, temporary), overwrite)
         finally:
             shutil.rmtree(path.parent, ignore_errors=True)
-        command = (f"quadbake --gait {stem}.yaml --fps {fps} --cycles {cycles}"
-                   + (f" --rig {self.config.rig}" if self.config.rig else "") + f" -o {name}")
+        from shlex import quote
+        command = (f"quadbake --gait {quote(stem + '.yaml')} --fps {fps} --cycles {cycles}"
+                   + (f" --rig {quote(self.config.rig)}" if self.config.rig else "")
+                   + f" -o {quote(name)}")
         return {"path": str(target), "command": command}
 
     def page(self) -> bytes:
@@ -224,8 +251,9 @@ class Studio:
 def _header(stem: str) -> str:
     """The comment a saved spec starts with (the same lines in every bake's text, so that an
     error's line number is the saved file's)."""
+    from shlex import quote
     return ("Saved by quadbake studio. Bake it on the command line with:\n"
-            f"  quadbake --gait {stem}.yaml -o {stem}.glb")
+            f"  quadbake --gait {quote(stem + '.yaml')} -o {quote(stem + '.glb')}")
 
 
 def _settings(body: dict) -> tuple[int, int]:

@@ -305,8 +305,8 @@ def test_the_command_prints_its_address_first_and_stops_with_status_0(tmp_path, 
     finally:
         process.send_signal(how)
         out, err = process.communicate(timeout=30)
-    assert process.returncode == 0, err
-    assert out.splitlines() == [f"quadbake studio: stopped ({said})"] and err == ""
+    assert process.returncode == 0, (out, err)
+    assert out.splitlines() == [f"quadbake studio: stopped ({said})"] and err == "", (out, err)
 
 
 def test_two_runs_draw_two_tokens_and_a_taken_port_is_one_line(tmp_path):
@@ -355,3 +355,41 @@ def test_a_spec_with_a_top_layer_bakes_its_base_beside_it(studio):
     assert status == 200 and answer["base"] is False
     status, answer = studio.bake({**trot(), "user_layer": [{"joint": "nose"}]})
     assert status == 400 and "nose" in answer["error"]
+
+
+def test_the_bakes_glb_is_what_the_command_line_writes_for_the_saved_spec(studio, cli_run):
+    out = Path(studio.config.out)
+    spec = {**trot(), "speed_m_s": 3.5}
+    spec["legs"]["front_left"]["impact_duration"] = 0.45
+    for _ in range(2):  # the second bake reads the skeleton it kept
+        status, answer = studio.bake(spec, fps=30, cycles=2)
+        assert status == 200
+    assert studio.ask("POST", "/api/save", {"name": "fast.yaml", "spec": spec})[0] == 200
+    result = cli_run("--gait", out / "fast.yaml", "--cycles", "2", "-o", out / "fast.glb")
+    assert result.exit_code == 0, result.stderr
+    assert base64.b64decode(answer["glb"]) == (out / "fast.glb").read_bytes()
+
+
+def test_a_skeleton_file_beside_the_saved_spec_is_read_again_when_it_changes(studio):
+    out = Path(studio.config.out)
+    template = (ROOT / "quadbake" / "skeletons" / "dog.yaml").read_text()
+    (out / "mine.yaml").write_text(template)
+    spec = {**yaml.safe_load((ROOT / "gaits" / "dog" / "trot.yaml").read_text()),
+            "skeleton": "mine.yaml"}
+    status, first = studio.bake(spec)
+    assert status == 200, first
+    (out / "mine.yaml").write_text(template.replace("name: dog", "name: my_dog", 1))
+    import os
+    os.utime(out / "mine.yaml", ns=(1, 1))
+    status, second = studio.bake(spec)
+    assert status == 200 and second["report"]["skeleton"] == "my_dog" != \
+        first["report"]["skeleton"]
+
+
+def test_an_export_answers_the_command_that_writes_the_same_file(studio):
+    status, answer = studio.ask("POST", "/api/export", {"name": "my trot.bvh", "spec": trot(),
+                                                        "fps": 24, "cycles": 1})
+    assert status == 200, answer
+    assert answer["command"] == ("quadbake --gait 'my trot.yaml' --fps 24 --cycles 1 "
+                                 "-o 'my trot.bvh'")
+    assert (Path(studio.config.out) / "my trot.bvh").read_text().startswith("HIERARCHY")
