@@ -18,8 +18,10 @@ BPY := $(BLENDER_VENV)/.bpy-5.0.1
 demo: $(BIN)/quadbake
 	$(BIN)/quadbake --gait gaits/amble.yaml -o horse.glb
 
+# On both cores of CI's two, a test file to a worker: a file's module fixtures (a batch of bakes,
+# a Blender build) are made once.
 test: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2 --dist loadfile
 
 # The unit and command-line tests while working: no Blender, npm or chromium, no network, none
 # of the slow ones (pyproject.toml's markers say which).
@@ -79,7 +81,7 @@ docs: $(BIN)/quadbake
 # '.[dev]'), the viewer page of each preset in headless chromium, docs/img/view_<gait>.png, and
 # each game rig of the tests baked and rendered by Blender, docs/img/rig_<kind>.png.
 figures: $(BIN)/quadbake $(VALIDATOR) $(BPY) chromium
-	$(BIN)/python -m quadbake.analysis.filmstrip docs/img
+	$(BIN)/python -m quadbake.showcase.figures docs/img
 	$(BIN)/python tests/tools/view_figures.py docs/img
 	$(BIN)/python tests/tools/rig_figures.py docs/img
 

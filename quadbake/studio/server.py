@@ -118,7 +118,7 @@ class Studio:
     def bake(self, body: dict) -> dict:
         """POST /api/bake: {"spec": {...}, "fps": 30, "cycles": 2} -> glb, report, warnings."""
         from .. import api
-        from ..export import html
+        from ..formats import html
         spec = body.get("spec")
         fps, cycles = _settings(body)
         skeleton = self.config.rig
@@ -315,7 +315,7 @@ def _bands(report: dict, spec: Any) -> list[dict]:
     """The joint angles, pitch and vertical motion beside the published bands, as
     `--preset-table kinematics` lists them, for a horse gait whose name names the walk,
     trot, canter or gallop; each with `in` true, false, or None (no band)."""
-    from ..analysis import preset_table as table
+    from ..showcase import preset_table as table
     name = spec.get("name") if isinstance(spec, dict) else None
     name = name if isinstance(name, str) else spec.get("gait") if isinstance(spec, dict) else ""
     gait = next((g for g in table.KINEMATIC_GAITS if isinstance(name, str) and g in name), None)
