@@ -46,8 +46,8 @@ viewer: $(VALIDATOR)
 	node tests/tools/bundle_three.mjs quadbake/viewer
 
 # Measures start-up, stages, batches, long clips and file sizes (beside npm's gltfpack, which
-# the tools' npm install brings), and issue 27's figures beside their targets (Rigify's horse
-# and the Blender-scripted peer need bpy); writes BENCHMARKS.md and .json.
+# the tools' npm install brings), and the issues' figures beside their targets (Rigify's horse,
+# the fox game rig and the Blender-scripted peer need bpy); writes BENCHMARKS.md and .json.
 bench: $(BIN)/quadbake $(VALIDATOR) $(BPY)
 	$(BIN)/python bench/benchmark.py
 
