@@ -143,6 +143,20 @@ def _spoken(said: QuadbakeError | str, flags: dict[str, str] | None = None) -> s
     return renamed(said, flags)
 
 
+def _check_rig_options(rig_path: str | None, skeleton_name: str | None, rig_map: str | None,
+                       rig_units: str | None) -> None:
+    """The rig options a bake and the studio share: --rig or --skeleton, not both; --rig-map
+    and --rig-units only beside --rig; --rig a glTF file."""
+    if rig_path is not None and skeleton_name is not None:
+        raise click.UsageError("--rig and --skeleton name two skeletons; give one")
+    if rig_map is not None and rig_path is None:
+        raise click.UsageError("--rig-map maps a rig's joints; expected --rig FILE.glb")
+    if rig_units is not None and rig_path is None:
+        raise click.UsageError("--rig-units is a rig file's unit; expected --rig FILE.glb")
+    if rig_path is not None and not resources.is_rig(rig_path):
+        raise click.UsageError(f"--rig {rig_path}: expected a .glb or .gltf file")
+
+
 def _fail(message: str) -> None:
     _say(f"quadbake: error: {message}")
     sys.exit(2)
@@ -304,15 +318,8 @@ def main(context, gait_names, skeleton_name, rig_path, rig_map, rig_units, godot
                     _say(f"quadbake: measured {summary(entry)}")
         _write_report(report, measured)
     else:
-        if rig_path is not None and skeleton_name is not None:
-            raise click.UsageError("--rig and --skeleton name two skeletons; give one")
-        if rig_map is not None and rig_path is None:
-            raise click.UsageError("--rig-map maps a rig's joints; expected --rig FILE.glb")
-        if rig_units is not None and rig_path is None:
-            raise click.UsageError("--rig-units is a rig file's unit; expected --rig FILE.glb")
+        _check_rig_options(rig_path, skeleton_name, rig_map, rig_units)
         if rig_path is not None:
-            if not resources.is_rig(rig_path):
-                raise click.UsageError(f"--rig {rig_path}: expected a .glb or .gltf file")
             skeleton_name = rig_path
         _bake(gait_names, skeleton_name, rig_map, rig_units, output, formats, fps, cycles,
               "in_place" if in_place else root_motion.replace("-", "_"), seconds, layers,
@@ -470,14 +477,7 @@ def _write_report(path: Path | None, clips: list[dict]) -> None:
 def studio(context, gait_name, skeleton_name, rig_path, rig_map, rig_units, out, port,
            no_browser):
     """Serve quadbake studio: a local page to tune a gait live, re-baked as you drag."""
-    if rig_path is not None and skeleton_name is not None:
-        raise click.UsageError("--rig and --skeleton name two skeletons; give one")
-    if rig_map is not None and rig_path is None:
-        raise click.UsageError("--rig-map maps a rig's joints; expected --rig FILE.glb")
-    if rig_units is not None and rig_path is None:
-        raise click.UsageError("--rig-units is a rig file's unit; expected --rig FILE.glb")
-    if rig_path is not None and not resources.is_rig(rig_path):
-        raise click.UsageError(f"--rig {rig_path}: expected a .glb or .gltf file")
+    _check_rig_options(rig_path, skeleton_name, rig_map, rig_units)
     resources.check_name(out, "out")
     if not Path(out).is_dir():
         raise click.UsageError(f"--out {out}: expected a folder that exists")
