@@ -57,6 +57,9 @@ try {
     const before = await page.evaluate(() => window.quadbakeViewer.time);
     await page.screenshot({ path: `${out}/played_before.png` });
     await page.waitForTimeout(steps.play_ms);
+    // At least one frame drawn since (a busy machine's SwiftShader may be slower than play_ms).
+    await page.waitForFunction((start) => window.quadbakeViewer.time !== start, before,
+      { timeout: 20000 }).catch(() => {});
     const after = await page.evaluate(() => window.quadbakeViewer.time);
     await page.screenshot({ path: `${out}/played_after.png` });
     seen.played = { before, after };
@@ -97,7 +100,10 @@ try {
     await scrub(0.1 * ui.selected.duration);
     ui.unfollowed = await viewer();
     await page.click("#play");
-    await page.waitForTimeout(300);
+    // Playing, the clock moves on by the next frame drawn: on a busy machine SwiftShader may
+    // take longer than a fixed wait to draw one, so wait for the clock (up to 20 s).
+    await page.waitForFunction((paused) => window.quadbakeViewer.time !== paused,
+      ui.unfollowed.time, { timeout: 20000 }).catch(() => {});
     ui.playing = await viewer();
     seen.ui = ui;
   }
