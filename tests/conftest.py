@@ -7,6 +7,8 @@ import json
 import shutil
 import subprocess
 import sys
+import threading
+from contextlib import contextmanager
 from functools import cache
 from pathlib import Path
 
@@ -120,3 +122,21 @@ def cli_run():
     def run(*args: str):
         return CliRunner().invoke(cli.main, [str(arg) for arg in args])
     return run
+
+
+@contextmanager
+def running_studio(out: Path):
+    """A studio server writing into `out`, serving on a thread of this process; yields its
+    Config (its port and token)."""
+    from quadbake.studio import server
+    config = server.Config(out=str(out), flags=cli.STUDIO_FLAGS)
+    http_server, state = server.make_server(config)
+    thread = threading.Thread(target=http_server.serve_forever, kwargs={"poll_interval": 0.05},
+                              daemon=True)
+    thread.start()
+    try:
+        yield config
+    finally:
+        http_server.shutdown()
+        http_server.server_close()
+        state.close()

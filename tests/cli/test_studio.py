@@ -12,16 +12,14 @@ import re
 import signal
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 import pytest
 import yaml
 
-from quadbake import cli
 from quadbake.studio import server, spec_text
 
-from conftest import ROOT
+from conftest import ROOT, running_studio
 
 ADDRESS = re.compile(r"quadbake studio: http://127\.0\.0\.1:([0-9]+)/\?token=([A-Za-z0-9_-]+)")
 
@@ -74,15 +72,8 @@ class Client:
 def studio(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
-    config = server.Config(out=str(out), flags=cli.STUDIO_FLAGS)
-    http_server, state = server.make_server(config)
-    thread = threading.Thread(target=http_server.serve_forever, kwargs={"poll_interval": 0.05},
-                              daemon=True)
-    thread.start()
-    yield Client(config)
-    http_server.shutdown()
-    http_server.server_close()
-    state.close()
+    with running_studio(out) as config:
+        yield Client(config)
 
 
 def trot() -> dict:

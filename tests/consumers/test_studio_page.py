@@ -12,7 +12,6 @@ import re
 import shutil
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 import numpy as np
@@ -22,22 +21,15 @@ from matplotlib import image
 from quadbake import cli
 from quadbake.studio import server
 
-from conftest import TOOLS
+from conftest import TOOLS, running_studio
 
 
 @pytest.fixture
 def studio(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
-    config = server.Config(out=str(out), flags=cli.STUDIO_FLAGS)
-    http_server, state = server.make_server(config)
-    thread = threading.Thread(target=http_server.serve_forever, kwargs={"poll_interval": 0.05},
-                              daemon=True)
-    thread.start()
-    yield config
-    http_server.shutdown()
-    http_server.server_close()
-    state.close()
+    with running_studio(out) as config:
+        yield config
 
 
 def drive(config, folder: Path, steps: list) -> dict:
