@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 from matplotlib import image
 
-from quadbake import cli
 from quadbake.studio import server
 
 from conftest import TOOLS, running_studio
