@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import glob
+import itertools
 import os
-import tempfile
 import time
 from pathlib import Path
 from typing import Callable
@@ -39,9 +39,13 @@ def check_can_make(folder: Path, named: str) -> None:
                             file=named)
 
 
-# A temporary file a run leaves beside its target: `.<stem>.<random>.partial<suffix>`. One older
-# than this (s) is from an earlier run, killed before it could remove it.
+# A temporary file a run leaves beside its target: `.<stem>.<pid>-<n>.partial<suffix>`. One
+# older than this (s) is from an earlier run, killed before it could remove it.
 STALE_S = 60.0
+# The n of the temporaries of this process. The process id keeps processes apart. Made with
+# O_EXCL, a name that is taken is never reused. tempfile.mkstemp would do the same, but importing
+# tempfile (random, shutil, lzma) costs 5 ms of a bake's 0.3 s.
+_TEMPORARIES = itertools.count()
 
 
 def _remove_stale(folder: Path, path: Path) -> None:
@@ -82,14 +86,10 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
         # inside this try. Between its making and that, the file would be left behind.
         with interrupts.held():
             try:
-                # The real suffix goes last: some libraries (usd-core) pick the format from it.
-                handle, temporary = tempfile.mkstemp(prefix=f".{path.stem}.",
-                                                     suffix=f".partial{path.suffix}", dir=folder)
+                temporary_path = _make_temporary(folder, path)
             except OSError as error:
                 raise QuadbakeError(f"cannot write here ({error.strerror})",
                                     file=str(path)) from None
-            os.close(handle)
-            temporary_path = Path(temporary)
         write(temporary_path)
         os.chmod(temporary_path, 0o644)
         os.replace(temporary_path, path)
@@ -99,6 +99,20 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     except BaseException:
         _discard(temporary_path)
         raise
+
+
+def _make_temporary(folder: Path, path: Path) -> Path:
+    """Make an empty file beside `path` that no other process or call has. Only its owner may
+    read it (0o600) until it is renamed."""
+    while True:
+        # The real suffix goes last: some libraries (usd-core) pick the format from it.
+        number = f"{os.getpid()}-{next(_TEMPORARIES)}"
+        temporary = folder / f".{path.stem}.{number}.partial{path.suffix}"
+        try:
+            os.close(os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+            return temporary
+        except FileExistsError:  # left by a killed process that had this process id
+            continue
 
 
 def _discard(temporary_path: Path | None) -> None:
