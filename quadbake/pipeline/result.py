@@ -100,6 +100,13 @@ class BakeResult:
         from ..analysis.soles import sinking
         return sinking(self.skeleton, feet, self.clip)
 
+    @cached_property
+    def _frames_bake(self) -> BakeResult:
+        """The bake for BVH and FBX files where no fps was chosen (for_frames), made once: a
+        second save of either format writes the same frames."""
+        assert self.for_frames is not None
+        return self.for_frames()[0]
+
     @property
     def clips(self) -> list[Clip]:
         """The clip, and the base beside it where there is one."""
@@ -122,7 +129,7 @@ class BakeResult:
         export.check_agrees(path, name)
         clips = self.clips
         if name in export.FRAMES_ONLY and self.for_frames is not None:
-            clips = self.for_frames()[0].clips
+            clips = self._frames_bake.clips
         if bvh_units not in export.BVH_UNITS:
             raise QuadbakeError(f"bvh_units {bvh_units!r}; expected one of "
                                 f"{', '.join(export.BVH_UNITS)}", file=str(path))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import subprocess
 import sys
@@ -99,6 +100,23 @@ def test_a_bvh_saved_from_a_bake_with_no_fps_is_at_the_commands_rate(tmp_path, g
     assert result.clip.fps == 30
     quadbake.bake(gait, fps=30).save(tmp_path / "thirty.bvh")
     assert read_bvh(tmp_path / "thirty.bvh").frame_time == pytest.approx(1 / 30, rel=1e-9)
+
+
+def test_saving_bvh_and_fbx_again_bakes_their_frames_once(tmp_path):
+    """Where no fps was chosen, the frames of a BVH or FBX file are baked for it on the first
+    save. Later saves write those frames again: the same bytes, with no second bake."""
+    result = quadbake.bake("walk")
+    bakes = []
+
+    def counted():
+        bakes.append(1)
+        return result.for_frames()
+
+    counting = dataclasses.replace(result, for_frames=counted)
+    counting.save(tmp_path / "first.bvh")
+    counting.save(tmp_path / "second.bvh")
+    assert len(bakes) == 1
+    assert (tmp_path / "first.bvh").read_bytes() == (tmp_path / "second.bvh").read_bytes()
 
 
 def test_the_report_is_the_one_the_command_writes(tmp_path):
