@@ -25,7 +25,9 @@ tail:
   wave_lag: 0.08
 leg_action:
   carpus_flex_deg: 60
-  hoof_flex_deg: 35
+  hoof_flex_deg: 50             # the digits curl in swing. No paw angle is published (U): the fore
+                                # paw's range over the stride is held to the horse's walk fore fetlock,
+                                # 45 +- 8 deg (Nicodemus & Holt 2006, A), the closest published one
   hind_hoof_flex_deg: 25
 spine:
   m_osc_deg: 1.5
