@@ -74,7 +74,7 @@ def _pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool,
     body_layer, leg_layer = layers.split(track.layer(times) if with_layer else [], skeleton,
                                          skeleton.layer_aliases)
     compose(body_layer, skeleton, translations, rotations)
-    body_positions, body_rotations = forward_kinematics(skeleton.parents, translations, rotations)
+    body_positions, body_rotations = _girdle_kinematics(skeleton, translations, rotations)
     targets = _leg_targets(track, skeleton, times, values, travel, way, body_yaw,
                            body_rotations)
     leg_rotations, unreached = _solved_legs(skeleton, track, body_positions, body_rotations,
@@ -83,6 +83,31 @@ def _pose(track: Track, skeleton: Skeleton, times: np.ndarray, with_layer: bool,
         rotations[:, joint] = rotation
     compose(leg_layer, skeleton, translations, rotations)
     return Pose(translations, quat.normalize(rotations), unreached)
+
+
+def _girdle_kinematics(skeleton: Skeleton, translations: np.ndarray, rotations: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """World positions (F, J, 3) and rotations (F, J, 4) of the joints the leg solve reads.
+
+    Those are the root of each leg (scapula or femur) and the joints above it. The others are
+    NaN: the legs still stand at rest, and the neck, head and tail move nothing the solve
+    reads. The forward kinematics of every joint cost three times as much (44 joints against
+    about 12 on the horse), in each of the three pose calls of a bake.
+    """
+    wanted: set[int] = set()
+    for leg in skeleton.legs:
+        joint = leg.joint("scapula" if leg.is_fore else "femur")
+        while joint >= 0 and joint not in wanted:
+            wanted.add(joint)
+            joint = int(skeleton.parents[joint])
+    joints = np.array(sorted(wanted))  # parents first, as the skeleton's are
+    place = {int(joint): index for index, joint in enumerate(joints)}
+    parents = np.array([place.get(int(skeleton.parents[joint]), -1) for joint in joints])
+    positions, turns = forward_kinematics(parents, translations[:, joints], rotations[:, joints])
+    world_positions = np.full(translations.shape, np.nan)
+    world_rotations = np.full(rotations.shape, np.nan)
+    world_positions[:, joints], world_rotations[:, joints] = positions, turns
+    return world_positions, world_rotations
 
 
 class _Way(NamedTuple):
