@@ -247,6 +247,12 @@ PARAMETERS = (
              "the hock's own push-off: from this much flexed at landing it extends through the "
              "stance to this much extended at lift-off, beyond what the reciprocal apparatus "
              "couples to the stifle, and flexes back over the swing", -10.0, 45.0),
+    # 0.12: long enough that a hoof leaves and meets the ground at rest, short enough that it
+    # spends little of the swing slower than the body (procedural.swing_travel).
+    Parameter("swing_ramp", "leg_action", "swing_ramp", 0.12, "",
+              "share of each swing over which the hoof speeds up from rest after lift-off, and "
+              "again slows to rest before landing; shorter, the hoof trails less far behind "
+              "and reaches less far ahead, as a fast gait's legs need", 0.01, 0.4),
 
     Parameter("impact_phase", "legs", "impact_phase", REQUIRED, CYCLE,
               "when the hoof lands (the paper's L_ip), measured from the stride's start", 0.0,

@@ -45,8 +45,6 @@ SWING_PEAK = 0.4
 # overshoot, and the blade swings back and forth in fast gaits. After lift-off, the
 # blade_follow_through of the gait sets the share.
 BLADE_RETRACTION = 0.5
-# Share of the swing spent speeding the hoof up from rest, and again slowing it to rest.
-SWING_RAMP = 0.12
 # The most a turn bends the trunk from the sacrum to the withers (rad). The back of a horse
 # bends little sideways. Its thoracolumbar spine bends a few degrees; its ribs and the muscle
 # over them show more. The body follows the arc of its path up to about this bend and no
@@ -268,16 +266,15 @@ def ease(progress: np.ndarray) -> np.ndarray:
     return progress ** 3 * (10.0 - 15.0 * progress + 6.0 * progress ** 2)
 
 
-def swing_travel(progress: np.ndarray) -> np.ndarray:
+def swing_travel(progress: np.ndarray, ramp: np.ndarray) -> np.ndarray:
     """How far (0 -> 1) a swinging hoof has gone between lift-off and landing.
 
-    Its speed ramps smoothly up from rest over the first SWING_RAMP of the swing. It holds, then
-    ramps down to rest over the last SWING_RAMP. So it leaves and meets the ground at rest.
-    Unlike a minimum-jerk profile, it spends little time slower than the body. So it neither
+    Its speed ramps smoothly up from rest over the first `ramp` of the swing (a share, the
+    gait's swing_ramp). It holds, then ramps down to rest over the last `ramp`. So it leaves and
+    meets the ground at rest. Unlike a minimum-jerk profile, it spends little time slower than the body. So it neither
     trails far behind after lift-off nor overshoots ahead before landing (legs would have to
     reach).
     """
-    ramp = SWING_RAMP
     speed = 1.0 / (1.0 - ramp)  # the held speed; each ramp covers half its length at it
 
     def ramped(x: np.ndarray) -> np.ndarray:  # integral of smoothstep over [0, x]
@@ -310,7 +307,7 @@ def toe_targets(values: GaitSpec[np.ndarray], cycle: LegCycle, rest_toes: np.nda
     """
     lift = np.stack([leg.lift for leg in values.legs], axis=1)
     forward = rest_toes[:, 2] + cycle.planted + (cycle.next_planted - cycle.planted) \
-        * swing_travel(cycle.swing_progress)
+        * swing_travel(cycle.swing_progress, _column(values.swing_ramp))
     height = lift * cycle.lifting * lift_arc(cycle.swing_progress)
     lateral = np.broadcast_to(rest_toes[:, 0], forward.shape)
     return np.stack([lateral, height, forward], axis=-1)

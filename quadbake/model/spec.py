@@ -211,6 +211,8 @@ class GaitSpec(Generic[Value]):
         Ratio. Last share of a hind stance spent breaking over.
     hock_drive : Value
         rad. The hock's own push-off: flexed at landing, extended at lift-off.
+    swing_ramp : Value
+        Ratio. Share of each swing spent speeding the hoof up from rest, and slowing it.
     legs : tuple of LegTiming
         One per leg, in LEG_NAMES order.
     user_layer : tuple of LayerEntry
@@ -270,6 +272,7 @@ class GaitSpec(Generic[Value]):
     blade_follow_through: Value = _default(0.5)
     hind_breakover_share: Value = _default(0.2)
     hock_drive: Value = _default(radians(10.0))
+    swing_ramp: Value = _default(0.12)
     legs: tuple[LegTiming[Value], ...]
     user_layer: tuple[LayerEntry, ...] = ()
     skeleton: str | None = None

@@ -18,7 +18,10 @@ horse_gaits.yaml), so that a preset at its own speed is itself (to within 5 %).
   the own (speed, frequency) of the spec and the corners of the published speed and stride
   frequency ranges of the gait (the walk: 1.4-1.8 m/s at 0.85-0.95 Hz, ...). Each hoof stays
   down while the body covers the same ground as in the spec: the leg sets the stance length. So
-  duty factors fall as speed rises, within the bounds of walking or running.
+  duty factors fall as speed rises, within the bounds of walking or running. The gallop is the
+  exception: its stances grow with speed as a galloping horse's do (stance_growth).
+- Faster than its spec, a gait's swings ramp up and down in less of the swing (swing_ramp), so
+  that the legs reach the hooves just after lift-off and before landing.
 
 Alexander's law (stride / h = 2.3 Fr^0.3, scaling.stride_vs_speed in the reference) gives trot
 strides 15-25 % longer than horses trot. It gives 2.82 m at 3.25 m/s, where the trot preset and
@@ -33,7 +36,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from ..errors import QuadbakeError
-from ..rig.legs import HORSE_HIP_M  # the horse's published figures are used at it
+from ..rig.legs import HORSE_HIP_M, LEG_NAMES  # the horse's published figures are used at it
 
 GRAVITY = 9.81  # m/s^2, for Froude numbers.
 # Stride length from the Froude number (Alexander 1976, scaling.stride_vs_speed in the bundled
@@ -123,6 +126,31 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
     return spec.stride_frequency * (speed / spec.speed) ** power
 
 
+def stance_growth(gait: str, fore: bool, own_froude: float, froude_number: float) -> float:
+    """How many times longer the stances of a leg of `gait` are at `froude_number` than at the
+    Froude number of its spec (`own_froude`).
+
+    A galloping horse's stances grow with speed (Witte, Hirst & Wilson 2006, A, stance times at 9
+    and 17 m/s): fore 1.18 -> 1.31 m, hind 1.29 -> 1.60 m. Stance length over hip height is
+    the same at equal Froude numbers (dynamic similarity). So another galloper takes the horse's
+    growth: no other is published, and the horse's is the closest figure. Between the two
+    speeds the stance goes linearly with speed; beyond them, the nearest figure holds. Other
+    gaits keep their stance length (1): the leg sets it."""
+    if gait != "gallop":
+        return 1.0
+    from .reference import kinematics
+    times = kinematics()["gallop"]["stance_ms"]["fore" if fore else "hind"]
+    # (sqrt(Froude), stance / hip height) at each published speed of the bundled horse.
+    points = tuple(sorted(
+        (speed / math.sqrt(GRAVITY * HORSE_HIP_M), speed * milliseconds / 1000.0 / HORSE_HIP_M)
+        for speed, milliseconds in ((float(key[3:-4]), value) for key, value in times.items())))
+
+    def relative_stance(number: float) -> float:
+        root = min(max(math.sqrt(number), points[0][0]), points[-1][0])
+        return _interpolate(points, root)
+    return relative_stance(froude_number) / relative_stance(own_froude)
+
+
 def gait_for(speed: float, hip_height: float, species: str = "horse") -> str:
     """The preset name an animal of this species and hip height uses at `speed` (m/s); a
     species without bands of its own, the horse's."""
@@ -171,7 +199,7 @@ def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
     else:
         stride = speed / stride_frequency(spec, speed, hip_height)
 
-    def duty(leg) -> float:
+    def duty(leg, name: str) -> float:
         low, high = WALKING_DUTY if leg.duty_factor > 0.5 else RUNNING_DUTY
         if trot:
             # Inside the published Froude numbers, their duty factors; beyond, the stance
@@ -180,9 +208,11 @@ def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
             value = _interpolate(TROT_DUTY, edge) * _interpolate(
                 TROT_RELATIVE_STRIDE, edge) * hip_height / stride
         else:
-            value = leg.duty_factor * spec.stride_length / stride
+            value = leg.duty_factor * spec.stride_length / stride * stance_growth(
+                spec.name, name.startswith("front"), froude(spec.speed, hip_height), number)
         return min(high, max(low, value))
-    legs = tuple(replace(leg, duty_factor=duty(leg)) for leg in spec.legs)
+    legs = tuple(replace(leg, duty_factor=duty(leg, name))
+                 for leg, name in zip(spec.legs, LEG_NAMES))
     # Those bounds can make a stance longer than in the preset. A longer stride can carry the
     # swinging hooves further out. Then the trunk comes down so the legs reach. It comes about
     # 0.3 m lower per metre of extra stance (the angle of the legs at the end of stance). It
@@ -191,8 +221,14 @@ def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
                  for new, old in zip(legs, spec.legs))
     lowered = min(LOWEST_EXTRA_DROP, STANCE_DROP * max(0.0, longer)
                   + STRIDE_DROP * max(0.0, stride - spec.stride_length))
+    # Faster, a hoof would trail further behind after lift-off and reach further ahead before
+    # landing, at speed times the time of its ramps (procedural.swing_travel). The ramps are
+    # shortened with the square of the speed: so the horse gallop's legs reach the longer
+    # stances of 17 m/s at every frame (a ramp of 0.042). Shortened with the speed alone (0.071),
+    # a hind hoof is out of reach a frame before landing, at 120 fps.
+    ramp = spec.swing_ramp * min(1.0, spec.speed / speed) ** 2
     return replace(spec, speed=speed, stride_frequency=speed / stride, legs=legs,
-                   trunk_height=spec.trunk_height - lowered)
+                   trunk_height=spec.trunk_height - lowered, swing_ramp=ramp)
 
 
 def to_size(gait, ratio_of):

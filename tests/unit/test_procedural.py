@@ -154,13 +154,18 @@ def test_lift_arc_peaks_at_the_swing_peak_and_meets_the_ground_at_both_ends():
 
 
 def test_swing_travel_ramps_from_rest_holds_and_ramps_to_rest():
-    # The held speed is 1 / (1 - 0.12) = 1.136363636; a ramp covers half its length at it:
-    # 0.06 / 0.88 = 0.068181818 by p = 0.12. Mid-ramp (p = 0.06, x = 0.5): 1.136363636 * 0.12 *
-    # (0.5^3 - 0.5 * 0.5^4 = 0.09375) = 0.012784091. Halfway: (0.06 + 0.38) / 0.88 = 0.5.
-    # p = 0.94 mirrors p = 0.06: 1 - 0.012784091 = 0.987215909.
+    # A ramp of 0.12 (the default swing_ramp). The held speed is 1 / (1 - 0.12) = 1.136363636;
+    # a ramp covers half its length at it: 0.06 / 0.88 = 0.068181818 by p = 0.12. Mid-ramp
+    # (p = 0.06, x = 0.5): 1.136363636 * 0.12 * (0.5^3 - 0.5 * 0.5^4 = 0.09375) = 0.012784091.
+    # Halfway: (0.06 + 0.38) / 0.88 = 0.5. p = 0.94 mirrors p = 0.06: 1 - 0.012784091 =
+    # 0.987215909.
     progress = np.array([0.0, 0.06, 0.12, 0.5, 0.94, 1.0])
-    assert procedural.swing_travel(progress) == pytest.approx(
+    assert procedural.swing_travel(progress, np.full(6, 0.12)) == pytest.approx(
         [0.0, 0.012784091, 0.068181818, 0.5, 0.987215909, 1.0], abs=1e-9)
+    # A ramp of 0.05: held speed 1 / 0.95 = 1.052631579; by p = 0.05, 0.025 / 0.95 =
+    # 0.026315789; at p = 0.12, already held: 0.026315789 + 0.07 / 0.95 = 0.100000000.
+    assert procedural.swing_travel(np.array([0.05, 0.12, 0.5]), np.full(3, 0.05)) == \
+        pytest.approx([0.026315789, 0.1, 0.5], abs=1e-9)
 
 
 # The leg cycle (§V.A): each leg planted from its impact phase for its duration.

@@ -105,3 +105,48 @@ def test_a_corner_off_the_presets_trend_leaves_the_stride_law_to_say():
         frames = 30.0 / expected
         assert abs(report["stride_frequency_hz"] - expected) <= expected / (frames - 1), \
             (gait, metres_per_second, report["stride_frequency_hz"], expected)
+
+
+def _stance_sweeps(result) -> dict[str, float]:
+    """Per leg, the degrees the line from the top of the leg (scapula or hip) to the hoof turns
+    through over the first whole stance, side on: the limb's excursion. By forward kinematics
+    of the clip's frames."""
+    import numpy as np
+
+    from quadbake.analysis import kinematics
+    from quadbake.rig.clip import on_frames
+    from quadbake.rig.kinematics import forward_kinematics
+    clip, rig = on_frames(result.clip), result.skeleton
+    positions, _ = forward_kinematics(rig.parents, clip.local_translations, clip.local_rotations)
+    sweeps = {}
+    for leg in rig.legs:
+        hoof = kinematics.leg_joints(rig)[leg.name]["hoof"]
+        reach = positions[:, hoof] - positions[:, leg.joints[0]]
+        angle = np.degrees(np.arctan2(reach[:, 2], -reach[:, 1]))  # + ahead of the vertical
+        down = positions[:, hoof, 1] < positions[:, hoof, 1].min() + 1e-4
+        landed = 1 + np.flatnonzero(down[1:] & ~down[:-1])[0]  # not one the clip cut
+        lifted = landed + int(np.argmin(down[landed:]))  # the first frame off again
+        sweeps[leg.name] = float(angle[landed] - angle[lifted - 1])
+    return sweeps
+
+
+def test_the_galloping_horse_reaches_further_as_it_runs_faster():
+    """Issue 29: the gallop kept one stance length at every speed, so its stances at 17 m/s
+    were 69 (fore) and 80 ms (hind), and the fore leg swept less than at 9 m/s. Thoroughbreds
+    stand 131 and 143 ms at 9 m/s and 77 and 94 ms at 17 (Witte, Hirst & Wilson 2006, A): the
+    stance grows from 1.18 to 1.31 m fore and from 1.29 to 1.60 m hind. Each stance is now within
+    6 % of its published time, and each leg sweeps further at 17 m/s: the hind by 8 deg or more.
+    Every frame reached at both speeds."""
+    from quadbake.api import bake
+    published = reference.kinematics()["gallop"]["stance_ms"]
+    sweeps = {}
+    for speed_m_s in (9, 17):
+        result = bake("gallop", fps=120, cycles=2, speed=float(speed_m_s))
+        assert not result.unreached.any(), speed_m_s
+        measured = result.report["kinematics"]["stance_ms"]
+        for end in ("fore", "hind"):
+            expected = published[end][f"at_{speed_m_s}_m_s"]
+            assert measured[end] == pytest.approx(expected, rel=0.06), (speed_m_s, end)
+        sweeps[speed_m_s] = _stance_sweeps(result)
+    for leg, slow in sweeps[9].items():
+        assert sweeps[17][leg] > slow + (8.0 if leg.startswith("hind") else 1.0), (leg, sweeps)
