@@ -39,12 +39,14 @@ def check_can_make(folder: Path, named: str) -> None:
                             file=named)
 
 
-# A temporary file a run leaves beside its target: `.<stem>.<pid>-<n>.partial<suffix>`. One
-# older than this (s) is from an earlier run, killed before it could remove it.
+# A temporary file a run leaves beside its target: `.<stem>.<pid>-<n>-<random>.partial<suffix>`.
+# One older than this (s) is from an earlier run, killed before it could remove it.
 STALE_S = 60.0
-# The n of the temporaries of this process. The process id keeps processes apart. Made with
-# O_EXCL, a name that is taken is never reused. tempfile.mkstemp would do the same, but importing
-# tempfile (random, shutil, lzma) costs 5 ms of a bake's 0.3 s.
+# The n of the temporaries of this process. The process id and the count keep the writers of
+# one machine apart. Four random bytes keep those of machines that share a folder apart, and
+# make the name hard to guess. Made with O_EXCL, a name that is taken is never reused.
+# tempfile.mkstemp would do the same, but importing tempfile (random, shutil, lzma) costs 5 ms
+# of a bake's 0.3 s.
 _TEMPORARIES = itertools.count()
 
 
@@ -106,12 +108,12 @@ def _make_temporary(folder: Path, path: Path) -> Path:
     read it (0o600) until it is renamed."""
     while True:
         # The real suffix goes last: some libraries (usd-core) pick the format from it.
-        number = f"{os.getpid()}-{next(_TEMPORARIES)}"
+        number = f"{os.getpid()}-{next(_TEMPORARIES)}-{os.urandom(4).hex()}"
         temporary = folder / f".{path.stem}.{number}.partial{path.suffix}"
         try:
             os.close(os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
             return temporary
-        except FileExistsError:  # left by a killed process that had this process id
+        except FileExistsError:  # another writer's, or one a killed run left: the next name
             continue
 
 

@@ -28,9 +28,10 @@ leg_action:
                                 # extension (129-130, 130-133: species_bodies.yaml cat, D):
                                 # 128.5 and 134.5 at 3; the 10 default takes them to 126, 140
   carpus_flex_deg: 60           # not in the reference (no cat fore limb angles)
-  hoof_flex_deg: 50             # the digits curl in swing. No paw angle is published (U): the fore
-                                # paw's range over the stride is held to the horse's walk fore fetlock,
-                                # 45 +- 8 deg (Nicodemus & Holt 2006, A), the closest published one
+  hoof_flex_deg: 50             # not in the reference (U): the digits curl in swing. The
+                                # range of the fore paw over a stride is held to the closest
+                                # published one, the horse's walk fore fetlock: 45 +- 8 deg
+                                # (Nicodemus & Holt 2006, A)
   hind_hoof_flex_deg: 25
 spine:
   m_osc_deg: 1.5

@@ -46,8 +46,8 @@ spine:
 leg_action:
   carpus_flex_deg: 100
   carpus_yield_deg: 12          # not in the reference: the carpus gives under load at mid-stance
-  hoof_flex_deg: 90             # the digits curl in swing, 12 deg or more below their standing
-                                # angle at mid-swing; no paw angle is published (U)
+  hoof_flex_deg: 90             # not in the reference (U): the digits curl in swing, 12 deg or
+                                # more below their standing angle at mid-swing
   hind_hoof_flex_deg: 45
 legs:                           # duty factor 0.20 (bench 0.12-0.36); suspensions 0.30 and 0.20 of the
   hind_right:  {impact_phase: 0.00, impact_duration: 0.20, lift_m: 0.08}   # stride, 0.5 in all at

@@ -25,9 +25,10 @@ tail:
   wave_lag: 0.08
 leg_action:
   carpus_flex_deg: 60
-  hoof_flex_deg: 50             # the digits curl in swing. No paw angle is published (U): the fore
-                                # paw's range over the stride is held to the horse's walk fore fetlock,
-                                # 45 +- 8 deg (Nicodemus & Holt 2006, A), the closest published one
+  hoof_flex_deg: 50             # not in the reference (U): the digits curl in swing. The
+                                # range of the fore paw over a stride is held to the closest
+                                # published one, the horse's walk fore fetlock: 45 +- 8 deg
+                                # (Nicodemus & Holt 2006, A)
   hind_hoof_flex_deg: 25
 spine:
   m_osc_deg: 1.5

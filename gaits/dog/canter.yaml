@@ -33,8 +33,8 @@ spine:
   flex_phase: 0.85
 leg_action:
   carpus_flex_deg: 100
-  hoof_flex_deg: 85             # the digits curl in swing, 12 deg or more below their standing
-                                # angle at mid-swing; no paw angle is published (U)
+  hoof_flex_deg: 85             # not in the reference (U): the digits curl in swing, 12 deg or
+                                # more below their standing angle at mid-swing
   hind_hoof_flex_deg: 40
 legs:                           # sequence [LH, [RH, LF], RF]; duty factor 0.37 (the horse's 0.38) and phases,
                                 # the horse's (U): a 13 % flight, inside the horse canter's 1-15 %

@@ -34,8 +34,8 @@ spine:
 leg_action:
   carpus_flex_deg: 95
   carpus_yield_deg: 12          # not in the reference: the carpus gives under load at mid-stance
-  hoof_flex_deg: 90             # the digits curl in swing, 12 deg or more below their standing
-                                # angle at mid-swing; no paw angle is published (U)
+  hoof_flex_deg: 90             # not in the reference (U): the digits curl in swing, 12 deg or
+                                # more below their standing angle at mid-swing
   hind_hoof_flex_deg: 45
 legs:                           # duty factor 0.25 (bench 0.18-0.45, falling with speed; U)
   hind_right:  {impact_phase: 0.00, impact_duration: 0.25, lift_m: 0.05}   # trailing hind

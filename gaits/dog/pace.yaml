@@ -21,8 +21,8 @@ spine:
   m_osc_deg: 1.5                # not in the reference: the pace rolls the trunk side to side
 leg_action:
   carpus_flex_deg: 85           # not in the reference
-  hoof_flex_deg: 60             # the digits curl in swing, 12 deg or more below their standing
-                                # angle at mid-swing; no paw angle is published (U)
+  hoof_flex_deg: 60             # not in the reference (U): the digits curl in swing, 12 deg or
+                                # more below their standing angle at mid-swing
   hind_hoof_flex_deg: 35
 legs:                           # lateral phase 0 (-0.08..0.08); duty factor 0.44 (the trot's, by
   hind_left:   {impact_phase: 0.0, impact_duration: 0.44, lift_m: 0.04}   # similarity; U)

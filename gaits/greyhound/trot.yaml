@@ -24,8 +24,8 @@ spine:
   m_osc_deg: 1.0
 leg_action:
   carpus_flex_deg: 90
-  hoof_flex_deg: 60             # the digits curl in swing, 12 deg or more below their standing
-                                # angle at mid-swing; no paw angle is published (U)
+  hoof_flex_deg: 60             # not in the reference (U): the digits curl in swing, 12 deg or
+                                # more below their standing angle at mid-swing
   hind_hoof_flex_deg: 35
 legs:                           # the dog's: lateral phase 0.5, duty factor 0.44
   hind_left:   {impact_phase: 0.0, impact_duration: 0.44, lift_m: 0.062}

@@ -271,9 +271,9 @@ def swing_travel(progress: np.ndarray, ramp: np.ndarray) -> np.ndarray:
 
     Its speed ramps smoothly up from rest over the first `ramp` of the swing (a share, the
     gait's swing_ramp). It holds, then ramps down to rest over the last `ramp`. So it leaves and
-    meets the ground at rest. Unlike a minimum-jerk profile, it spends little time slower than the body. So it neither
-    trails far behind after lift-off nor overshoots ahead before landing (legs would have to
-    reach).
+    meets the ground at rest. Unlike a minimum-jerk profile, it spends little time slower than
+    the body. So it neither trails far behind after lift-off nor overshoots ahead before landing
+    (legs would have to reach).
     """
     speed = 1.0 / (1.0 - ramp)  # the held speed; each ramp covers half its length at it
 

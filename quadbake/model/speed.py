@@ -19,9 +19,9 @@ horse_gaits.yaml), so that a preset at its own speed is itself (to within 5 %).
   frequency ranges of the gait (the walk: 1.4-1.8 m/s at 0.85-0.95 Hz, ...). Each hoof stays
   down while the body covers the same ground as in the spec: the leg sets the stance length. So
   duty factors fall as speed rises, within the bounds of walking or running. The gallop is the
-  exception: its stances grow with speed as a galloping horse's do (stance_growth).
-- Faster than its spec, a gait's swings ramp up and down in less of the swing (swing_ramp), so
-  that the legs reach the hooves just after lift-off and before landing.
+  exception: its stances grow with speed as a galloping horse's do (stance_growth). Faster
+  than its spec, its swings also ramp up and down in less of the swing (swing_ramp), so that
+  the legs reach the hooves just after lift-off and before landing.
 
 Alexander's law (stride / h = 2.3 Fr^0.3, scaling.stride_vs_speed in the reference) gives trot
 strides 15-25 % longer than horses trot. It gives 2.82 m at 3.25 m/s, where the trot preset and
@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..errors import QuadbakeError
 from ..rig.legs import HORSE_HIP_M, LEG_NAMES  # the horse's published figures are used at it
+from .parameters import PARAMETERS
 
 GRAVITY = 9.81  # m/s^2, for Froude numbers.
 # Stride length from the Froude number (Alexander 1976, scaling.stride_vs_speed in the bundled
@@ -126,9 +127,9 @@ def stride_frequency(spec: GaitSpec, speed: float, hip_height: float = HORSE_HIP
     return spec.stride_frequency * (speed / spec.speed) ** power
 
 
-def stance_growth(gait: str, fore: bool, own_froude: float, froude_number: float) -> float:
-    """How many times longer the stances of a leg of `gait` are at `froude_number` than at the
-    Froude number of its spec (`own_froude`).
+def stance_growth(gait: str, fore: bool, froude_of_spec: float, froude_asked: float) -> float:
+    """How many times longer the stances of a leg of `gait` are at `froude_asked` than at the
+    Froude number of its spec (`froude_of_spec`).
 
     A galloping horse's stances grow with speed (Witte, Hirst & Wilson 2006, A, stance times at 9
     and 17 m/s): fore 1.18 -> 1.31 m, hind 1.29 -> 1.60 m. Stance length over hip height is
@@ -143,12 +144,13 @@ def stance_growth(gait: str, fore: bool, own_froude: float, froude_number: float
     # (sqrt(Froude), stance / hip height) at each published speed of the bundled horse.
     points = tuple(sorted(
         (speed / math.sqrt(GRAVITY * HORSE_HIP_M), speed * milliseconds / 1000.0 / HORSE_HIP_M)
-        for speed, milliseconds in ((float(key[3:-4]), value) for key, value in times.items())))
+        for speed, milliseconds in ((float(key.removeprefix("at_").removesuffix("_m_s")), value)
+                                    for key, value in times.items())))
 
     def relative_stance(number: float) -> float:
         root = min(max(math.sqrt(number), points[0][0]), points[-1][0])
         return _interpolate(points, root)
-    return relative_stance(froude_number) / relative_stance(own_froude)
+    return relative_stance(froude_asked) / relative_stance(froude_of_spec)
 
 
 def gait_for(speed: float, hip_height: float, species: str = "horse") -> str:
@@ -221,14 +223,27 @@ def at_speed(spec: GaitSpec, speed: float, hip_height: float) -> GaitSpec:
                  for new, old in zip(legs, spec.legs))
     lowered = min(LOWEST_EXTRA_DROP, STANCE_DROP * max(0.0, longer)
                   + STRIDE_DROP * max(0.0, stride - spec.stride_length))
-    # Faster, a hoof would trail further behind after lift-off and reach further ahead before
-    # landing, at speed times the time of its ramps (procedural.swing_travel). The ramps are
-    # shortened with the square of the speed: so the horse gallop's legs reach the longer
-    # stances of 17 m/s at every frame (a ramp of 0.042). Shortened with the speed alone (0.071),
-    # a hind hoof is out of reach a frame before landing, at 120 fps.
-    ramp = spec.swing_ramp * min(1.0, spec.speed / speed) ** 2
     return replace(spec, speed=speed, stride_frequency=speed / stride, legs=legs,
-                   trunk_height=spec.trunk_height - lowered, swing_ramp=ramp)
+                   trunk_height=spec.trunk_height - lowered,
+                   swing_ramp=swing_ramp(spec.name, spec.swing_ramp, spec.speed, speed))
+
+
+def swing_ramp(gait: str, ramp: float, speed_of_spec: float, speed: float) -> float:
+    """The swing_ramp of `gait` moved from the speed of its spec to `speed` (m/s).
+
+    A faster gallop's hooves would trail further behind after lift-off and reach further ahead
+    before landing: speed times the time of its ramps (procedural.swing_travel). Its ramps are
+    shortened with the square of the speed. So the horse gallop's legs reach the longer stances
+    of 17 m/s at every frame (a ramp of 0.042). Shortened with the speed alone (0.071), a hind
+    hoof is out of reach a frame before landing, at 120 fps. Other gaits keep their ramp: at the
+    tops of their speed bands they are reached with it, and a shorter ramp only jerks the hoof
+    (three to four times the peak jerk of the horse's walk, trot and canter). It is never
+    shortened below the least a spec may set (model/parameters.py)."""
+    if gait != "gallop" or speed <= speed_of_spec:
+        return ramp
+    least = next(parameter.low for parameter in PARAMETERS if parameter.attribute == "swing_ramp")
+    assert least is not None  # the declaration bounds it
+    return max(least, ramp * (speed_of_spec / speed) ** 2)
 
 
 def to_size(gait, ratio_of):

@@ -120,19 +120,20 @@ class BakeResult:
         html (a viewer page). `tolerance_mm` (glTF only): keep only the keys linear
         interpolation needs to hold every joint within that many millimetres. `bvh_units`: "m"
         or "cm". A BVH or FBX file holds whole frames alone. Where the bake chose no fps, it is
-        baked again for that file at the lowest of 60, 120 and 240 fps whose frames hold every
-        planted hoof within 1 mm, as the command line does (pipeline.bake_for_frames). Written
+        baked once more, on the first such save, at the lowest of 60, 120 and 240 fps whose
+        frames hold every planted hoof within 1 mm, as the command line does
+        (pipeline.bake_for_frames). The result keeps that bake for later saves. Written
         to a temporary file and renamed: a failure leaves no file. Returns the path."""
         from .. import export
         path = Path(path)
         name = export.check_format(format) if format else export.format_of(path)
         export.check_agrees(path, name)
-        clips = self.clips
-        if name in export.FRAMES_ONLY and self.for_frames is not None:
-            clips = self._frames_bake.clips
         if bvh_units not in export.BVH_UNITS:
             raise QuadbakeError(f"bvh_units {bvh_units!r}; expected one of "
                                 f"{', '.join(export.BVH_UNITS)}", file=str(path))
+        clips = self.clips
+        if name in export.FRAMES_ONLY and self.for_frames is not None:
+            clips = self._frames_bake.clips
         if tolerance_mm is not None:
             if not export.FORMATS[name].several_clips:
                 raise QuadbakeError(f"tolerance_mm reduces glTF keys; {name} keys every frame",

@@ -129,9 +129,9 @@ def run_cli(args: list[str], folder: Path):
     return result
 
 
-# The temporary a write goes to before its rename (files.write_atomically, by tempfile.mkstemp):
-# `.<stem>.<8 random characters>.partial<suffix>`.
-PARTIAL = re.compile(r"\..*\.[a-z0-9_]{8}\.partial", re.S)
+# The temporary a write goes to before its rename (files.write_atomically):
+# `.<stem>.<process id>-<count>-<8 hex digits>.partial<suffix>`.
+PARTIAL = re.compile(r"\..*\.\d+-\d+-[0-9a-f]{8}\.partial", re.S)
 
 
 def assert_finite(path: Path) -> None:

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from quadbake.analysis import kinematics
+from quadbake.analysis.metrics import CONTACT_HEIGHT
 from quadbake.showcase import preset_table
 
 from conftest import PRESETS, SPECIES_STEADY
@@ -174,39 +175,48 @@ def test_the_carpus_and_elbow_give_under_load_in_the_gallops(gait):
 
 
 
-@pytest.mark.parametrize("gait", SPECIES_STEADY)
+# The species whose fore feet stand on their digits: every bundled one but the horse.
+DIGITIGRADE = ("dog", "cat", "cheetah", "greyhound", "lion")
+
+
+@pytest.mark.parametrize("gait", [name for name in SPECIES_STEADY
+                                  if name.split("/")[0] in DIGITIGRADE])
 def test_the_digitigrade_fore_paw_curls_in_swing(gait):
-    """Issue 29: the digitigrade fore paws did not flex in swing. At mid-swing their digits
-    curled at most 3-10 deg below the standing angle at the trots and paces. Now they curl 12
-    deg or more below it in the middle third of every swing. No paw angle is published (U).
-    So the range of a walk is held to the closest published one, the horse's walk fore fetlock:
-    45 +- 8 deg (Nicodemus & Holt 2006, A). The metacarpophalangeal angle, by forward
-    kinematics of the clip at 60 fps."""
+    """Issue 29: the digitigrade fore paws did not flex in swing. In the middle third of a swing
+    their digits curled at most 1-10 deg below the standing angle at the trots and paces. Now
+    they curl 12 deg or more below it in every whole swing. No paw angle is published (U). So
+    the range of a walk is held to the closest published one, the horse's walk fore fetlock
+    (Nicodemus & Holt 2006, A): 45 +- 8 deg. The metacarpophalangeal angle, by forward
+    kinematics of the clip's frames at 60 fps, over two strides."""
     from quadbake.api import bake
+    from quadbake.model import reference
+    from quadbake.rig.clip import on_frames
     from quadbake.rig.kinematics import forward_kinematics
     from quadbake.rig.skeleton import rest_model_transforms
-    result = bake(gait, fps=60)
-    clip, rig = result.clip, result.skeleton
+    result = bake(gait, fps=60, cycles=2)
+    clip, rig = on_frames(result.clip), result.skeleton
     positions, rotations = forward_kinematics(rig.parents, clip.local_translations,
                                               clip.local_rotations)
     paw = next(angle for angle in kinematics.FORE_ANGLES if angle.name == "fetlock")
     rest_positions, rest_rotations = rest_model_transforms(rig)
+    walk = reference.kinematics()["walk"]
+    published, sd = walk["range_of_motion_deg"]["fore_fetlock"], walk["sd_deg"]["fore_fetlock"]
     for leg in ("front_left", "front_right"):
         joints = kinematics.leg_joints(rig)[leg]
         angle = kinematics.joint_angles(positions, rotations, joints, paw)
         standing = kinematics.joint_angles(rest_positions[None], rest_rotations[None], joints,
                                            paw)[0]
         heights = positions[:, joints["hoof"], 1]
-        swinging = np.flatnonzero(heights > heights.min() + 1e-3)
+        swinging = np.flatnonzero(heights > heights.min() + CONTACT_HEIGHT)
         swings = np.split(swinging, np.flatnonzero(np.diff(swinging) > 1) + 1)
-        middles = [swing[len(swing) // 3:2 * len(swing) // 3] for swing in swings
-                   if len(swing) >= 6]  # whole swings: not one cut by the clip's ends
-        assert middles, (gait, leg)
-        for middle in middles:
-            assert standing - angle[middle].min() >= 12.0, (gait, leg, standing,
-                                                            angle[middle].min())
+        whole = [swing for swing in swings  # not one the clip's ends cut
+                 if swing[0] > 0 and swing[-1] < len(heights) - 1]
+        assert whole, (gait, leg)
+        for swing in whole:
+            middle = angle[swing[len(swing) // 3:2 * len(swing) // 3]]
+            assert standing - middle.min() >= 12.0, (gait, leg, standing, middle.min())
         if gait.endswith("/walk"):
-            assert abs(np.ptp(angle) - 45.0) <= 8.0, (gait, leg, np.ptp(angle))
+            assert abs(np.ptp(angle) - published) <= sd, (gait, leg, np.ptp(angle))
 
 
 def test_the_walk_elbow_moves_through_its_published_range(tmp_path):

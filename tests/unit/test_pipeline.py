@@ -223,3 +223,17 @@ def test_sink_beyond_keys_counts_only_what_playing_between_them_adds():
                                     sink_beyond_keys=True)
     assert sink[0, 0] == pytest.approx(depth + dip, abs=1e-9)
     assert added[0, 0] == pytest.approx(dip, abs=1e-9)
+
+
+@pytest.mark.parametrize("species", ["horse", "dog", "cat", "cheetah", "greyhound", "lion"])
+def test_the_trunk_posed_before_the_leg_solve_is_all_the_solve_reads(species):
+    """Before the legs are solved, only the leg roots and the joints above them are posed (the
+    others NaN: posing._girdle_kinematics). A solve that read another joint would put NaN into
+    the pose. So every pose of every bundled skeleton, over a stride of its first gait, is
+    finite."""
+    from quadbake.api import bake
+    name = resources.names(resources.gaits_folder() if species == "horse"
+                           else resources.species_folder(species))[0]
+    result = bake(name if species == "horse" else f"{species}/{name}", fps=60)
+    assert np.isfinite(result.clip.local_translations).all(), name
+    assert np.isfinite(result.clip.local_rotations).all(), name

@@ -150,3 +150,16 @@ def test_the_galloping_horse_reaches_further_as_it_runs_faster():
         sweeps[speed_m_s] = _stance_sweeps(result)
     for leg, slow in sweeps[9].items():
         assert sweeps[17][leg] > slow + (8.0 if leg.startswith("hind") else 1.0), (leg, sweeps)
+
+
+def test_only_a_faster_gallop_shortens_its_swing_ramp():
+    """The ramps of a swing shorten only where the gallop's longer stances need it: with the
+    square of the speed above the spec's, never below the least a spec may set (0.01). Other
+    gaits, and a gallop at or below its spec's speed, keep theirs (0.12 in every preset)."""
+    from quadbake.api import load_gait
+    for name, faster in (("walk", 2.1), ("trot", 5.0), ("canter", 8.0)):
+        assert speed.at_speed(load_gait(name), faster, 1.32).swing_ramp == 0.12, name
+    gallop = load_gait("gallop")  # 10 m/s
+    assert speed.at_speed(gallop, 9.0, 1.32).swing_ramp == 0.12
+    assert speed.at_speed(gallop, 17.0, 1.32).swing_ramp == pytest.approx(0.12 * (10 / 17) ** 2)
+    assert speed.swing_ramp("gallop", 0.12, 1.0, 100.0) == 0.01
