@@ -73,8 +73,10 @@ def hoof_strays(parents: np.ndarray, hoof_joints: np.ndarray, translations: np.n
     # slerps on a game rig.
     turning = np.zeros(len(chain), dtype=bool)
     turning[chain_parents[chain_parents >= 0]] = True
-    translations = np.transpose(translations[:, chain], (2, 1, 0))
-    rotations = np.transpose(rotations[:, chain[turning]], (2, 1, 0))
+    # Copied contiguous: each span's keys are then read from whole rows, not gathered across
+    # memory.
+    translations = np.ascontiguousarray(np.transpose(translations[:, chain], (2, 1, 0)))
+    rotations = np.ascontiguousarray(np.transpose(rotations[:, chain[turning]], (2, 1, 0)))
     keys, first_key, last_key = _keys_of(spans, translations.shape[-1])
     count = len(spans)
     # One forward kinematics runs over the keys and every span at every point of `played_at`
