@@ -3,9 +3,11 @@ from the formats' own definitions, not from quadbake's writers."""
 
 from __future__ import annotations
 
+import copy
 import math
 import re
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -17,9 +19,32 @@ _COMPONENTS = {5126: "<f4", 5121: "u1", 5123: "<u2", 5125: "<u4"}
 _WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
+def load_gltf(path: Path) -> pygltflib.GLTF2:
+    """pygltflib's document of a .glb or .gltf, as GLTF2().load(path) gives it.
+
+    Parsing is slow: pygltflib builds its objects through dataclasses_json, 0.1 to 0.5 s a file,
+    and the tests read one file many times (a clip skinned in chunks, a rig read by every test).
+    So the parse is kept per file content, and each caller gets its own deep copy (some change
+    the document and save it), which costs a twentieth of a parse."""
+    path = Path(path)
+    binary = path.suffix.lower() in (".bin", ".glb")
+    document = copy.deepcopy(_parsed(binary, path.read_bytes()))
+    document._path, document._name = path.parent, path.name  # as GLTF2.load sets them
+    return document
+
+
+@lru_cache(maxsize=16)
+def _parsed(binary: bool, data: bytes) -> pygltflib.GLTF2:
+    """The parse of a file's bytes; keyed by the bytes, so a file written again is parsed
+    again. Only load_gltf calls it: it copies what it returns."""
+    if binary:
+        return pygltflib.GLTF2.load_from_bytes(data)
+    return pygltflib.GLTF2.gltf_from_json(data.decode("utf-8"))
+
+
 def gltf_document(path: Path):
     """(document, accessor(index) -> numpy array) for a .glb or a .gltf with embedded buffer."""
-    document = pygltflib.GLTF2().load(str(path))
+    document = load_gltf(path)
     blob = document.binary_blob()
     if blob is None:
         blob = document.decode_data_uri(document.buffers[0].uri)
@@ -244,7 +269,7 @@ def _quaternion_matrices(q: np.ndarray) -> np.ndarray:
 
 def _open(path: Path):
     """(document, its binary buffer) of a .glb, or of a .gltf with an embedded buffer."""
-    document = pygltflib.GLTF2().load(str(path))
+    document = load_gltf(path)
     blob = document.binary_blob()
     if blob is None:
         blob = document.decode_data_uri(document.buffers[0].uri)

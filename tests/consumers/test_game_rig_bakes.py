@@ -26,14 +26,14 @@ from functools import cache
 from pathlib import Path
 
 import numpy as np
-import pygltflib
 import pytest
 
 import quadbake
 from conftest import ROOT, TOOLS, validate_gltf
 from game_rigs import (ANIMATIONS, BLENDER_PYTHON, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS,
                        MAPS, game_rig)
-from readers import gltf_key_times, skinned_vertices, vertex_joints, world_matrices
+from readers import (gltf_key_times, load_gltf, skinned_vertices, vertex_joints,
+                     world_matrices)
 
 # The only thing the validator says of Blender's files (and so of the rigs written back).
 BLENDER_WARNING = "NODE_SKINNED_MESH_NON_ROOT"
@@ -85,7 +85,7 @@ def rest(kind: str):
     """The rig's ground (file units: its lowest vertex at rest) and each vertex's strongest
     joint by name (V,)."""
     path = game_rig(kind)
-    names = [node.name for node in pygltflib.GLTF2().load(str(path)).nodes]
+    names = [node.name for node in load_gltf(path).nodes]
     vertices = skinned_vertices(path, None, [0.0])[0]
     return float(vertices[:, 1].min()), np.array(names, dtype=object)[vertex_joints(path)]
 
@@ -94,7 +94,7 @@ def played(path: Path, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The baked animation's play times (T,) s: an even grid at PER_FRAME times the frame
     rate, and the keys between frames that quadbake added; which of them are on the grid (T,);
     and every vertex (T, V, 3) in the file's units there, as glTF skins it."""
-    document = pygltflib.GLTF2().load(str(path))
+    document = load_gltf(path)
     index = [animation.name for animation in document.animations].index(name)
     keys = gltf_key_times(path, index)
     fps = document.animations[index].extras["fps"]
@@ -210,7 +210,7 @@ def test_every_file_is_validator_clean_and_keeps_the_rigs_own_clips(bakes):
         assert report["errors"] == 0, (kind, name, report)
         assert all(message.startswith(BLENDER_WARNING) for message in report["messages"]), \
             (kind, name, report["messages"])
-        animations = [a.name for a in pygltflib.GLTF2().load(str(path)).animations]
+        animations = [a.name for a in load_gltf(path).animations]
         assert animations == [*ANIMATIONS[kind], name.split("/")[-1]], (kind, animations)
     for kind in KINDS:
         path, _ = next(iter(bakes[kind].values()))
@@ -229,7 +229,7 @@ def showcase(kind: str) -> str:
 
 def probe_times(path: Path, name: str) -> np.ndarray:
     """Keys, the middles between them and a few times at no key (s)."""
-    document = pygltflib.GLTF2().load(str(path))
+    document = load_gltf(path)
     index = [animation.name for animation in document.animations].index(name)
     keys = gltf_key_times(path, index)
     spread = keys[0] + (keys[-1] - keys[0]) * ((np.arange(8) * 0.6180339887 + 0.05) % 1.0)
@@ -256,7 +256,7 @@ def test_three_plays_each_rig_with_every_joint_where_the_tests_reader_puts_it(ba
     for result in json.loads(done.stdout):
         kind, clip, at = expected[result["file"]]
         path = Path(result["file"])
-        document = pygltflib.GLTF2().load(str(path))
+        document = load_gltf(path)
         # three.js names a node as PropertyBinding.sanitizeNodeName does: white space made _,
         # and []:./ dropped (the Biped's "Bip01 Pelvis" is "Bip01_Pelvis").
         joints = {re.sub(r"[\[\]\.:/]", "", re.sub(r"\s", "_", document.nodes[j].name)): j
@@ -275,7 +275,7 @@ def test_blender_imports_each_rig_and_deforms_its_mesh_where_the_tests_reader_do
     within 1 mm of readers.skinned_vertices, at a key and between keys."""
     path, _ = bakes[kind][showcase(kind)]
     clip, unit = showcase(kind).split("/")[-1], FILE_UNITS_PER_M[kind]
-    fps = pygltflib.GLTF2().load(str(path)).animations[-1].extras["fps"]
+    fps = load_gltf(path).animations[-1].extras["fps"]
     frames = [3, 7.5]
     assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
     done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path),

@@ -11,13 +11,12 @@ import subprocess
 from functools import cache
 
 import numpy as np
-import pygltflib
 import pytest
 
 from conftest import TOOLS, validate_gltf
 from game_rigs import (ANIMATIONS, BLENDER_PYTHON, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS,
                        MAPS, game_rig)
-from readers import (gltf_document, gltf_skinned, skinned_vertices, vertex_joints,
+from readers import (gltf_document, gltf_skinned, load_gltf, skinned_vertices, vertex_joints,
                      world_matrices)
 
 # The only thing the validator says of Blender's files: the skinned mesh's node is a child of
@@ -30,7 +29,7 @@ def at_rest(kind: str):
     """The rig's node names, its skinned vertices (V, 3) and its joints' world positions (N, 3)
     at rest in file units, and each vertex's strongest joint (V,) node index."""
     path = game_rig(kind)
-    names = [node.name for node in pygltflib.GLTF2().load(str(path)).nodes]
+    names = [node.name for node in load_gltf(path).nodes]
     return (names, skinned_vertices(path, None, [0.0])[0],
             world_matrices(path, None, [0.0])[0][:, :3, 3], vertex_joints(path))
 
@@ -52,7 +51,7 @@ def soles(kind: str, leg_joints) -> tuple[np.ndarray, np.ndarray]:
 @pytest.mark.parametrize("kind", KINDS)
 def test_each_rig_builds_with_its_legs_skin_and_own_clips(kind):
     path = game_rig(kind)
-    document = pygltflib.GLTF2().load(str(path))
+    document = load_gltf(path)
     (skin,) = document.skins
     names = {document.nodes[j].name: j for j in skin.joints}
     parent_of = {child: i for i, node in enumerate(document.nodes) for child in node.children or []}
@@ -153,7 +152,7 @@ def test_the_units_quirks_are_in_the_files():
     their joints' local +X, 100 file units a metre; the Biped horse: a 0.01 scale on its
     armature node over centimetre values; the others in metres, Y-up, no scale."""
     for kind in KINDS:
-        document = pygltflib.GLTF2().load(str(game_rig(kind)))
+        document = load_gltf(game_rig(kind))
         scales = {node.name: node.scale for node in document.nodes
                   if node.scale and not np.allclose(node.scale, 1.0, atol=1e-4)}
         roots = [document.nodes[i] for i in document.scenes[document.scene or 0].nodes]

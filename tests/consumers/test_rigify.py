@@ -11,7 +11,6 @@ import json
 import subprocess
 
 import numpy as np
-import pygltflib as gl
 import pytest
 from pxr import Usd, UsdGeom, UsdShade, UsdSkel, UsdValidation
 
@@ -23,8 +22,8 @@ from quadbake.rig.kinematics import forward_kinematics
 from quadbake.rig.skeleton import rest_model_transforms
 
 from conftest import TOOLS, validate_gltf
-from readers import (glb_json, gltf_document, gltf_skinned, placed, played_from_file,
-                     read_bvh, trs_matrix)
+from readers import (glb_json, gltf_document, gltf_skinned, load_gltf, placed,
+                     played_from_file, read_bvh, trs_matrix)
 from test_blender import BLENDER_PYTHON, blender_import, to_blender
 
 # (Rigify metarig, a gait of its species): the horse's walk, trot and gallop; the dog's on the
@@ -140,8 +139,8 @@ def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_pa
     before, after = glb_json(source), glb_json(out)
     for part in ("nodes", "meshes", "skins", "materials", "images", "textures"):
         assert before.get(part) == after.get(part), part
-    old = gl.GLTF2().load(str(source)).binary_blob()
-    assert gl.GLTF2().load(str(out)).binary_blob()[:len(old)] == old
+    old = load_gltf(source).binary_blob()
+    assert load_gltf(out).binary_blob()[:len(old)] == old
     (report,) = json.loads((tmp_path / "report.json").read_text())["clips"]
     species = SPECIES[kind]
     preset = api.load_gait(gait, species)
@@ -183,7 +182,7 @@ def test_blender_plays_the_rigify_horse_with_its_contacts_where_quadbake_puts_th
     seen = blender_import(out, 30, frames)
     positions, _ = forward_kinematics(file_rig.parents, clip.local_translations,
                                       clip.local_rotations)
-    document = gl.GLTF2().load(str(out))
+    document = load_gltf(out)
     armature = next(node for node in document.nodes if node.name == "rig")
     turn = np.array(armature.rotation or quat.IDENTITY)
     scale = (armature.scale or [1.0])[0]
