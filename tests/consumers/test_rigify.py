@@ -35,18 +35,31 @@ CASES = [(kind, gait) for kind in ("horse", "wolf", "cat", "basic_quadruped")
 SPECIES = {"horse": "horse", "wolf": "dog", "cat": "cat", "basic_quadruped": "dog"}
 
 
+class RigifyRigs:
+    """rigs[kind, "metarig" | "deform"]: the path of that rig, built with its pair by Blender
+    the first time a test asks for either. Built on demand, not all at once: test_fbx.py uses
+    only the horse, and the wolf and the cat take 7 s each to build."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.made = {}
+
+    def __getitem__(self, key):
+        kind = key[0]
+        if key not in self.made:
+            paths = self.folder / f"{kind}_metarig.glb", self.folder / f"{kind}_deform.glb"
+            assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
+            done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "rigify_rig.py"), kind,
+                                   *map(str, paths)], capture_output=True, text=True,
+                                  timeout=600)
+            assert done.returncode == 0, done.stderr[-2000:]
+            self.made[kind, "metarig"], self.made[kind, "deform"] = paths
+        return self.made[key]
+
+
 @pytest.fixture(scope="module")
 def rigs(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("rigify")
-    made = {}
-    for kind in SPECIES:
-        paths = folder / f"{kind}_metarig.glb", folder / f"{kind}_deform.glb"
-        assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
-        done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "rigify_rig.py"), kind,
-                               *map(str, paths)], capture_output=True, text=True, timeout=600)
-        assert done.returncode == 0, done.stderr[-2000:]
-        made[kind, "metarig"], made[kind, "deform"] = paths
-    return made
+    return RigifyRigs(tmp_path_factory.mktemp("rigify"))
 
 
 def contacts_in_world(path, rig, name: str):
