@@ -12,7 +12,6 @@ import http.client
 import json
 import re
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -23,6 +22,7 @@ from matplotlib import image
 
 from quadbake.studio import page, server, spec_text
 
+from browser import PageDriver
 from conftest import ROOT, TOOLS, running_studio
 from game_rigs import FILE_UNITS_PER_M, LEGS, game_rig
 from readers import root_travel_m
@@ -36,14 +36,18 @@ def studio(tmp_path):
         yield config
 
 
-def drive(config, folder: Path, steps: list) -> dict:
+@pytest.fixture(scope="module")
+def browser():
+    """One chromium for the file's visits of the studio (tests/browser.py)."""
+    driver = PageDriver(TOOLS / "studio_page.mjs")
+    yield driver
+    driver.close()
+
+
+def drive(browser, config, folder: Path, steps: list) -> dict:
     node = shutil.which("node")
     assert node and shutil.which("chromium"), "run `make test`: it installs chromium and node"
-    done = subprocess.run([node, str(TOOLS / "studio_page.mjs"), server.address(config),
-                           str(folder), json.dumps(steps)], capture_output=True, text=True,
-                          timeout=600)
-    assert done.returncode == 0, done.stderr[-3000:]
-    seen = json.loads(done.stdout.splitlines()[-1])
+    seen = browser.visit(server.address(config), str(folder), steps, timeout=600)
     assert seen["page_errors"] == [], seen["page_errors"]
     # Quiet, but for chromium's own line on each answer of 400 or 409 (a refused spec or
     # name, which the page shows as it is told).
@@ -57,8 +61,8 @@ def drive(config, folder: Path, steps: list) -> dict:
     return seen
 
 
-def test_the_panel_has_every_key_with_its_unit_bounds_and_default(studio, tmp_path):
-    seen = drive(studio, tmp_path, [{"do": "state", "name": "opened"}])
+def test_the_panel_has_every_key_with_its_unit_bounds_and_default(browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [{"do": "state", "name": "opened"}])
     opened = seen["states"]["opened"]
     assert opened["error"] is None and opened["clip"]["name"] == "trot"
     controls = {item["key"]: item for item in opened["controls"]}
@@ -76,8 +80,8 @@ def test_the_panel_has_every_key_with_its_unit_bounds_and_default(studio, tmp_pa
     assert any(row["in"] is not None for row in opened["kinematics"])
 
 
-def test_dragging_the_stride_frequency_changes_the_duration(studio, tmp_path):
-    seen = drive(studio, tmp_path, [{"do": "state", "name": "before"},
+def test_dragging_the_stride_frequency_changes_the_duration(browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [{"do": "state", "name": "before"},
                                     {"do": "drag", "key": "stride_frequency_hz", "to": 0.6,
                                      "state": "after"}])
     before, after = seen["states"]["before"], seen["states"]["after"]
@@ -93,8 +97,8 @@ def pixels(path) -> np.ndarray:
     return image.imread(str(path))[..., :3]
 
 
-def test_a_duty_factor_changes_the_footfall_diagram(studio, tmp_path):
-    seen = drive(studio, tmp_path, [
+def test_a_duty_factor_changes_the_footfall_diagram(browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [
         {"do": "shot", "name": "before", "selector": "#footfalls"},
         {"do": "state", "name": "before"},
         {"do": "type", "key": "legs.hind_left.impact_duration", "value": "0.55",
@@ -113,8 +117,8 @@ def test_a_duty_factor_changes_the_footfall_diagram(studio, tmp_path):
     assert rows[: first.shape[0] // 3].any()
 
 
-def test_an_out_of_range_value_is_told_in_the_page(studio, tmp_path):
-    seen = drive(studio, tmp_path, [
+def test_an_out_of_range_value_is_told_in_the_page(browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [
         {"do": "state", "name": "good"},
         {"do": "type", "key": "legs.hind_left.impact_duration", "value": "1.5", "state": "bad"}])
     good, bad = seen["states"]["good"], seen["states"]["bad"]
@@ -123,9 +127,9 @@ def test_an_out_of_range_value_is_told_in_the_page(studio, tmp_path):
     assert bad["clip"] == good["clip"]  # the last good clip plays on
 
 
-def test_save_then_the_command_line_bakes_the_exported_bytes(studio, tmp_path, cli_run):
+def test_save_then_the_command_line_bakes_the_exported_bytes(browser, studio, tmp_path, cli_run):
     out = Path(studio.out)
-    seen = drive(studio, tmp_path, [
+    seen = drive(browser, studio, tmp_path, [
         {"do": "drag", "key": "stride_frequency_hz", "to": 0.4},
         {"do": "type", "key": "legs.front_left.impact_duration", "value": "0.47"},
         {"do": "call", "name": "save", "arg": "tuned.yaml", "state": "saved"},
@@ -150,10 +154,10 @@ def test_save_then_the_command_line_bakes_the_exported_bytes(studio, tmp_path, c
     assert sorted(path.name for path in out.iterdir()) == ["tuned.glb", "tuned.yaml"]
 
 
-def test_an_option_of_no_effect_is_shown_with_the_warnings(studio, tmp_path):
+def test_an_option_of_no_effect_is_shown_with_the_warnings(browser, studio, tmp_path):
     """A gait with keys over time plays its own seconds: the strides box (`--cycles`) does
     nothing, and the page says so where the warnings are; at one stride it says nothing."""
-    seen = drive(studio, tmp_path, [
+    seen = drive(browser, studio, tmp_path, [
         {"do": "pick", "id": "preset", "value": "walk_speed_up", "state": "two"},
         {"do": "type_box", "id": "cycles", "value": "1", "state": "one"}])
     two, one = seen["states"]["two"], seen["states"]["one"]
@@ -165,12 +169,12 @@ def test_an_option_of_no_effect_is_shown_with_the_warnings(studio, tmp_path):
     assert not any("no effect" in line for line in one["warnings_shown"])
 
 
-def test_a_sequence_is_edited_in_the_panel(studio, tmp_path):
+def test_a_sequence_is_edited_in_the_panel(browser, studio, tmp_path):
     """Pick a sequence: the panel shows each of its gaits with its seconds and blend, and
     the strides box, which a sequence ignores, is off. A gait's seconds typed, the clip's
     duration follows; a gait chosen, the clip's last part is that gait; a gait added, the
     clip grows by its 4 s."""
-    seen = drive(studio, tmp_path, [
+    seen = drive(browser, studio, tmp_path, [
         {"do": "pick", "id": "preset", "value": "walk_trot_canter", "state": "picked"},
         {"do": "type", "key": "sequence[1].seconds", "value": "2", "state": "shorter"},
         {"do": "choose", "key": "sequence[2].gait", "value": "gallop", "state": "gallop"},
@@ -189,11 +193,11 @@ def test_a_sequence_is_edited_in_the_panel(studio, tmp_path):
     assert added["duration"] == pytest.approx(14.0)
 
 
-def test_keys_over_time_are_edited_in_the_panel(studio, tmp_path):
+def test_keys_over_time_are_edited_in_the_panel(browser, studio, tmp_path):
     """walk_speed_up keys its speed over time, {0: 1.3, 6: 1.7}: a row per key in the panel,
     its time and its value. A value typed is baked; a key added 1 s after the last makes the
     clip, which plays its keys' seconds, 7 s; its time typed as 8, 8 s; removed, 6 s again."""
-    seen = drive(studio, tmp_path, [
+    seen = drive(browser, studio, tmp_path, [
         {"do": "pick", "id": "preset", "value": "walk_speed_up", "state": "picked"},
         {"do": "type", "key": "speed_m_s[6]", "value": "1.9", "state": "typed"},
         {"do": "click", "selector": '[data-key="speed_m_s.add_key"] button', "state": "added"},
@@ -236,7 +240,7 @@ def test_keys_over_time_are_edited_in_the_panel(studio, tmp_path):
         item["key"] for item in keyed["controls"]}
 
 
-def test_a_sequences_gait_keys_are_edited_keyed_values_included(tmp_path, cli_run):
+def test_a_sequences_gait_keys_are_edited_keyed_values_included(browser, tmp_path, cli_run):
     """A sequence of walk_speed_up for 6 s: the panel shows the keys of the gait it names. A
     keyed value edited writes the gait in place, and bakes: speed_m_s {0: 1.3, 6: 1.9} moves
     the root 6 s x (1.3 + 1.9) / 2 = 9.6 m (9.0 m before). Saved, the command line bakes the
@@ -246,7 +250,7 @@ def test_a_sequences_gait_keys_are_edited_keyed_values_included(tmp_path, cli_ru
     out = tmp_path / "out"
     out.mkdir()
     with running_studio(out, gait=str(mine)) as config:
-        seen = drive(config, tmp_path, [
+        seen = drive(browser, config, tmp_path, [
             {"do": "call", "name": "export", "arg": "before.glb", "state": "opened"},
             {"do": "click", "selector": '[data-folder="sequence[0].gait"] > .title'},
             {"do": "type", "key": "sequence[0].gait.speed_m_s[6]", "value": "1.9",
@@ -278,8 +282,8 @@ def test_a_sequences_gait_keys_are_edited_keyed_values_included(tmp_path, cli_ru
     assert "sequence[0].gait.speed_m_s[6]: 25 is out of range" in refused["problem"]
 
 
-def test_a_preset_picked_bakes_at_once(studio, tmp_path):
-    seen = drive(studio, tmp_path, [{"do": "pick", "id": "preset", "value": "gallop",
+def test_a_preset_picked_bakes_at_once(browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [{"do": "pick", "id": "preset", "value": "gallop",
                                      "state": "gallop"},
                                     {"do": "pick", "id": "preset", "value": "dog/trot",
                                      "state": "dog"}])
@@ -288,8 +292,8 @@ def test_a_preset_picked_bakes_at_once(studio, tmp_path):
 
 
 def test_a_head_offset_on_the_top_layer_moves_the_head_and_base_only_shows_the_base(
-        studio, tmp_path):
-    seen = drive(studio, tmp_path, [
+        browser, studio, tmp_path):
+    seen = drive(browser, studio, tmp_path, [
         {"do": "call", "name": "pause", "state": "before"},
         {"do": "pick", "id": "layer-joint", "value": "head"},
         {"do": "click", "selector": "#layer-add"},
@@ -315,12 +319,12 @@ def test_a_head_offset_on_the_top_layer_moves_the_head_and_base_only_shows_the_b
 
 
 def test_a_head_offset_keyed_over_the_stride_moves_the_head_differently_at_its_keys(
-        studio, tmp_path):
+        browser, studio, tmp_path):
     """Key the head down 30 deg at a quarter stride and up 30 deg at three quarters, each
     key added at the phase shown: the spec holds both keys, and at each phase the muzzle
     (40 cm along the head) stands off the base's by 2 sin(15 deg) x 0.4 m, downward at the
     first and upward at the second."""
-    seen = drive(studio, tmp_path, [
+    seen = drive(browser, studio, tmp_path, [
         {"do": "call", "name": "seekPhase", "arg": 0.25},
         {"do": "pick", "id": "layer-joint", "value": "head"},
         {"do": "click", "selector": "#layer-add"},
@@ -409,13 +413,13 @@ def test_the_page_opens_on_the_rigs_species_preset(fox_studio):
     assert name == "trot" and spec == page.spec_json(ROOT / "gaits" / "dog" / "trot.yaml")
 
 
-def test_the_page_plays_the_rigs_clip(fox_studio, tmp_path):
+def test_the_page_plays_the_rigs_clip(browser, fox_studio, tmp_path):
     """The page opens on the rig: its picker shows the rig and is fixed; of the rig's own
     clips and the trot baked on it, it plays the trot, and the fox's fore paw moves as it
     plays (scrubbed from the start to half a stride). With a
     top layer, Base only shows the base baked beside it, not one of the rig's own clips."""
     paw = LEGS["fox"]["front_left"][-1]
-    seen = drive(fox_studio, tmp_path, [
+    seen = drive(browser, fox_studio, tmp_path, [
         {"do": "call", "name": "pause", "state": "third"},
         {"do": "call", "name": "seekPhase", "arg": 0, "state": "start", "joints": [paw]},
         {"do": "call", "name": "seekPhase", "arg": 0.5, "state": "later", "joints": [paw]},

@@ -6,9 +6,7 @@ kinematics plants the hooves."""
 
 from __future__ import annotations
 
-import json
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -18,19 +16,24 @@ from quadbake import api, export
 from quadbake.rig import kinematics
 from quadbake.rig import playback
 
+from browser import PageDriver
 from conftest import TOOLS, baked, horse, skeleton_for
 
 
-def open_page(page, folder, **steps) -> dict:
-    node = shutil.which("node")
-    assert node, "node is needed for the browser tests"
+@pytest.fixture(scope="module")
+def browser():
+    """One chromium for the file's pages (tests/browser.py)."""
+    driver = PageDriver(TOOLS / "view_page.mjs")
+    yield driver
+    driver.close()
+
+
+def open_page(browser, page, folder, **steps) -> dict:
+    assert shutil.which("node"), "node is needed for the browser tests"
     assert shutil.which("chromium"), "run `make test`: it installs Debian's chromium"
     assert (TOOLS / "node_modules" / "playwright-core").is_dir(), \
         "run `make test`: it installs playwright-core into tests/tools"
-    done = subprocess.run([node, str(TOOLS / "view_page.mjs"), str(page), str(folder),
-                           json.dumps(steps)], capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-3000:]
-    seen = json.loads(done.stdout.splitlines()[-1])
+    seen = browser.visit(str(page), str(folder), steps, timeout=300)
     # Loaded, and quietly: no console message of any kind, no error, nothing from the network.
     assert seen["ready"] and seen["error"] is None, seen
     assert seen["console"] == [] and seen["page_errors"] == [], seen
@@ -65,10 +68,10 @@ def sensible(share: tuple[float, float]) -> bool:
     return covered > 0.03 and 1 / 3 < span < 0.9
 
 
-def test_the_trot_page_loads_plays_and_frames_the_horse(tmp_path):
+def test_the_trot_page_loads_plays_and_frames_the_horse(browser, tmp_path):
     page = tmp_path / "trot.html"
     export.write(page, horse(), [baked("trot").clip])
-    seen = open_page(page, tmp_path, play_ms=800, shots=[
+    seen = open_page(browser, page, tmp_path, play_ms=800, shots=[
         {"name": "early", "clip": 0, "time": 0.1}, {"name": "late", "clip": 0, "time": 0.4},
         {"name": "empty", "clip": 0, "time": 0.4, "body": False}])
     assert seen["clips"] == seen["options"] == ["trot"]
@@ -82,11 +85,11 @@ def test_the_trot_page_loads_plays_and_frames_the_horse(tmp_path):
     assert sensible(body_share(seen, "late", "empty")), body_share(seen, "late", "empty")
 
 
-def test_a_multi_clip_page_offers_and_plays_every_clip(tmp_path):
+def test_a_multi_clip_page_offers_and_plays_every_clip(browser, tmp_path):
     clips = [baked(name).clip for name in ("walk", "trot", "canter", "gallop")]
     page = tmp_path / "horse.html"
     export.write(page, horse(), clips)
-    seen = open_page(page, tmp_path, shots=[
+    seen = open_page(browser, page, tmp_path, shots=[
         {"name": clip.name, "clip": number, "time": 0.2} for number, clip in enumerate(clips)])
     assert seen["clips"] == seen["options"] == [clip.name for clip in clips]
     shots = [pixels(seen["shots"][clip.name])[VIEW_ROWS] for clip in clips]
@@ -94,7 +97,7 @@ def test_a_multi_clip_page_offers_and_plays_every_clip(tmp_path):
         assert np.mean(np.abs(first - second).max(axis=-1) > 0.02) > 0.002
 
 
-def test_the_hoof_prints_lie_where_quadbakes_hooves_are_planted(tmp_path):
+def test_the_hoof_prints_lie_where_quadbakes_hooves_are_planted(browser, tmp_path):
     """The page measures each print by playing the clip with three.js (at a quarter of each
     stance); quadbake's forward kinematics of the clip played at the same time must put the hoof
     there, on the ground, within 1 mm."""
@@ -103,7 +106,7 @@ def test_the_hoof_prints_lie_where_quadbakes_hooves_are_planted(tmp_path):
         clip = baked(gait).clip
         page = tmp_path / f"{gait.replace('/', '_')}.html"
         export.write(page, rig, [clip])
-        seen = open_page(page, tmp_path, prints=0)
+        seen = open_page(browser, page, tmp_path, prints=0)
         prints = seen["prints"]
         stances = sum(len(stances) for stances in clip.metadata["footfalls"].values())
         assert len(prints) == stances > 0
@@ -120,7 +123,7 @@ def test_the_hoof_prints_lie_where_quadbakes_hooves_are_planted(tmp_path):
             assert abs(at[1]) < 1e-3
 
 
-def test_a_rigs_page_plays_its_own_and_the_new_clips(tmp_path):
+def test_a_rigs_page_plays_its_own_and_the_new_clips(browser, tmp_path):
     """--rig: the user's file (here a horse glb with a walk of its own) with a trot added; the
     page offers both and lays a print for each stance of the trot."""
     rig = tmp_path / "rig.glb"
@@ -128,7 +131,7 @@ def test_a_rigs_page_plays_its_own_and_the_new_clips(tmp_path):
     page = tmp_path / "rig_trot.html"
     api.bake_batch(["trot"], str(page), skeleton=str(rig))
     assert page.is_file()
-    seen = open_page(page, tmp_path, prints=1, shots=[
+    seen = open_page(browser, page, tmp_path, prints=1, shots=[
         {"name": "rig", "clip": 1, "time": 0.3}, {"name": "empty", "clip": 1, "time": 0.3,
                                                    "body": False}])
     assert seen["clips"] == seen["options"] == ["walk", "trot"]
@@ -139,7 +142,7 @@ def test_a_rigs_page_plays_its_own_and_the_new_clips(tmp_path):
     assert sensible(body_share(seen, "rig", "empty")), body_share(seen, "rig", "empty")
 
 
-def test_view_of_a_rig_baked_onto_opens_on_the_baked_clip(tmp_path):
+def test_view_of_a_rig_baked_onto_opens_on_the_baked_clip(browser, tmp_path):
     """A rig whose own walk carries no extras (as a user's clips do not), a trot baked onto it:
     --view of the written file opens on the trot, the first animation with quadbake's
     footfalls."""
@@ -151,34 +154,34 @@ def test_view_of_a_rig_baked_onto_opens_on_the_baked_clip(tmp_path):
     document.save_binary(str(rig))
     written = tmp_path / "rig_trot.glb"
     api.bake_batch(["trot"], str(written), skeleton=str(rig))
-    seen = open_page(api.view(written, tmp_path / "view.html"), tmp_path)
+    seen = open_page(browser, api.view(written, tmp_path / "view.html"), tmp_path)
     assert seen["clips"] == ["walk", "trot"] and seen["opened"] == 1
 
 
-def test_view_plays_any_gltf_file(tmp_path):
+def test_view_plays_any_gltf_file(browser, tmp_path):
     """--view on a .gltf (its buffer a data URI) that quadbake wrote without being asked for a
     page: its own animations, its hoof names found."""
     source = tmp_path / "dog.gltf"
     export.write(source, skeleton_for("dog/walk"), [baked("dog/walk").clip,
                                                      baked("dog/trot").clip])
     page = api.view(source, tmp_path / "dog.html")
-    seen = open_page(page, tmp_path, prints=0)
+    seen = open_page(browser, page, tmp_path, prints=0)
     assert seen["clips"] == seen["options"] == ["walk", "trot"]
     assert seen["prints"]
 
 
 @pytest.mark.parametrize("width, height", [(480, 360)])
-def test_the_page_fits_a_small_window(tmp_path, width, height):
+def test_the_page_fits_a_small_window(browser, tmp_path, width, height):
     page = tmp_path / "walk.html"
     export.write(page, horse(), [baked("walk").clip])
-    seen = open_page(page, tmp_path, width=width, height=height,
+    seen = open_page(browser, page, tmp_path, width=width, height=height,
                      shots=[{"name": "small", "clip": 0, "time": 0.2}])
     assert pixels(seen["shots"]["small"]).shape[:2] == (height, width)
 
 
 @pytest.mark.parametrize("root_motion, followed", [("travel", "root"), ("pelvis", "pelvis"),
                                                     ("in_place", "root")])
-def test_the_controls_pause_pick_a_clip_scrub_and_follow(tmp_path, root_motion, followed):
+def test_the_controls_pause_pick_a_clip_scrub_and_follow(browser, tmp_path, root_motion, followed):
     """The page's own controls, clicked and dragged: Pause stops the clock, the selector picks
     the clip, the scrubber seeks, Follow carries the camera with whatever travels (the root,
     or the pelvis under --root-motion pelvis) and, unticked, leaves it where it is."""
@@ -186,7 +189,7 @@ def test_the_controls_pause_pick_a_clip_scrub_and_follow(tmp_path, root_motion, 
              baked("trot", root_motion=root_motion).clip]
     page = tmp_path / "horse.html"
     export.write(page, horse(), clips)
-    ui = open_page(page, tmp_path, ui=True)["ui"]
+    ui = open_page(browser, page, tmp_path, ui=True)["ui"]
     first, second = ui["paused"]
     assert first["button"] == "Play" and first["time"] == second["time"]
     trot = clips[1]
@@ -215,7 +218,7 @@ LEG_ROWS = {"hind_left": (0xd0, 0x80, 0x3a), "front_left": (0xe0, 0xc0, 0x50),
 TRACK = (0x3a, 0x41, 0x4b)
 
 
-def test_the_footfall_diagram_draws_each_legs_stances(tmp_path):
+def test_the_footfall_diagram_draws_each_legs_stances(browser, tmp_path):
     """Under the view, a bar per leg (left hind, left fore, right fore, right hind, each in its
     prints' colour) filled while the hoof is down: read off the screenshot at the middle of every
     stance and every swing of the gallop (its layout: 96 px high at the page's foot, bars from
@@ -224,7 +227,7 @@ def test_the_footfall_diagram_draws_each_legs_stances(tmp_path):
     duration = float(clip.times[-1] - clip.times[0])
     page = tmp_path / "gallop.html"
     export.write(page, horse(), [clip])
-    seen = open_page(page, tmp_path, shots=[{"name": "diagram", "clip": 0, "time": 0.0}])
+    seen = open_page(browser, page, tmp_path, shots=[{"name": "diagram", "clip": 0, "time": 0.0}])
     picture = np.round(pixels(seen["shots"]["diagram"]) * 255).astype(int)
     height, width = picture.shape[:2]
     for row, (leg, colour) in enumerate(LEG_ROWS.items()):
@@ -237,12 +240,12 @@ def test_the_footfall_diagram_draws_each_legs_stances(tmp_path):
                 assert np.abs(picture[y, x] - expected).max() <= 3, (leg, time, picture[y, x])
 
 
-def test_view_shows_a_model_with_no_animation_still(tmp_path):
+def test_view_shows_a_model_with_no_animation_still(browser, tmp_path):
     """A file with a mesh and no animation: no clip to offer, the model framed, no error."""
     source = tmp_path / "horse.glb"
     export.write(source, horse(), [])  # the proxy and its skin alone
     page = api.view(source, tmp_path / "horse.html")
-    seen = open_page(page, tmp_path, shots=[{"name": "still", "clip": None},
+    seen = open_page(browser, page, tmp_path, shots=[{"name": "still", "clip": None},
                                             {"name": "empty", "clip": None, "body": False}])
     assert seen["clips"] == seen["options"] == []
     assert sensible(body_share(seen, "still", "empty")), body_share(seen, "still", "empty")

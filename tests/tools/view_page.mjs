@@ -3,6 +3,13 @@
 // JSON line of what it saw.
 //
 //   node view_page.mjs PAGE.html OUT_FOLDER STEPS_JSON
+//   node view_page.mjs --serve
+//
+// With --serve it opens many pages on one browser, one after another: each line of stdin is
+// a JSON [PAGE.html, OUT_FOLDER, STEPS], answered by one line of what it saw, or of
+// {"failed": the error} if the visit threw. Each visit has a browser context of its own (its
+// own page, cache and storage), so visits share nothing but the browser process. The tests
+// serve a whole test file so: a chromium launched per page cost about two seconds each.
 //
 // STEPS_JSON: {"width": px, "height": px, "shots": [{"name", "clip", "time", "body": bool}],
 //              "play_ms": ms (let the page play that long, screenshots before and after),
@@ -19,109 +26,137 @@
 import { chromium } from "playwright-core";
 import { execFileSync } from "node:child_process";
 import { resolve } from "node:path";
+import { createInterface } from "node:readline";
 import { pathToFileURL } from "node:url";
 
-const [page_path, out, stepsText] = process.argv.slice(2);
-const steps = JSON.parse(stepsText || "{}");
-const executable = execFileSync("sh", ["-c", "command -v chromium"]).toString().trim();
-const browser = await chromium.launch({
-  executablePath: executable,
-  headless: true,
-  args: ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-         "--no-sandbox"],
-});
-const seen = { console: [], page_errors: [], requests: [], played: null, shots: {} };
-try {
+async function launch() {
+  const executable = execFileSync("sh", ["-c", "command -v chromium"]).toString().trim();
+  return chromium.launch({
+    executablePath: executable,
+    headless: true,
+    args: ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+           "--no-sandbox"],
+  });
+}
+
+// One page visit on `browser`, in a context of its own: what it saw.
+async function visit(browser, page_path, out, steps) {
+  const seen = { console: [], page_errors: [], requests: [], played: null, shots: {} };
   const context = await browser.newContext({
     viewport: { width: steps.width || 960, height: steps.height || 640 }, deviceScaleFactor: 1,
   });
-  const page = await context.newPage();
-  page.on("console", (message) => seen.console.push(`${message.type()}: ${message.text()}`));
-  page.on("pageerror", (error) => seen.page_errors.push(String(error)));
-  page.on("request", (request) => {
-    if (!request.url().startsWith("file:") && !request.url().startsWith("data:")) {
-      seen.requests.push(request.url());
-    }
-  });
-  const url = pathToFileURL(resolve(page_path)).href;
-  await page.goto(url, { waitUntil: "load" });
-  await page.waitForFunction(() => window.quadbakeViewer &&
-    (window.quadbakeViewer.ready || window.quadbakeViewer.error), null, { timeout: 60000 });
-  const state = await page.evaluate(() => ({
-    ready: window.quadbakeViewer.ready, error: window.quadbakeViewer.error,
-    clips: window.quadbakeViewer.clips, opened: window.quadbakeViewer.clip,
-    options: [...document.querySelectorAll("#clip option")].map((o) => o.textContent),
-  }));
-  Object.assign(seen, state);
-  if (state.ready && steps.play_ms) {
-    const before = await page.evaluate(() => window.quadbakeViewer.time);
-    await page.screenshot({ path: `${out}/played_before.png` });
-    await page.waitForTimeout(steps.play_ms);
-    // At least one frame drawn since (a busy machine's SwiftShader may be slower than play_ms).
-    await page.waitForFunction((start) => window.quadbakeViewer.time !== start, before,
-      { timeout: 20000 }).catch(() => {});
-    const after = await page.evaluate(() => window.quadbakeViewer.time);
-    await page.screenshot({ path: `${out}/played_after.png` });
-    seen.played = { before, after };
-  }
-  if (state.ready && steps.prints !== undefined) {
-    seen.prints = await page.evaluate((clip) => {
-      window.quadbakeViewer.pause();
-      window.quadbakeViewer.select(clip);
-      return window.quadbakeViewer.prints;
-    }, steps.prints);
-  }
-  if (state.ready && steps.ui) {
-    // The controls as a user works them: the button pauses (the clock stops), the selector
-    // picks the last clip, the scrubber seeks, and Follow moves the camera with the animal.
-    const viewer = () => page.evaluate(() => ({
-      time: window.quadbakeViewer.time, clip: window.quadbakeViewer.clip,
-      duration: window.quadbakeViewer.duration, camera: window.quadbakeViewer.camera(),
-      following: window.quadbakeViewer.following(),
-      button: document.querySelector("#play").textContent,
-    }));
-    const scrub = (value) => page.$eval("#scrub", (element, to) => {
-      element.value = String(to);
-      element.dispatchEvent(new Event("input"));
-    }, value);
-    const ui = {};
-    await page.click("#play");
-    ui.paused = [await viewer()];
-    await page.waitForTimeout(300);
-    ui.paused.push(await viewer());
-    const last = state.clips.length - 1;
-    await page.selectOption("#clip", String(last));
-    ui.selected = await viewer();
-    await scrub(0.1 * ui.selected.duration);
-    ui.early = await viewer();
-    await scrub(0.9 * ui.selected.duration);
-    ui.late = await viewer();
-    await page.click("#follow");  // off
-    await scrub(0.1 * ui.selected.duration);
-    ui.unfollowed = await viewer();
-    await page.click("#play");
-    // Playing, the clock moves on by the next frame drawn: on a busy machine SwiftShader may
-    // take longer than a fixed wait to draw one, so wait for the clock (up to 20 s).
-    await page.waitForFunction((paused) => window.quadbakeViewer.time !== paused,
-      ui.unfollowed.time, { timeout: 20000 }).catch(() => {});
-    ui.playing = await viewer();
-    seen.ui = ui;
-  }
-  for (const shot of (state.ready ? steps.shots || [] : [])) {
-    await page.evaluate(({ clip, time, body }) => {
-      const viewer = window.quadbakeViewer;
-      if (clip !== null) {  // null: a file without animations, as it stands
-        viewer.pause();
-        if (viewer.clip !== clip) viewer.select(clip);
-        viewer.seek(time);
+  try {
+    const page = await context.newPage();
+    page.on("console", (message) => seen.console.push(`${message.type()}: ${message.text()}`));
+    page.on("pageerror", (error) => seen.page_errors.push(String(error)));
+    page.on("request", (request) => {
+      if (!request.url().startsWith("file:") && !request.url().startsWith("data:")) {
+        seen.requests.push(request.url());
       }
-      viewer.show({ body: body !== false });
-    }, shot);
-    const path = `${out}/${shot.name}.png`;
-    await page.screenshot({ path });
-    seen.shots[shot.name] = path;
+    });
+    const url = pathToFileURL(resolve(page_path)).href;
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => window.quadbakeViewer &&
+      (window.quadbakeViewer.ready || window.quadbakeViewer.error), null, { timeout: 60000 });
+    const state = await page.evaluate(() => ({
+      ready: window.quadbakeViewer.ready, error: window.quadbakeViewer.error,
+      clips: window.quadbakeViewer.clips, opened: window.quadbakeViewer.clip,
+      options: [...document.querySelectorAll("#clip option")].map((o) => o.textContent),
+    }));
+    Object.assign(seen, state);
+    if (state.ready && steps.play_ms) {
+      const before = await page.evaluate(() => window.quadbakeViewer.time);
+      await page.screenshot({ path: `${out}/played_before.png` });
+      await page.waitForTimeout(steps.play_ms);
+      // At least one frame drawn since (a busy machine's SwiftShader may be slower than play_ms).
+      await page.waitForFunction((start) => window.quadbakeViewer.time !== start, before,
+        { timeout: 20000 }).catch(() => {});
+      const after = await page.evaluate(() => window.quadbakeViewer.time);
+      await page.screenshot({ path: `${out}/played_after.png` });
+      seen.played = { before, after };
+    }
+    if (state.ready && steps.prints !== undefined) {
+      seen.prints = await page.evaluate((clip) => {
+        window.quadbakeViewer.pause();
+        window.quadbakeViewer.select(clip);
+        return window.quadbakeViewer.prints;
+      }, steps.prints);
+    }
+    if (state.ready && steps.ui) {
+      // The controls as a user works them: the button pauses (the clock stops), the selector
+      // picks the last clip, the scrubber seeks, and Follow moves the camera with the animal.
+      const viewer = () => page.evaluate(() => ({
+        time: window.quadbakeViewer.time, clip: window.quadbakeViewer.clip,
+        duration: window.quadbakeViewer.duration, camera: window.quadbakeViewer.camera(),
+        following: window.quadbakeViewer.following(),
+        button: document.querySelector("#play").textContent,
+      }));
+      const scrub = (value) => page.$eval("#scrub", (element, to) => {
+        element.value = String(to);
+        element.dispatchEvent(new Event("input"));
+      }, value);
+      const ui = {};
+      await page.click("#play");
+      ui.paused = [await viewer()];
+      await page.waitForTimeout(300);
+      ui.paused.push(await viewer());
+      const last = state.clips.length - 1;
+      await page.selectOption("#clip", String(last));
+      ui.selected = await viewer();
+      await scrub(0.1 * ui.selected.duration);
+      ui.early = await viewer();
+      await scrub(0.9 * ui.selected.duration);
+      ui.late = await viewer();
+      await page.click("#follow");  // off
+      await scrub(0.1 * ui.selected.duration);
+      ui.unfollowed = await viewer();
+      await page.click("#play");
+      // Playing, the clock moves on by the next frame drawn: on a busy machine SwiftShader may
+      // take longer than a fixed wait to draw one, so wait for the clock (up to 20 s).
+      await page.waitForFunction((paused) => window.quadbakeViewer.time !== paused,
+        ui.unfollowed.time, { timeout: 20000 }).catch(() => {});
+      ui.playing = await viewer();
+      seen.ui = ui;
+    }
+    for (const shot of (state.ready ? steps.shots || [] : [])) {
+      await page.evaluate(({ clip, time, body }) => {
+        const viewer = window.quadbakeViewer;
+        if (clip !== null) {  // null: a file without animations, as it stands
+          viewer.pause();
+          if (viewer.clip !== clip) viewer.select(clip);
+          viewer.seek(time);
+        }
+        viewer.show({ body: body !== false });
+      }, shot);
+      const path = `${out}/${shot.name}.png`;
+      await page.screenshot({ path });
+      seen.shots[shot.name] = path;
+    }
+  } finally {
+    await context.close();
+  }
+  return seen;
+}
+
+const browser = await launch();
+try {
+  if (process.argv[2] === "--serve") {
+    for await (const line of createInterface({ input: process.stdin })) {
+      if (!line.trim()) continue;
+      const [page_path, out, steps] = JSON.parse(line);
+      let answer;
+      try {
+        answer = await visit(browser, page_path, out, steps);
+      } catch (error) {
+        answer = { failed: String(error && error.stack || error) };
+      }
+      console.log(JSON.stringify(answer));
+    }
+  } else {
+    const [page_path, out, stepsText] = process.argv.slice(2);
+    const seen = await visit(browser, page_path, out, JSON.parse(stepsText || "{}"));
+    console.log(JSON.stringify(seen));
   }
 } finally {
   await browser.close();
 }
-console.log(JSON.stringify(seen));
