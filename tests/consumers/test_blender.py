@@ -3,9 +3,6 @@ own importers; what it builds must match quadbake's forward kinematics within 1 
 
 from __future__ import annotations
 
-import json
-import subprocess
-
 import numpy as np
 import pytest
 
@@ -13,23 +10,16 @@ from quadbake import export
 from quadbake.rig import kinematics, proxy
 from quadbake.rig.clip import on_frames
 
-from conftest import ROOT, TOOLS, baked, horse, skeleton_for, skinned_points
-
-BLENDER_PYTHON = ROOT / ".venv-blender" / "bin" / "python"
+from conftest import baked, horse, skeleton_for, skinned_points
+from served import blender_probe
 
 
 def blender_import(path, fps: int, frames: list[int], meshes: bool = False,
                    turns: bool = False) -> dict:
     """What Blender builds from the file (tools/blender_probe.py); `meshes`: with its meshes'
     deformed vertices, UV layers and colours; `turns`: with each bone's rotation from rest."""
-    assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
     flags = (["--meshes"] if meshes else []) + (["--turns"] if turns else [])
-    done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path),
-                           str(fps), json.dumps(frames)] + flags,
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    line = next(line for line in done.stdout.splitlines() if line.startswith("QUADBAKE_PROBE "))
-    return json.loads(line.split(" ", 1)[1])
+    return blender_probe(path, fps, frames, *flags, timeout=300)
 
 
 def to_blender(positions: np.ndarray) -> np.ndarray:

@@ -19,7 +19,8 @@ from quadbake.rig import kinematics, playback
 from quadbake.rig.clip import on_frames
 
 from conftest import ROOT, horse
-from test_blender import BLENDER_PYTHON, to_blender
+from served import BLENDER_PYTHON, blender_probe
+from test_blender import to_blender
 from test_rigify import rigs  # noqa: F401 (the Rigify rigs, built once)
 
 pytestmark = pytest.mark.tools
@@ -85,14 +86,8 @@ def test_blender_reads_each_take_back_at_and_between_its_keys(two_takes, gait):
 
 def _probe(path, fps, frames, action, turns: bool = False):
     """blender_import, playing the named action (`turns`: each bone's turn from its rest)."""
-    import json
-    done = subprocess.run([str(BLENDER_PYTHON), str(ROOT / "tests" / "tools" / "blender_probe.py"),
-                           str(path), str(fps), json.dumps(frames), "--action", action]
-                          + (["--turns"] if turns else []),
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    line = next(line for line in done.stdout.splitlines() if line.startswith("QUADBAKE_PROBE "))
-    return json.loads(line.split(" ", 1)[1])
+    return blender_probe(path, fps, frames, "--action", action, *(["--turns"] if turns else []),
+                         timeout=300)
 
 
 def test_assimp_lists_its_bones_and_takes(two_takes):

@@ -30,10 +30,11 @@ import pytest
 
 import quadbake
 from conftest import ROOT, TOOLS, validate_gltf
-from game_rigs import (ANIMATIONS, BLENDER_PYTHON, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS,
-                       MAPS, game_rig)
+from game_rigs import (ANIMATIONS, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS, MAPS,
+                       game_rig)
 from readers import (gltf_key_times, load_gltf, skinned_vertices, vertex_joints,
                      world_matrices)
+from served import blender_probe
 
 # The only thing the validator says of Blender's files (and so of the rigs written back).
 BLENDER_WARNING = "NODE_SKINNED_MESH_NON_ROOT"
@@ -277,13 +278,7 @@ def test_blender_imports_each_rig_and_deforms_its_mesh_where_the_tests_reader_do
     clip, unit = showcase(kind).split("/")[-1], FILE_UNITS_PER_M[kind]
     fps = load_gltf(path).animations[-1].extras["fps"]
     frames = [3, 7.5]
-    assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
-    done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path),
-                           str(fps), json.dumps(frames), "--action", clip],
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    seen = json.loads(next(line for line in done.stdout.splitlines()
-                           if line.startswith("QUADBAKE_PROBE ")).split(" ", 1)[1])
+    seen = blender_probe(path, fps, frames, "--action", clip, timeout=300)
     (body,) = [shape for shape in seen["shapes"] if shape["armature"]]
     ours = skinned_vertices(path, clip, np.array(frames) / fps)
     for frame, mine in zip(frames, ours):

@@ -6,18 +6,17 @@ The fox's hand-keyed treadmill walk has its planted paws' slide measured."""
 
 from __future__ import annotations
 
-import json
-import subprocess
 from functools import cache
 
 import numpy as np
 import pytest
 
-from conftest import TOOLS, validate_gltf
-from game_rigs import (ANIMATIONS, BLENDER_PYTHON, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS,
-                       MAPS, game_rig)
+from conftest import validate_gltf
+from game_rigs import (ANIMATIONS, FILE_UNITS_PER_M, HIP_HEIGHT_M, KINDS, LEGS, MAPS,
+                       game_rig)
 from readers import (gltf_document, gltf_skinned, load_gltf, skinned_vertices, vertex_joints,
                      world_matrices)
+from served import blender_probe
 
 # The only thing the validator says of Blender's files: the skinned mesh's node is a child of
 # the armature's (whose transform a skinned mesh ignores, as the readers do).
@@ -188,13 +187,7 @@ def test_the_skinned_reader_agrees_with_blender_and_the_older_reader(kind, clip)
     at every key where the older readers.gltf_skinned does."""
     path, unit = game_rig(kind), FILE_UNITS_PER_M[kind]
     frames = [6, 12.5]
-    assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
-    done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "blender_probe.py"), str(path), "24",
-                           json.dumps(frames), "--action", clip],
-                          capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, done.stderr[-2000:]
-    seen = json.loads(next(line for line in done.stdout.splitlines()
-                           if line.startswith("QUADBAKE_PROBE ")).split(" ", 1)[1])
+    seen = blender_probe(path, 24, frames, "--action", clip, timeout=300)
     (body,) = [shape for shape in seen["shapes"] if shape["armature"]]
     ours = skinned_vertices(path, clip, np.array(frames) / 24)
     for frame, mine in zip(frames, ours):

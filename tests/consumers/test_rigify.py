@@ -24,7 +24,8 @@ from quadbake.rig.skeleton import rest_model_transforms
 from conftest import TOOLS, validate_gltf
 from readers import (glb_json, gltf_document, gltf_skinned, load_gltf, placed,
                      played_from_file, read_bvh, trs_matrix)
-from test_blender import BLENDER_PYTHON, blender_import, to_blender
+from served import BLENDER_PYTHON
+from test_blender import blender_import, to_blender
 
 # (Rigify metarig, a gait of its species): the horse's walk, trot and gallop; the dog's on the
 # wolf and on the basic quadruped (its bones named as the wolf's, its fore digits longer); the

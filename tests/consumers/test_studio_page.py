@@ -22,10 +22,10 @@ from matplotlib import image
 
 from quadbake.studio import page, server, spec_text
 
-from browser import PageDriver
 from conftest import ROOT, TOOLS, running_studio
 from game_rigs import FILE_UNITS_PER_M, LEGS, game_rig
 from readers import root_travel_m
+from served import Served
 
 
 @pytest.fixture
@@ -38,16 +38,18 @@ def studio(tmp_path):
 
 @pytest.fixture(scope="module")
 def browser():
-    """One chromium for the file's visits of the studio (tests/browser.py)."""
-    driver = PageDriver(TOOLS / "studio_page.mjs")
-    yield driver
-    driver.close()
+    """One chromium for the file's visits of the studio (tests/served.py)."""
+    node = shutil.which("node")
+    assert node, "node is needed for the browser tests"
+    served = Served([node, str(TOOLS / "studio_page.mjs")])
+    yield served
+    served.close()
 
 
 def drive(browser, config, folder: Path, steps: list) -> dict:
     node = shutil.which("node")
     assert node and shutil.which("chromium"), "run `make test`: it installs chromium and node"
-    seen = browser.visit(server.address(config), str(folder), steps, timeout=600)
+    seen = browser.ask(server.address(config), str(folder), steps, timeout=600)
     assert seen["page_errors"] == [], seen["page_errors"]
     # Quiet, but for chromium's own line on each answer of 400 or 409 (a refused spec or
     # name, which the page shows as it is told).

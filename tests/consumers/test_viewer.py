@@ -16,16 +16,18 @@ from quadbake import api, export
 from quadbake.rig import kinematics
 from quadbake.rig import playback
 
-from browser import PageDriver
 from conftest import TOOLS, baked, horse, skeleton_for
+from served import Served
 
 
 @pytest.fixture(scope="module")
 def browser():
-    """One chromium for the file's pages (tests/browser.py)."""
-    driver = PageDriver(TOOLS / "view_page.mjs")
-    yield driver
-    driver.close()
+    """One chromium for the file's pages (tests/served.py)."""
+    node = shutil.which("node")
+    assert node, "node is needed for the browser tests"
+    served = Served([node, str(TOOLS / "view_page.mjs")])
+    yield served
+    served.close()
 
 
 def open_page(browser, page, folder, **steps) -> dict:
@@ -33,7 +35,7 @@ def open_page(browser, page, folder, **steps) -> dict:
     assert shutil.which("chromium"), "run `make test`: it installs Debian's chromium"
     assert (TOOLS / "node_modules" / "playwright-core").is_dir(), \
         "run `make test`: it installs playwright-core into tests/tools"
-    seen = browser.visit(str(page), str(folder), steps, timeout=300)
+    seen = browser.ask(str(page), str(folder), steps, timeout=300)
     # Loaded, and quietly: no console message of any kind, no error, nothing from the network.
     assert seen["ready"] and seen["error"] is None, seen
     assert seen["console"] == [] and seen["page_errors"] == [], seen
