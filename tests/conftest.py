@@ -3,10 +3,8 @@ command line (`cli_run`, in this process; SCRIPT, the installed entry point)."""
 
 from __future__ import annotations
 
-import json
 import shutil
 import signal
-import subprocess
 import sys
 import threading
 from contextlib import contextmanager
@@ -25,6 +23,8 @@ from quadbake.inputs import skeleton_file
 from quadbake.rig import skeleton
 from quadbake.inputs import gait_file
 from quadbake.model import spec
+
+from served import gltf_validator_reports
 
 ROOT = Path(__file__).resolve().parent.parent
 # A shell starts a background job (`make test &` in a script) with Ctrl-C ignored, and every
@@ -106,9 +106,7 @@ def validate_gltf(*paths: Path) -> list[dict]:
     assert node, "node is needed for the glTF-Validator (the Makefile installs it with npm)"
     assert (TOOLS / "node_modules" / "gltf-validator").is_dir(), \
         "run `make test`: it installs the npm package gltf-validator into tests/tools"
-    done = subprocess.run([node, str(TOOLS / "validate_gltf.mjs"), *map(str, paths)],
-                          capture_output=True, text=True, check=True)
-    return [json.loads(line) for line in done.stdout.splitlines()]
+    return gltf_validator_reports(paths)  # one validator serves the test process
 
 
 @pytest.fixture

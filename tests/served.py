@@ -102,3 +102,13 @@ def blender_probe(path, fps: int, frames: list, *flags: str, timeout: float = 30
     """What Blender builds from the file (tools/blender_probe.py FILE FPS FRAMES FLAGS...)."""
     assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
     return _BLENDER.ask(str(path), fps, list(frames), list(flags), timeout=timeout)
+
+
+# One glTF-Validator for the test process (conftest.validate_gltf).
+_VALIDATOR = Served(["node", str(TOOLS / "validate_gltf.mjs")])
+atexit.register(_VALIDATOR.close)
+
+
+def gltf_validator_reports(paths) -> list[dict]:
+    """The Khronos glTF-Validator's report of each file (tools/validate_gltf.mjs FILE...)."""
+    return _VALIDATOR.ask([str(path) for path in paths], timeout=600)["reports"]
