@@ -11,7 +11,6 @@ import json
 import subprocess
 
 import numpy as np
-import pygltflib as gl
 import pytest
 from pxr import Usd, UsdGeom, UsdShade, UsdSkel, UsdValidation
 
@@ -23,9 +22,10 @@ from quadbake.rig.kinematics import forward_kinematics
 from quadbake.rig.skeleton import rest_model_transforms
 
 from conftest import TOOLS, validate_gltf
-from readers import (glb_json, gltf_document, gltf_skinned, placed, played_from_file,
-                     read_bvh, trs_matrix)
-from test_blender import BLENDER_PYTHON, blender_import, to_blender
+from readers import (glb_json, gltf_document, gltf_skinned, load_gltf, placed,
+                     played_from_file, read_bvh, trs_matrix)
+from served import BLENDER_PYTHON
+from test_blender import blender_import, to_blender
 
 # (Rigify metarig, a gait of its species): the horse's walk, trot and gallop; the dog's on the
 # wolf and on the basic quadruped (its bones named as the wolf's, its fore digits longer); the
@@ -36,18 +36,31 @@ CASES = [(kind, gait) for kind in ("horse", "wolf", "cat", "basic_quadruped")
 SPECIES = {"horse": "horse", "wolf": "dog", "cat": "cat", "basic_quadruped": "dog"}
 
 
+class RigifyRigs:
+    """rigs[kind, "metarig" | "deform"]: the path of that rig, built with its pair by Blender
+    the first time a test asks for either. Built on demand, not all at once: test_fbx.py uses
+    only the horse, and the wolf and the cat take 7 s each to build."""
+
+    def __init__(self, folder):
+        self.folder = folder
+        self.made = {}
+
+    def __getitem__(self, key):
+        kind = key[0]
+        if key not in self.made:
+            paths = self.folder / f"{kind}_metarig.glb", self.folder / f"{kind}_deform.glb"
+            assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
+            done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "rigify_rig.py"), kind,
+                                   *map(str, paths)], capture_output=True, text=True,
+                                  timeout=600)
+            assert done.returncode == 0, done.stderr[-2000:]
+            self.made[kind, "metarig"], self.made[kind, "deform"] = paths
+        return self.made[key]
+
+
 @pytest.fixture(scope="module")
 def rigs(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("rigify")
-    made = {}
-    for kind in SPECIES:
-        paths = folder / f"{kind}_metarig.glb", folder / f"{kind}_deform.glb"
-        assert BLENDER_PYTHON.is_file(), "run `make test`: it installs bpy into .venv-blender"
-        done = subprocess.run([str(BLENDER_PYTHON), str(TOOLS / "rigify_rig.py"), kind,
-                               *map(str, paths)], capture_output=True, text=True, timeout=600)
-        assert done.returncode == 0, done.stderr[-2000:]
-        made[kind, "metarig"], made[kind, "deform"] = paths
-    return made
+    return RigifyRigs(tmp_path_factory.mktemp("rigify"))
 
 
 def contacts_in_world(path, rig, name: str):
@@ -140,8 +153,8 @@ def test_rigify_rigs_take_their_species_gaits_untouched_and_planted(rigs, tmp_pa
     before, after = glb_json(source), glb_json(out)
     for part in ("nodes", "meshes", "skins", "materials", "images", "textures"):
         assert before.get(part) == after.get(part), part
-    old = gl.GLTF2().load(str(source)).binary_blob()
-    assert gl.GLTF2().load(str(out)).binary_blob()[:len(old)] == old
+    old = load_gltf(source).binary_blob()
+    assert load_gltf(out).binary_blob()[:len(old)] == old
     (report,) = json.loads((tmp_path / "report.json").read_text())["clips"]
     species = SPECIES[kind]
     preset = api.load_gait(gait, species)
@@ -183,7 +196,7 @@ def test_blender_plays_the_rigify_horse_with_its_contacts_where_quadbake_puts_th
     seen = blender_import(out, 30, frames)
     positions, _ = forward_kinematics(file_rig.parents, clip.local_translations,
                                       clip.local_rotations)
-    document = gl.GLTF2().load(str(out))
+    document = load_gltf(out)
     armature = next(node for node in document.nodes if node.name == "rig")
     turn = np.array(armature.rotation or quat.IDENTITY)
     scale = (armature.scale or [1.0])[0]
