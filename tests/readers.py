@@ -33,10 +33,11 @@ def load_gltf(path: Path) -> pygltflib.GLTF2:
     return document
 
 
-@lru_cache(maxsize=16)
+@lru_cache(maxsize=64)
 def _parsed(binary: bool, data: bytes) -> pygltflib.GLTF2:
     """The parse of a file's bytes; keyed by the bytes, so a file written again is parsed
-    again. Only load_gltf calls it: it copies what it returns."""
+    again. Only load_gltf calls it: it copies what it returns. 64 of them: a parse holds 3 MB
+    or so, and test_game_rig_bakes.py reads its 37 bakes and 5 rigs again at its end."""
     if binary:
         return pygltflib.GLTF2.load_from_bytes(data)
     return pygltflib.GLTF2.gltf_from_json(data.decode("utf-8"))
